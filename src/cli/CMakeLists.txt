@@ -1,0 +1,5 @@
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+add_executable(scout main.cpp)
+target_include_directories(scout SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
+target_link_libraries(scout PRIVATE scout_io scout_flags)
+target_compile_definitions(scout PRIVATE SCOUT_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <limits>
+#include <optional>
+
+#include "core/geometry/vec2.h"
+#include "core/random/rng.h"
+#include "core/world/environment.h"
+
+namespace scout {
+
+/// The rotating single-beam range sensor (SPEC 2.3).
+struct DetectorParams {
+  double lidar_rate = 6.283185307179586;  ///< Beam rotation relative to the heading, rad/s.
+  /// No measurement beyond this distance (units); infinite by default, as in the seed.
+  double max_range = std::numeric_limits<double>::infinity();
+  /// Variance (units²) of Gaussian noise added to each range; 0 by default, as in the seed.
+  double range_noise = 0.0;
+};
+
+/// One reading of the beam.
+struct LidarReading {
+  double angle = 0.0;            ///< True absolute beam angle θ + φ, radians in [0, 2π).
+  std::optional<double> range;   ///< Measured distance; nullopt beyond max_range.
+  bool beacon = false;           ///< The nearest hit belongs to a beacon.
+};
+
+/// Measures along `absolute_angle` from `origin`. Walls guarantee a hit for an origin inside the
+/// environment. Range noise, when configured, is drawn from `sensor` (one Gaussian per hit) and
+/// the result clamped at 0.
+LidarReading measure(const Environment& env, const DetectorParams& params, Vec2 origin,
+                     double absolute_angle, Rng& sensor);
+
+}  // namespace scout

@@ -1,0 +1,67 @@
+#include "core/robot/robot.h"
+
+#include <cmath>
+
+namespace scout {
+
+std::string_view command_name(CommandKind kind) {
+  switch (kind) {
+    case CommandKind::forward: return "forward";
+    case CommandKind::backward: return "backward";
+    case CommandKind::left: return "left";
+    case CommandKind::right: return "right";
+    case CommandKind::none: break;
+  }
+  return "none";
+}
+
+std::array<Vec2, 4> footprint(const Pose& pose, double width, double height) {
+  const Vec2 f = direction(pose.heading);  // forward
+  const Vec2 l{-f.y, f.x};                 // left
+  const Vec2 hf = (0.5 * width) * f, hl = (0.5 * height) * l;
+  const Vec2 c = pose.position;
+  return {c + hf - hl, c + hf + hl, c - hf + hl, c - hf - hl};
+}
+
+namespace {
+/// A draw from N(r, η·r): r + √(η·r)·z. The variance is proportional to r, so n moves of r/n
+/// have the same distribution as one move of r (SPEC 2.2).
+double noisy(double requested, double eta, Rng& rng) {
+  const double z = rng.gaussian();
+  return requested + std::sqrt(eta * requested) * z;
+}
+}  // namespace
+
+Motion execute(const Environment& env, const RobotParams& robot, Pose& pose, Command command,
+               Rng& motion) {
+  if (command.kind == CommandKind::none) return {};
+  const Pose before = pose;
+  Motion m;
+  m.requested = command.amount;
+  switch (command.kind) {
+    case CommandKind::forward:
+    case CommandKind::backward: {
+      m.actual = noisy(command.amount, robot.noise, motion);
+      const double sign = command.kind == CommandKind::forward ? 1.0 : -1.0;
+      pose.position = pose.position + (sign * m.actual) * direction(pose.heading);
+      break;
+    }
+    case CommandKind::left:
+    case CommandKind::right: {
+      // Turn noise is defined on degrees, the user-facing unit, as in the seed.
+      const double deg = noisy(radians_to_degrees(command.amount), robot.turn_noise, motion);
+      m.actual = degrees_to_radians(deg);
+      const double sign = command.kind == CommandKind::left ? 1.0 : -1.0;
+      pose.heading = wrap_two_pi(pose.heading + sign * m.actual);
+      break;
+    }
+    case CommandKind::none: break;
+  }
+  if (env.collides(footprint(pose, robot.width, robot.height))) {
+    pose = before;
+    m.collided = true;
+  }
+  return m;
+}
+
+}  // namespace scout

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <array>
+#include <string_view>
+
+#include "core/geometry/vec2.h"
+#include "core/random/rng.h"
+#include "core/world/environment.h"
+
+namespace scout {
+
+/// Static properties of the robot (SPEC 2.2), validated by the config loader.
+struct RobotParams {
+  double width = 2.0;         ///< Footprint extent along the heading (front to back), units.
+  double height = 1.5;        ///< Footprint extent across the heading (side to side), units.
+  double move_rate = 2.0;     ///< Translation speed, units per second.
+  double turn_rate = 1.5708;  ///< Turning speed, radians per second.
+  double noise = 0.05;        ///< η for translations: executed ~ N(r, η·r), r in units.
+  double turn_noise = 0.05;   ///< η for turns: executed ~ N(a, η·a), a in degrees (as the seed).
+};
+
+/// What a strategy asks the robot to do in one step.
+enum class CommandKind { none, forward, backward, left, right };
+
+/// The user-facing name of a command kind ("forward", …), as in the trace.
+std::string_view command_name(CommandKind kind);
+
+/// One command: a kind and a non-negative requested amount (units for moves, radians for turns).
+struct Command {
+  CommandKind kind = CommandKind::none;
+  double amount = 0.0;
+
+  static Command none() { return {}; }
+  static Command forward(double d) { return {CommandKind::forward, d}; }
+  static Command backward(double d) { return {CommandKind::backward, d}; }
+  static Command left(double a) { return {CommandKind::left, a}; }
+  static Command right(double a) { return {CommandKind::right, a}; }
+};
+
+/// What executing a command did.
+struct Motion {
+  double requested = 0.0;  ///< As asked (units, or radians for turns).
+  double actual = 0.0;     ///< The noisy executed amount, even when the move was undone.
+  bool collided = false;   ///< The move overlapped an obstacle and was undone exactly.
+};
+
+/// The four corners, counter-clockwise, of the footprint at `pose`: `width` along the heading,
+/// `height` across it, centred on the position. Corner 0 is front-right.
+std::array<Vec2, 4> footprint(const Pose& pose, double width, double height);
+
+/// Executes `command` from `pose` (updated in place): draws the executed amount from
+/// N(r, η·r) with one Gaussian from `motion` (drawn for every command except none), moves or
+/// turns, and restores the previous pose exactly if the footprint then collides.
+Motion execute(const Environment& env, const RobotParams& robot, Pose& pose, Command command,
+               Rng& motion);
+
+}  // namespace scout

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/detector/detector.h"
+#include "core/geometry/vec2.h"
+#include "core/robot/robot.h"
+#include "core/strategy/strategy.h"
+
+namespace scout {
+
+/// One configured obstacle, before validation turns it into a Polygon.
+struct ObstacleSpec {
+  std::vector<Vec2> vertices;
+  bool beacon = false;
+};
+
+/// The environment as configured (SPEC 2.1).
+struct EnvironmentSpec {
+  std::string name;  ///< Enters the test seed (SPEC 2.11).
+  double width = 50.0;
+  double height = 50.0;
+  std::vector<ObstacleSpec> obstacles;
+};
+
+/// The grid model's parameters (SPEC 2.6), used by the behaviour.
+struct GridParams {
+  double start_gran = 2.0;  ///< Initial cell size, units.
+  double min_gran = 0.5;    ///< Smallest cell size, units.
+  double split = 0.5;       ///< Halve the cell size when a cell and a neighbour exceed this.
+};
+
+/// Everything a run needs, in plain validated values (internal units: radians).
+struct ScenarioSpec {
+  EnvironmentSpec environment;
+  RobotParams robot;
+  Pose start;
+  DetectorParams detector;
+  GridParams grid;
+  std::string strategy = "random-walk";  ///< Canonical registered name.
+  StrategyParams strategy_params;         ///< Resolved, defaults filled in.
+  double step_rate = 60.0;                ///< Steps per simulated second.
+  double runtime = 120.0;                 ///< Simulated seconds per test.
+  std::uint64_t base_seed = 1;
+};
+
+}  // namespace scout

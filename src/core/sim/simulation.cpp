@@ -1,0 +1,93 @@
+#include "core/sim/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace scout {
+
+std::shared_ptr<const Environment> build_environment(const EnvironmentSpec& spec) {
+  std::vector<Polygon> polygons;
+  polygons.reserve(spec.obstacles.size());
+  for (const ObstacleSpec& o : spec.obstacles) polygons.emplace_back(o.vertices, o.beacon);
+  return std::make_shared<const Environment>(spec.width, spec.height, std::move(polygons));
+}
+
+std::optional<std::string> start_pose_defect(const Environment& env, const RobotParams& robot,
+                                             const Pose& start) {
+  const auto corners = footprint(start, robot.width, robot.height);
+  for (Vec2 p : corners) {
+    if (p.x < 0.0 || p.x > env.width() || p.y < 0.0 || p.y > env.height()) {
+      return "the robot's footprint at the start pose leaves the environment";
+    }
+  }
+  const Aabb fb = bounds_of(corners);
+  for (std::size_t k = 0; k < env.configured_obstacles(); ++k) {
+    const Polygon& o = env.obstacles()[k];
+    if (convex_overlaps(corners, fb, o.vertices, o.bounds)) {
+      return "the robot's footprint at the start pose overlaps obstacle " + std::to_string(k + 1);
+    }
+  }
+  return std::nullopt;
+}
+
+namespace {
+std::unique_ptr<Strategy> make_strategy(const ScenarioSpec& spec) {
+  const StrategyInfo* info = find_strategy(spec.strategy);
+  if (info == nullptr) throw std::invalid_argument("unknown strategy " + spec.strategy);
+  StrategyParams params = default_params(*info);
+  for (const auto& [name, value] : spec.strategy_params) params[name] = value;
+  return info->make(params);
+}
+}  // namespace
+
+Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec, std::shared_ptr<const Environment> env,
+         std::uint64_t seed)
+    : spec_(std::move(spec)),
+      env_(std::move(env)),
+      seed_(seed),
+      dt_(1.0 / spec_->step_rate),
+      total_steps_(
+          static_cast<std::uint64_t>(std::max(1.0, std::round(spec_->runtime * spec_->step_rate)))),
+      motion_rng_(seed, Stream::motion),
+      strategy_rng_(seed, Stream::strategy),
+      sensor_rng_(seed, Stream::sensor),
+      strategy_(make_strategy(*spec_)),
+      pose_(spec_->start) {
+  last_.pose = pose_;
+}
+
+const StepRecord& Simulation::step() {
+  const bool bumped = last_.motion.collided;
+  StepRecord r;
+  r.step = last_.step + 1;
+  r.time = static_cast<double>(r.step) * dt_;
+
+  // 1. The strategy decides from its read-only view; the amount is clamped to one step's worth.
+  const StrategyView view{spec_->robot, dt_, last_.step, bumped};
+  Command c = strategy_->decide(view, strategy_rng_);
+  const bool turn = c.kind == CommandKind::left || c.kind == CommandKind::right;
+  const double cap = turn ? view.max_turn() : view.max_move();
+  c.amount = std::isfinite(c.amount) ? std::clamp(c.amount, 0.0, cap) : 0.0;
+  r.command = c;
+
+  // 2. The robot executes it with noise; a colliding move is undone.
+  const Vec2 before = pose_.position;
+  r.motion = execute(*env_, spec_->robot, pose_, c, motion_rng_);
+
+  // 3. The beam advances relative to the heading and measures from the true centre.
+  beam_phase_ = wrap_two_pi(beam_phase_ + spec_->detector.lidar_rate * dt_);
+  r.lidar = measure(*env_, spec_->detector, pose_.position, wrap_two_pi(pose_.heading + beam_phase_),
+                    sensor_rng_);
+  r.pose = pose_;
+
+  // 5. Metrics.
+  metrics_.steps = r.step;
+  metrics_.sim_time = r.time;
+  if (r.motion.collided) ++metrics_.collisions;
+  metrics_.path_length += length(pose_.position - before);
+  last_ = r;
+  return last_;
+}
+
+}  // namespace scout

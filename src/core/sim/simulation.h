@@ -1,0 +1,79 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/detector/detector.h"
+#include "core/robot/robot.h"
+#include "core/sim/scenario.h"
+#include "core/strategy/strategy.h"
+#include "core/world/environment.h"
+
+namespace scout {
+
+/// Builds the environment of a validated scenario (obstacles plus walls and ray index).
+std::shared_ptr<const Environment> build_environment(const EnvironmentSpec& spec);
+
+/// Why the footprint at `start` is not a free start pose, or nullopt when it is.
+std::optional<std::string> start_pose_defect(const Environment& env, const RobotParams& robot,
+                                             const Pose& start);
+
+/// Everything that happened in one step, describing the state after it (the trace's line).
+struct StepRecord {
+  std::uint64_t step = 0;  ///< 1 for the first step.
+  double time = 0.0;       ///< step × dt, seconds.
+  Pose pose;               ///< True pose after the step.
+  Command command;
+  Motion motion;
+  LidarReading lidar;
+};
+
+/// The metrics of a run so far (SPEC 2.10; the grid's completeness and accuracy join in issue 3).
+struct RunMetrics {
+  std::uint64_t steps = 0;
+  std::uint64_t collisions = 0;  ///< Moves undone.
+  double path_length = 0.0;      ///< True distance travelled, units.
+  double sim_time = 0.0;         ///< Seconds simulated.
+};
+
+/// One test: the mutable state of a run (true pose, beam phase, random streams, strategy state,
+/// step counter, metrics) over a shared immutable environment. Advanced one fixed step at a time.
+class Simulation {
+ public:
+  /// A test of `spec` in `env` (built from spec.environment) with the given test seed.
+  Simulation(std::shared_ptr<const ScenarioSpec> spec, std::shared_ptr<const Environment> env,
+      std::uint64_t seed);
+
+  /// Advances one step (SPEC 2.4: decide, execute, detect, record) and describes it.
+  const StepRecord& step();
+  /// Whether the configured runtime has been simulated.
+  bool finished() const { return last_.step >= total_steps_; }
+
+  std::uint64_t seed() const { return seed_; }
+  std::uint64_t total_steps() const { return total_steps_; }
+  double dt() const { return dt_; }
+  const Pose& pose() const { return pose_; }
+  const StepRecord& last() const { return last_; }
+  const RunMetrics& metrics() const { return metrics_; }
+  const Environment& environment() const { return *env_; }
+  const ScenarioSpec& spec() const { return *spec_; }
+
+ private:
+  std::shared_ptr<const ScenarioSpec> spec_;
+  std::shared_ptr<const Environment> env_;
+  std::uint64_t seed_;
+  double dt_;
+  std::uint64_t total_steps_;
+  Rng motion_rng_;
+  Rng strategy_rng_;
+  Rng sensor_rng_;
+  std::unique_ptr<Strategy> strategy_;
+  Pose pose_;
+  double beam_phase_ = 0.0;  ///< φ, radians relative to the heading.
+  StepRecord last_;
+  RunMetrics metrics_;
+};
+
+}  // namespace scout

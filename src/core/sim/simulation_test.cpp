@@ -1,0 +1,157 @@
+#include "core/sim/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <memory>
+
+#include "core/sim/step_clock.h"
+
+namespace scout {
+namespace {
+
+std::shared_ptr<ScenarioSpec> small_world() {
+  auto s = std::make_shared<ScenarioSpec>();
+  s->environment.name = "unit";
+  s->environment.width = 30;
+  s->environment.height = 20;
+  s->environment.obstacles = {
+      {{{10, 5}, {14, 5}, {14, 9}, {10, 9}}, true},
+      {{{20, 12}, {26, 12}, {26, 13}, {21, 13}, {21, 17}, {20, 17}}, false},
+  };
+  s->start = {{4, 4}, 0.3};
+  s->runtime = 60;
+  return s;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(Simulation, SameSeedSameStepsDifferentSeedDifferentSteps) {
+  const auto spec = small_world();
+  const auto env = build_environment(spec->environment);
+  Simulation a(spec, env, 42), b(spec, env, 42), c(spec, env, 43);
+  bool differs = false;
+  while (!a.finished()) {
+    const StepRecord& ra = a.step();
+    const StepRecord& rb = b.step();
+    const StepRecord& rc = c.step();
+    ASSERT_TRUE(same_bits(ra.pose.position.x, rb.pose.position.x));
+    ASSERT_TRUE(same_bits(ra.pose.position.y, rb.pose.position.y));
+    ASSERT_TRUE(same_bits(ra.pose.heading, rb.pose.heading));
+    ASSERT_TRUE(same_bits(ra.motion.actual, rb.motion.actual));
+    ASSERT_EQ(ra.lidar.range, rb.lidar.range);
+    differs |= ra.pose.position != rc.pose.position;
+  }
+  EXPECT_TRUE(differs);
+  EXPECT_EQ(a.metrics().steps, 3600u);
+  EXPECT_GT(a.metrics().collisions, 0u);  // 60 s of random walk in a 30×20 box bumps
+}
+
+TEST(Simulation, StepCountTimeAndBeamPhase) {
+  auto spec = small_world();
+  spec->runtime = 2.5;
+  spec->step_rate = 40;
+  spec->detector.lidar_rate = degrees_to_radians(100);
+  const auto env = build_environment(spec->environment);
+  Simulation run(spec, env, 7);
+  EXPECT_EQ(run.total_steps(), 100u);
+  std::uint64_t k = 0;
+  while (!run.finished()) {
+    const StepRecord& r = run.step();
+    ++k;
+    EXPECT_EQ(r.step, k);
+    EXPECT_DOUBLE_EQ(r.time, static_cast<double>(k) / 40.0);
+    // The beam turns with the robot: absolute angle = heading + k·rate·dt.
+    const double expected = wrap_two_pi(r.pose.heading + static_cast<double>(k) * degrees_to_radians(100) / 40.0);
+    const double diff = std::remainder(r.lidar.angle - expected, 2 * kPi);
+    EXPECT_NEAR(diff, 0.0, 1e-9);
+  }
+  EXPECT_EQ(k, 100u);
+}
+
+TEST(Simulation, LidarMeasuresFromTheTruePoseAndPathLengthSumsMoves) {
+  const auto spec = small_world();
+  const auto env = build_environment(spec->environment);
+  Simulation run(spec, env, 11);
+  double path = 0;
+  while (!run.finished()) {
+    const StepRecord& r = run.step();
+    ASSERT_TRUE(r.lidar.range.has_value());  // walls guarantee a hit
+    const auto hit = env->edges().cast(r.pose.position, direction(r.lidar.angle));
+    EXPECT_EQ(*r.lidar.range, hit->distance);
+    EXPECT_EQ(r.lidar.beacon, hit->beacon);
+    const bool move = r.command.kind == CommandKind::forward || r.command.kind == CommandKind::backward;
+    if (move && !r.motion.collided) path += std::abs(r.motion.actual);
+    EXPECT_LE(r.command.amount, (r.command.kind == CommandKind::left ||
+                                 r.command.kind == CommandKind::right)
+                                    ? spec->robot.turn_rate / spec->step_rate + 1e-15
+                                    : spec->robot.move_rate / spec->step_rate + 1e-15);
+  }
+  EXPECT_NEAR(run.metrics().path_length, path, 1e-9 * path);
+}
+
+TEST(Simulation, MaxRangeHidesFarHits) {
+  auto spec = small_world();
+  spec->detector.max_range = 3.0;
+  const auto env = build_environment(spec->environment);
+  Simulation run(spec, env, 5);
+  int misses = 0, hits = 0;
+  for (int i = 0; i < 600; ++i) {
+    const StepRecord& r = run.step();
+    if (r.lidar.range) {
+      ++hits;
+      EXPECT_LE(*r.lidar.range, 3.0);
+    } else {
+      ++misses;
+      EXPECT_FALSE(r.lidar.beacon);
+      EXPECT_GT(env->edges().cast(r.pose.position, direction(r.lidar.angle))->distance, 3.0);
+    }
+  }
+  EXPECT_GT(misses, 0);
+  EXPECT_GT(hits, 0);
+}
+
+TEST(Simulation, StartPoseDefects) {
+  const auto spec = small_world();
+  const auto env = build_environment(spec->environment);
+  EXPECT_FALSE(start_pose_defect(*env, spec->robot, {{4, 4}, 0}));
+  EXPECT_TRUE(start_pose_defect(*env, spec->robot, {{12, 7}, 0}));   // inside the beacon
+  EXPECT_TRUE(start_pose_defect(*env, spec->robot, {{0.5, 4}, 0}));  // sticks out of the border
+  EXPECT_TRUE(start_pose_defect(*env, spec->robot, {{9.2, 7}, 0}));  // front overlaps the beacon
+}
+
+// The accumulator: whatever the frame pacing, the number of steps run after T seconds of real time
+// is floor(T·speed / dt) (up to one step of rounding), and the states are the same run's states.
+TEST(StepClock, FramePacingDoesNotChangeTheTrajectory) {
+  const auto spec = small_world();
+  const auto env = build_environment(spec->environment);
+  const double dt = 1.0 / spec->step_rate;
+  Simulation reference(spec, env, 99);
+  for (int i = 0; i < 1200; ++i) reference.step();
+
+  for (const auto& [frame, speed] : {std::pair{1.0 / 60, 1.0}, {1.0 / 144, 1.0}, {1.0 / 23, 2.0},
+                                     {0.1, 5.0}, {0.037, 10.0}}) {
+    StepClock clock(dt);
+    Simulation run(spec, env, 99);
+    std::int64_t steps = 0;
+    while (steps < 1200) {
+      const std::int64_t due = std::min<std::int64_t>(clock.advance(frame, speed, 1000), 1200 - steps);
+      for (std::int64_t k = 0; k < due; ++k) run.step();
+      steps += due;
+    }
+    EXPECT_EQ(run.pose(), reference.pose()) << frame << " " << speed;
+  }
+}
+
+TEST(StepClock, CountsStepsAndCapsSlowFrames) {
+  StepClock clock(0.25);
+  EXPECT_EQ(clock.advance(0.6, 1.0, 100), 2);
+  EXPECT_NEAR(clock.fraction(), 0.4, 1e-12);
+  EXPECT_EQ(clock.advance(0.15, 1.0, 100), 1);  // 0.1 + 0.15 = 0.25
+  EXPECT_EQ(clock.advance(100.0, 1.0, 3), 3);   // capped; the surplus is dropped
+  EXPECT_EQ(clock.fraction(), 0.0);
+  EXPECT_EQ(clock.advance(0.1, 10.0, 100), 4);
+}
+
+}  // namespace
+}  // namespace scout

@@ -1,0 +1,54 @@
+#include "core/strategy/random_walk.h"
+
+#include <gtest/gtest.h>
+
+namespace scout {
+namespace {
+
+TEST(Registry, FindsByNameAndRejectsUnknown) {
+  ASSERT_NE(find_strategy("random-walk"), nullptr);
+  EXPECT_EQ(find_strategy("random-walk")->name, "random-walk");
+  EXPECT_EQ(find_strategy("no-such"), nullptr);
+  EXPECT_EQ(find_strategy("0"), nullptr);  // random-walk has no numeric alias
+  EXPECT_EQ(find_strategy(""), nullptr);
+}
+
+TEST(RandomWalk, DrivesForwardUntilABumpThenTurnsLeftWithinTheRange) {
+  const StrategyInfo* info = find_strategy("random-walk");
+  auto walk = info->make(default_params(*info));
+  RobotParams robot;
+  robot.move_rate = 3;
+  robot.turn_rate = degrees_to_radians(60);
+  Rng rng(8, Stream::strategy);
+  StrategyView view{robot, 0.1, 0, false};
+  for (int i = 0; i < 5; ++i) {
+    const Command c = walk->decide(view, rng);
+    EXPECT_EQ(c.kind, CommandKind::forward);
+    EXPECT_DOUBLE_EQ(c.amount, 0.3);
+  }
+  for (int trial = 0; trial < 200; ++trial) {
+    view.bumped = true;
+    double turned = 0;
+    Command c = walk->decide(view, rng);
+    view.bumped = false;
+    while (c.kind == CommandKind::left) {
+      EXPECT_LE(c.amount, degrees_to_radians(6) + 1e-15);
+      turned += c.amount;
+      c = walk->decide(view, rng);
+    }
+    EXPECT_EQ(c.kind, CommandKind::forward);
+    EXPECT_GE(turned, degrees_to_radians(90) - 1e-12);
+    EXPECT_LE(turned, degrees_to_radians(270) + 1e-12);
+  }
+}
+
+TEST(RandomWalk, ParameterCheckRejectsInvertedRange) {
+  const StrategyInfo* info = find_strategy("random-walk");
+  StrategyParams p = default_params(*info);
+  EXPECT_FALSE(info->check(p));
+  p["minTurn"] = 300;
+  EXPECT_TRUE(info->check(p));
+}
+
+}  // namespace
+}  // namespace scout

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/random/rng.h"
+#include "core/robot/robot.h"
+
+namespace scout {
+
+/// The read-only view of the behaviour a strategy decides from (SPEC 2.8). It never shows the
+/// true pose or the world. The behaviour's belief, grid and collision query join it as they are
+/// built (issue 3).
+struct StrategyView {
+  const RobotParams& robot;
+  double dt = 0.0;          ///< Seconds per step.
+  std::uint64_t step = 0;   ///< Steps completed before this one.
+  bool bumped = false;      ///< The previous command collided and was undone (bump sensor).
+
+  /// The largest translation one step may request, units.
+  double max_move() const { return robot.move_rate * dt; }
+  /// The largest turn one step may request, radians.
+  double max_turn() const { return robot.turn_rate * dt; }
+};
+
+/// An exploration strategy: one instance per run, holding that run's decision state.
+class Strategy {
+ public:
+  virtual ~Strategy() = default;
+  /// Exactly one command for this step. Its amount is clamped to the step's maximum.
+  virtual Command decide(const StrategyView& view, Rng& random) = 0;
+};
+
+/// A numeric tunable of a strategy, set in the config with <param name=… value=…/>.
+struct StrategyParam {
+  std::string name;
+  double default_value;
+  double min;  ///< Inclusive bounds checked at load.
+  double max;
+  std::string doc;
+};
+
+/// Resolved tunables: every declared parameter, defaults filled in.
+using StrategyParams = std::map<std::string, double, std::less<>>;
+
+/// How a strategy is found, documented and built.
+struct StrategyInfo {
+  std::string name;         ///< e.g. "random-walk"
+  int number = 0;           ///< numeric alias (1–4 for the seed's strategies), 0 for none
+  std::string summary;      ///< one line for --help and docs
+  std::vector<StrategyParam> params;
+  /// Checks relations between parameters; returns what is wrong, or nullopt.
+  std::function<std::optional<std::string>(const StrategyParams&)> check;
+  std::function<std::unique_ptr<Strategy>(const StrategyParams&)> make;
+};
+
+/// Every registered strategy, in registration order.
+std::span<const StrategyInfo> strategies();
+
+/// The strategy with this name or numeric alias, or nullptr.
+const StrategyInfo* find_strategy(std::string_view name_or_number);
+
+/// The declared defaults of a strategy's parameters.
+StrategyParams default_params(const StrategyInfo& info);
+
+}  // namespace scout
