@@ -1,0 +1,32 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace scout::io {
+
+/// `text` without leading and trailing XML white space (space, tab, CR, LF).
+std::string_view trim_xml_space(std::string_view text);
+
+/// The finite number that `text` spells, trimmed, in the C locale's syntax (std::from_chars), or
+/// nullopt when the whole trimmed text is not one finite number ("nan", "inf", "1e999", "2 m").
+std::optional<double> parse_finite(std::string_view text);
+
+/// The integer that the whole trimmed `text` spells (decimal, optional leading '-'), or nullopt
+/// when it is not one or does not fit in 64 bits.
+std::optional<std::int64_t> parse_int64(std::string_view text);
+
+/// The non-negative integer that the whole trimmed `text` spells (decimal), or nullopt when it is
+/// not one or exceeds 2^64 − 1.
+std::optional<std::uint64_t> parse_uint64(std::string_view text);
+
+/// `text` in double quotes for an error message: at most 40 bytes (then "…"), control characters
+/// escaped, so the message stays one short line.
+std::string quote(std::string_view text);
+
+/// "<name>", the way messages name an element.
+std::string element_tag(std::string_view name);
+
+}  // namespace scout::io
