@@ -1,0 +1,431 @@
+#include "io/config.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <set>
+#include <system_error>
+#include <utility>
+
+#include "core/geometry/polygon.h"
+#include "core/sim/simulation.h"
+#include "io/values.h"
+#include "io/xml.h"
+
+namespace scout::io {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Limits beyond the model's own rules. They keep every later computation finite and bounded
+// (no overflow to infinity, no O(n²) polygon check on a million vertices, no grid that cannot
+// be allocated); docs/config.md lists them.
+constexpr double kMaxMagnitude = 1e6;  ///< Any length, rate, noise or coordinate.
+constexpr double kMaxStepRate = 1e5;   ///< Hz.
+constexpr double kMaxRuntime = 1e9;    ///< Seconds.
+constexpr std::int64_t kMaxTests = 1'000'000'000;
+constexpr std::int64_t kMaxPixels = 100'000;
+constexpr std::size_t kMaxPolygonVertices = 10'000;
+constexpr std::size_t kMaxTotalVertices = 100'000;
+constexpr double kMaxGridCells = 1e7;  ///< Cells of size minGran over the environment.
+constexpr std::size_t kMaxEnvironmentDepth = 16;
+
+/// A number as a message shows it: integers without a fraction, others in shortest form.
+std::string format_number(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::string("?");
+}
+
+/// One value as written: where it is, how messages call it, and its raw text.
+struct Field {
+  std::string file;
+  long line = 0;
+  std::string label;  ///< "<noise>" for an element, "<robot> width" for an attribute.
+  std::string text;
+
+  [[noreturn]] void fail(std::string_view expected) const {
+    throw InputError(
+        file, line,
+        label + " must be " + std::string(expected) + ", got " + quote(trim_xml_space(text)));
+  }
+};
+
+Field element_field(const std::string& file, const XmlElement& e) {
+  return Field{file, e.line(), element_tag(e.name()), e.text()};
+}
+
+std::optional<Field> attribute_field(const std::string& file, const XmlElement& e,
+                                     const char* name) {
+  std::optional<std::string> value = e.attribute(name);
+  if (!value) return std::nullopt;
+  return Field{file, e.attribute_line(name), element_tag(e.name()) + " " + name, std::move(*value)};
+}
+
+/// The attribute the DTD requires (validation has already guaranteed it).
+Field required_attribute(const std::string& file, const XmlElement& e, const char* name) {
+  std::optional<Field> f = attribute_field(file, e, name);
+  if (!f) throw InputError(file, e.line(), element_tag(e.name()) + " needs " + name);
+  return std::move(*f);
+}
+
+/// The child the DTD requires.
+XmlElement required_child(const std::string& file, const XmlElement& e, std::string_view name) {
+  std::optional<XmlElement> c = e.child(name);
+  if (!c) {
+    throw InputError(file, e.line(), element_tag(e.name()) + " needs " + element_tag(name));
+  }
+  return *c;
+}
+
+enum class Sign { any, non_negative, positive };
+
+/// A finite number of the given sign, at most `max` in magnitude.
+double number(const Field& f, Sign sign, double max = kMaxMagnitude) {
+  const std::optional<double> v = parse_finite(f.text);
+  switch (sign) {
+    case Sign::any:
+      if (!v) f.fail("a finite number");
+      break;
+    case Sign::non_negative:
+      if (!v || !(*v >= 0.0)) f.fail("a finite number ≥ 0");
+      break;
+    case Sign::positive:
+      if (!v || !(*v > 0.0)) f.fail("a finite number > 0");
+      break;
+  }
+  if (std::abs(*v) > max) {
+    f.fail(sign == Sign::any ? "between -" + format_number(max) + " and " + format_number(max)
+                             : "at most " + format_number(max));
+  }
+  return *v;
+}
+
+/// An integer in [lo, hi].
+std::int64_t integer(const Field& f, std::int64_t lo, std::int64_t hi) {
+  const std::optional<std::int64_t> v = parse_int64(f.text);
+  if (!v || *v < lo || *v > hi) {
+    f.fail("an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  return *v;
+}
+
+/// A path from a config, resolved against the folder of the file that names it.
+std::string resolve_beside(const std::string& referring_file, std::string_view target) {
+  return (fs::path(referring_file).parent_path() / fs::path(target)).lexically_normal().string();
+}
+
+/// The identity of a file for cycle detection: its canonical path where it can be found.
+std::string file_identity(const std::string& path) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(path, ec);
+  if (!ec) return canonical.string();
+  return fs::absolute(path, ec).lexically_normal().string();
+}
+
+/// Reads <environment> elements, following file= references.
+class EnvironmentReader {
+ public:
+  explicit EnvironmentReader(const std::string& config_path) {
+    chain_.push_back({file_identity(config_path), config_path});
+  }
+
+  EnvironmentSpec read(const XmlElement& element, const std::string& file) {
+    EnvironmentSpec spec;
+    read_into(spec, element, file);
+    return spec;
+  }
+
+ private:
+  struct Link {
+    std::string identity;
+    std::string shown;
+  };
+
+  void read_into(EnvironmentSpec& spec, const XmlElement& e, const std::string& file) {
+    // The name nearest the config wins: a config may rename a shared environment file.
+    if (const std::optional<Field> name = attribute_field(file, e, "name")) {
+      const std::string_view trimmed = trim_xml_space(name->text);
+      if (trimmed.empty()) name->fail("non-empty");
+      if (!named_) spec.name = std::string(trimmed);
+      named_ = true;
+    }
+    if (const std::optional<Field> target = attribute_field(file, e, "file")) {
+      follow(spec, e, file, *target);
+      return;
+    }
+    const std::optional<Field> width = attribute_field(file, e, "width");
+    const std::optional<Field> height = attribute_field(file, e, "height");
+    if (!width || !height) {
+      throw InputError(file, e.line(),
+                       "<environment> needs width and height, or file= naming an environment "
+                       "file");
+    }
+    spec.width = number(*width, Sign::positive);
+    spec.height = number(*height, Sign::positive);
+    if (!named_) spec.name = fs::path(file).stem().string();
+    named_ = true;
+    read_polygons(spec, e, file);
+  }
+
+  void follow(EnvironmentSpec& spec, const XmlElement& e, const std::string& file,
+              const Field& target) {
+    if (!e.children().empty() || e.attribute("width") || e.attribute("height")) {
+      throw InputError(file, e.line(),
+                       "<environment file=…> takes its size and polygons from that file, so it "
+                       "must not have width, height or polygons of its own");
+    }
+    const std::string_view name = trim_xml_space(target.text);
+    if (name.empty()) target.fail("the path of an environment file");
+    const std::string path = resolve_beside(file, name);
+    const std::string identity = file_identity(path);
+    for (const Link& link : chain_) {
+      if (link.identity != identity) continue;
+      std::string cycle;
+      for (const Link& l : chain_) cycle += l.shown + " → ";
+      throw InputError(file, target.line,
+                       "environment files refer to each other in a cycle: " + cycle + path);
+    }
+    if (chain_.size() > kMaxEnvironmentDepth) {
+      throw InputError(file, target.line,
+                       "environment files are nested more than " +
+                           std::to_string(kMaxEnvironmentDepth) + " deep");
+    }
+    std::string text;
+    try {
+      text = read_capped_file(path);
+    } catch (const UnreadableFile& unreadable) {
+      throw InputError(file, target.line,
+                       "environment file " + path + ": " + std::string(unreadable.what()));
+    }
+    const XmlDocument doc = XmlDocument::parse(path, std::move(text), "environment");
+    chain_.push_back({identity, path});
+    read_into(spec, doc.root(), path);
+    chain_.pop_back();
+  }
+
+  void read_polygons(EnvironmentSpec& spec, const XmlElement& e, const std::string& file) {
+    std::size_t index = 0;
+    for (const XmlElement& polygon : e.children()) {
+      ++index;
+      const std::string what = "polygon " + std::to_string(index);
+      const std::vector<XmlElement> vertices = polygon.children();
+      if (vertices.size() > kMaxPolygonVertices) {
+        throw InputError(file, polygon.line(),
+                         what + " has " + std::to_string(vertices.size()) + " vertices; at most " +
+                             std::to_string(kMaxPolygonVertices) + " are allowed");
+      }
+      total_vertices_ += vertices.size();
+      if (total_vertices_ > kMaxTotalVertices) {
+        throw InputError(file, polygon.line(),
+                         "the environment has more than " + std::to_string(kMaxTotalVertices) +
+                             " vertices in all");
+      }
+      ObstacleSpec obstacle;
+      obstacle.beacon = polygon.attribute("beacon") == "true";
+      obstacle.vertices.reserve(vertices.size());
+      for (const XmlElement& v : vertices) {
+        if (v.attribute("angle")) {
+          throw InputError(file, v.attribute_line("angle"),
+                           "angle is only allowed on the start vertex, not on " + what + "'s");
+        }
+        obstacle.vertices.push_back({number(required_attribute(file, v, "x"), Sign::any),
+                                     number(required_attribute(file, v, "y"), Sign::any)});
+      }
+      if (const std::optional<std::string> defect = polygon_defect(obstacle.vertices)) {
+        throw InputError(file, polygon.line(), what + ": " + *defect);
+      }
+      spec.obstacles.push_back(std::move(obstacle));
+    }
+  }
+
+  std::vector<Link> chain_;  ///< The files being read, the config first.
+  bool named_ = false;
+  std::size_t total_vertices_ = 0;
+};
+
+/// "random-walk, wall-following (1), …": the known strategies for an error message.
+std::string known_strategies() {
+  std::string out;
+  for (const StrategyInfo& s : strategies()) {
+    if (!out.empty()) out += ", ";
+    out += s.name;
+    if (s.number > 0) out += " (" + std::to_string(s.number) + ")";
+  }
+  return out;
+}
+
+/// The strategy and its tunables from <behaviour>.
+void read_strategy(ScenarioSpec& scenario, const XmlElement& behaviour, const std::string& file) {
+  const XmlElement element = required_child(file, behaviour, "strategy");
+  const std::string text = element.text();
+  const std::string_view key = trim_xml_space(text);
+  const StrategyInfo* info = find_strategy(key);
+  if (info == nullptr) {
+    throw InputError(
+        file, element.line(),
+        "unknown strategy " + quote(key) + "; known strategies: " + known_strategies());
+  }
+  StrategyParams params = default_params(*info);
+  std::set<std::string, std::less<>> given;
+  long last_line = element.line();
+  for (const XmlElement& p : behaviour.children()) {
+    if (p.name() != "param") continue;
+    const Field name_field = required_attribute(file, p, "name");
+    const std::string name(trim_xml_space(name_field.text));
+    const auto declared = std::find_if(info->params.begin(), info->params.end(),
+                                       [&](const StrategyParam& d) { return d.name == name; });
+    if (declared == info->params.end()) {
+      std::string list;
+      for (const StrategyParam& d : info->params) list += (list.empty() ? "" : ", ") + d.name;
+      throw InputError(file, name_field.line,
+                       "strategy " + info->name + " has no parameter " + quote(name) +
+                           (list.empty() ? "; it has no parameters" : "; its parameters: " + list));
+    }
+    if (!given.insert(name).second) {
+      throw InputError(file, name_field.line, "parameter " + name + " is given twice");
+    }
+    Field value = required_attribute(file, p, "value");
+    value.label = "parameter " + name;
+    const std::optional<double> v = parse_finite(value.text);
+    if (!v || *v < declared->min || *v > declared->max) {
+      value.fail("a finite number in [" + format_number(declared->min) + ", " +
+                 format_number(declared->max) + "]");
+    }
+    params[name] = *v;
+    last_line = p.line();
+  }
+  if (info->check) {
+    if (const std::optional<std::string> why = info->check(params)) {
+      throw InputError(file, last_line, "strategy " + info->name + ": " + *why);
+    }
+  }
+  scenario.strategy = info->name;
+  scenario.strategy_params = std::move(params);
+}
+
+/// The robot, its start pose and its detector from <robot>.
+void read_robot(ScenarioSpec& scenario, const XmlElement& robot, const std::string& file) {
+  RobotParams& r = scenario.robot;
+  r.width = number(required_attribute(file, robot, "width"), Sign::positive);
+  r.height = number(required_attribute(file, robot, "height"), Sign::positive);
+
+  const XmlElement start = required_child(file, required_child(file, robot, "start"), "vertex");
+  scenario.start.position = {number(required_attribute(file, start, "x"), Sign::any),
+                             number(required_attribute(file, start, "y"), Sign::any)};
+  if (const std::optional<Field> angle = attribute_field(file, start, "angle")) {
+    scenario.start.heading = wrap_two_pi(degrees_to_radians(number(*angle, Sign::any)));
+  } else {
+    scenario.start.heading = 0.0;
+  }
+
+  const auto child_number = [&](std::string_view name, Sign sign) {
+    return number(element_field(file, required_child(file, robot, name)), sign);
+  };
+  r.move_rate = child_number("moveRate", Sign::positive);
+  r.turn_rate = degrees_to_radians(child_number("turnRate", Sign::positive));
+  scenario.detector.lidar_rate = degrees_to_radians(child_number("lidarRate", Sign::positive));
+  r.noise = child_number("noise", Sign::non_negative);
+  r.turn_noise = robot.child("turnNoise") ? child_number("turnNoise", Sign::non_negative) : r.noise;
+
+  DetectorParams& d = scenario.detector;
+  d.max_range = std::numeric_limits<double>::infinity();
+  d.range_noise = 0.0;
+  if (const std::optional<XmlElement> detector = robot.child("detector")) {
+    if (const std::optional<Field> f = attribute_field(file, *detector, "maxRange")) {
+      d.max_range = number(*f, Sign::positive);
+    }
+    if (const std::optional<Field> f = attribute_field(file, *detector, "rangeNoise")) {
+      d.range_noise = number(*f, Sign::non_negative);
+    }
+  }
+
+  const auto env = build_environment(scenario.environment);
+  if (const std::optional<std::string> defect =
+          start_pose_defect(*env, scenario.robot, scenario.start)) {
+    throw InputError(file, start.line(), *defect);
+  }
+}
+
+/// The grid parameters from <grid>.
+void read_grid(ScenarioSpec& scenario, const XmlElement& grid, const std::string& file) {
+  GridParams& g = scenario.grid;
+  const Field start = element_field(file, required_child(file, grid, "startGran"));
+  const Field min = element_field(file, required_child(file, grid, "minGran"));
+  const Field split = element_field(file, required_child(file, grid, "split"));
+  g.start_gran = number(start, Sign::positive);
+  g.min_gran = number(min, Sign::positive);
+  if (g.min_gran > g.start_gran) {
+    min.fail("a finite number > 0 and ≤ <startGran> (" + format_number(g.start_gran) + ")");
+  }
+  const EnvironmentSpec& env = scenario.environment;
+  const double cells = std::ceil(env.width / g.min_gran) * std::ceil(env.height / g.min_gran);
+  if (cells > kMaxGridCells) {
+    min.fail("large enough that the grid over the " + format_number(env.width) + " × " +
+             format_number(env.height) + " environment has at most " +
+             format_number(kMaxGridCells) + " cells");
+  }
+  const std::optional<double> s = parse_finite(split.text);
+  if (!s || !(*s > 0.0 && *s <= 1.0)) split.fail("a finite number in (0, 1]");
+  g.split = *s;
+}
+
+}  // namespace
+
+Config load_config(const std::string& path) {
+  const XmlDocument doc = XmlDocument::parse(path, read_capped_file(path), "root");
+  const XmlElement root = doc.root();
+  Config config;
+  config.path = path;
+  ScenarioSpec& scenario = config.scenario;
+
+  config.tests = static_cast<int>(
+      integer(element_field(path, required_child(path, root, "tests")), 1, kMaxTests));
+  if (const std::optional<XmlElement> seed = root.child("seed")) {
+    const Field f = element_field(path, *seed);
+    const std::optional<std::uint64_t> v = parse_uint64(f.text);
+    if (!v) {
+      f.fail("an integer from 0 to " + std::to_string(std::numeric_limits<std::uint64_t>::max()));
+    }
+    scenario.base_seed = *v;
+  } else {
+    scenario.base_seed = 1;
+  }
+  scenario.step_rate = 60.0;
+  if (const std::optional<XmlElement> rate = root.child("stepRate")) {
+    scenario.step_rate = number(element_field(path, *rate), Sign::positive, kMaxStepRate);
+  }
+
+  EnvironmentReader environments(path);
+  scenario.environment = environments.read(required_child(path, root, "environment"), path);
+  read_robot(scenario, required_child(path, root, "robot"), path);
+  const XmlElement behaviour = required_child(path, root, "behaviour");
+  read_grid(scenario, required_child(path, behaviour, "grid"), path);
+  read_strategy(scenario, behaviour, path);
+
+  const XmlElement display = required_child(path, root, "display");
+  config.display.width =
+      static_cast<int>(integer(required_attribute(path, display, "width"), 1, kMaxPixels));
+  config.display.height =
+      static_cast<int>(integer(required_attribute(path, display, "height"), 1, kMaxPixels));
+  for (const XmlElement& overlay : required_child(path, display, "default").children()) {
+    config.display.overlays.emplace_back(overlay.name());
+  }
+  scenario.runtime = number(element_field(path, required_child(path, display, "runtime")),
+                            Sign::positive, kMaxRuntime);
+
+  if (const std::optional<XmlElement> results = root.child("results")) {
+    const Field f = element_field(path, *results);
+    const std::string_view target = trim_xml_space(f.text);
+    if (target.empty()) f.fail("the path of the results file");
+    config.results_file = resolve_beside(path, target);
+  }
+  return config;
+}
+
+}  // namespace scout::io
