@@ -1,1 +1,4 @@
-
+# Benchmarks (Google Benchmark). Results of record live in bench/results/.
+add_executable(scout_bench kernels_bench.cpp)
+target_link_libraries(scout_bench PRIVATE scout_io benchmark::benchmark scout_flags)
+target_compile_definitions(scout_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

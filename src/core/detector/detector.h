@@ -20,9 +20,9 @@ struct DetectorParams {
 
 /// One reading of the beam.
 struct LidarReading {
-  double angle = 0.0;            ///< True absolute beam angle θ + φ, radians in [0, 2π).
-  std::optional<double> range;   ///< Measured distance; nullopt beyond max_range.
-  bool beacon = false;           ///< The nearest hit belongs to a beacon.
+  double angle = 0.0;           ///< True absolute beam angle θ + φ, radians in [0, 2π).
+  std::optional<double> range;  ///< Measured distance; nullopt beyond max_range.
+  bool beacon = false;          ///< The nearest hit belongs to a beacon.
 };
 
 /// Measures along `absolute_angle` from `origin`. Walls guarantee a hit for an origin inside the

@@ -28,7 +28,9 @@ bool within_segment_box(Vec2 a, Vec2 b, Vec2 c) {
          c.y <= std::max(a.y, b.y);
 }
 
-int sign(double v) { return (v > 0.0) - (v < 0.0); }
+int sign(double v) {
+  return (v > 0.0) - (v < 0.0);
+}
 
 /// True when closed segments ab and cd share at least one point.
 bool segments_touch(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {

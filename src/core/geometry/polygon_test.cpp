@@ -67,7 +67,7 @@ bool overlaps(const V& convex, const V& poly) {
 
 TEST(ConvexOverlaps, GeneralCases) {
   const V r{{0, 0}, {2, 0}, {2, 1}, {0, 1}};
-  EXPECT_TRUE(overlaps(r, V{{1, 0.5}, {3, 0.5}, {3, 3}}));         // corner crossing
+  EXPECT_TRUE(overlaps(r, V{{1, 0.5}, {3, 0.5}, {3, 3}}));          // corner crossing
   EXPECT_TRUE(overlaps(r, V{{0.5, 0.2}, {0.6, 0.2}, {0.6, 0.3}}));  // contained
   EXPECT_TRUE(overlaps(r, V{{-1, -1}, {5, -1}, {5, 5}, {-1, 5}}));  // contains the robot
   EXPECT_FALSE(overlaps(r, V{{3, 0}, {4, 0}, {4, 1}}));             // apart
@@ -82,18 +82,18 @@ TEST(ConvexOverlaps, ThinObstacleCrossingWithNoVertexInside) {
 
 TEST(ConvexOverlaps, TouchingIsNotOverlap) {
   const V r{{0, 0}, {2, 0}, {2, 1}, {0, 1}};
-  EXPECT_FALSE(overlaps(r, V{{2, 0}, {3, 0}, {3, 1}, {2, 1}}));      // shared edge
-  EXPECT_FALSE(overlaps(r, V{{2, 1}, {3, 1}, {3, 2}}));              // shared corner
-  EXPECT_FALSE(overlaps(r, V{{1, 1}, {1.5, 2}, {0.5, 2}}));          // vertex on an edge
+  EXPECT_FALSE(overlaps(r, V{{2, 0}, {3, 0}, {3, 1}, {2, 1}}));          // shared edge
+  EXPECT_FALSE(overlaps(r, V{{2, 1}, {3, 1}, {3, 2}}));                  // shared corner
+  EXPECT_FALSE(overlaps(r, V{{1, 1}, {1.5, 2}, {0.5, 2}}));              // vertex on an edge
   EXPECT_FALSE(overlaps(r, V{{2, 0.2}, {3, 0.2}, {3, 0.8}, {2, 0.8}}));  // partial edge contact
 }
 
 TEST(ConvexOverlaps, DegenerateOverlaps) {
   const V r{{0, 0}, {2, 0}, {2, 1}, {0, 1}};
-  EXPECT_TRUE(overlaps(r, r));                                   // identical
-  EXPECT_TRUE(overlaps(r, V{{0, 0}, {2, 0}, {2, 1}}));           // shares the diagonal
+  EXPECT_TRUE(overlaps(r, r));                          // identical
+  EXPECT_TRUE(overlaps(r, V{{0, 0}, {2, 0}, {2, 1}}));  // shares the diagonal
   EXPECT_TRUE(overlaps(r, V{{0, 0}, {2, 1}, {0, 1}}));
-  EXPECT_TRUE(overlaps(r, V{{0, 0}, {2, 0}, {2, 2}, {0, 2}}));   // shares three edges
+  EXPECT_TRUE(overlaps(r, V{{0, 0}, {2, 0}, {2, 2}, {0, 2}}));  // shares three edges
 }
 
 }  // namespace

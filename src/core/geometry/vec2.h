@@ -16,15 +16,25 @@ struct Vec2 {
 };
 
 /// z component of the 3D cross product: positive when b is counter-clockwise of a.
-constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-inline double length(Vec2 a) { return std::hypot(a.x, a.y); }
+constexpr double cross(Vec2 a, Vec2 b) {
+  return a.x * b.y - a.y * b.x;
+}
+constexpr double dot(Vec2 a, Vec2 b) {
+  return a.x * b.x + a.y * b.y;
+}
+inline double length(Vec2 a) {
+  return std::hypot(a.x, a.y);
+}
 
 /// Twice the signed area of triangle abc: > 0 counter-clockwise, < 0 clockwise, 0 collinear.
-constexpr double orient(Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); }
+constexpr double orient(Vec2 a, Vec2 b, Vec2 c) {
+  return cross(b - a, c - a);
+}
 
 /// Unit vector at `radians` counter-clockwise from +x.
-inline Vec2 direction(double radians) { return {std::cos(radians), std::sin(radians)}; }
+inline Vec2 direction(double radians) {
+  return {std::cos(radians), std::sin(radians)};
+}
 
 /// A rigid pose: position and heading in radians, counter-clockwise from +x.
 struct Pose {
@@ -45,8 +55,12 @@ struct Aabb {
 };
 
 inline constexpr double kPi = 3.14159265358979323846;
-constexpr double degrees_to_radians(double deg) { return deg * (kPi / 180.0); }
-constexpr double radians_to_degrees(double rad) { return rad * (180.0 / kPi); }
+constexpr double degrees_to_radians(double deg) {
+  return deg * (kPi / 180.0);
+}
+constexpr double radians_to_degrees(double rad) {
+  return rad * (180.0 / kPi);
+}
 
 /// Wraps an angle into [0, 2π).
 inline double wrap_two_pi(double radians) {

@@ -82,7 +82,9 @@ TEST(Seeds, Fnv1aMatchesPublishedVectors) {
 
 // SplitMix64 with state 0: the first output of the reference generator (state += golden gamma,
 // then the finaliser) is 0xe220a8397b1dcdaf.
-TEST(Seeds, SplitMixMatchesReference) { EXPECT_EQ(splitmix64(0), 0xe220a8397b1dcdafULL); }
+TEST(Seeds, SplitMixMatchesReference) {
+  EXPECT_EQ(splitmix64(0), 0xe220a8397b1dcdafULL);
+}
 
 TEST(Seeds, TestSeedIsTheDocumentedHash) {
   // Recompute the documented byte string by hand.

@@ -6,11 +6,16 @@ namespace scout {
 
 std::string_view command_name(CommandKind kind) {
   switch (kind) {
-    case CommandKind::forward: return "forward";
-    case CommandKind::backward: return "backward";
-    case CommandKind::left: return "left";
-    case CommandKind::right: return "right";
-    case CommandKind::none: break;
+    case CommandKind::forward:
+      return "forward";
+    case CommandKind::backward:
+      return "backward";
+    case CommandKind::left:
+      return "left";
+    case CommandKind::right:
+      return "right";
+    case CommandKind::none:
+      break;
   }
   return "none";
 }
@@ -55,7 +60,8 @@ Motion execute(const Environment& env, const RobotParams& robot, Pose& pose, Com
       pose.heading = wrap_two_pi(pose.heading + sign * m.actual);
       break;
     }
-    case CommandKind::none: break;
+    case CommandKind::none:
+      break;
   }
   if (env.collides(footprint(pose, robot.width, robot.height))) {
     pose = before;

@@ -75,8 +75,9 @@ TEST(Robot, ThinObstacleCrossingTheRobotIsACollision) {
 
 TEST(Robot, TurnThatWouldHitIsUndone) {
   // In a corridor 1.2 wide the 2×1 robot fits heading along it but cannot turn across it.
-  const Environment env(20, 20, {Polygon({{0, 0}, {20, 0}, {20, 4.4}, {0, 4.4}}, false),
-                                 Polygon({{0, 5.6}, {20, 5.6}, {20, 20}, {0, 20}}, false)});
+  const Environment env(20, 20,
+                        {Polygon({{0, 0}, {20, 0}, {20, 4.4}, {0, 4.4}}, false),
+                         Polygon({{0, 5.6}, {20, 5.6}, {20, 20}, {0, 20}}, false)});
   Rng rng(3, Stream::motion);
   const Pose start{{10, 5}, 0.0};
   Pose pose = start;

@@ -40,9 +40,9 @@ struct ScenarioSpec {
   DetectorParams detector;
   GridParams grid;
   std::string strategy = "random-walk";  ///< Canonical registered name.
-  StrategyParams strategy_params;         ///< Resolved, defaults filled in.
-  double step_rate = 60.0;                ///< Steps per simulated second.
-  double runtime = 120.0;                 ///< Simulated seconds per test.
+  StrategyParams strategy_params;        ///< Resolved, defaults filled in.
+  double step_rate = 60.0;               ///< Steps per simulated second.
+  double runtime = 120.0;                ///< Simulated seconds per test.
   std::uint64_t base_seed = 1;
 };
 

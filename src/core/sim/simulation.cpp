@@ -41,8 +41,8 @@ std::unique_ptr<Strategy> make_strategy(const ScenarioSpec& spec) {
 }
 }  // namespace
 
-Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec, std::shared_ptr<const Environment> env,
-         std::uint64_t seed)
+Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
+                       std::shared_ptr<const Environment> env, std::uint64_t seed)
     : spec_(std::move(spec)),
       env_(std::move(env)),
       seed_(seed),
@@ -77,8 +77,8 @@ const StepRecord& Simulation::step() {
 
   // 3. The beam advances relative to the heading and measures from the true centre.
   beam_phase_ = wrap_two_pi(beam_phase_ + spec_->detector.lidar_rate * dt_);
-  r.lidar = measure(*env_, spec_->detector, pose_.position, wrap_two_pi(pose_.heading + beam_phase_),
-                    sensor_rng_);
+  r.lidar = measure(*env_, spec_->detector, pose_.position,
+                    wrap_two_pi(pose_.heading + beam_phase_), sensor_rng_);
   r.pose = pose_;
 
   // 5. Metrics.

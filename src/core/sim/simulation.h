@@ -44,7 +44,7 @@ class Simulation {
  public:
   /// A test of `spec` in `env` (built from spec.environment) with the given test seed.
   Simulation(std::shared_ptr<const ScenarioSpec> spec, std::shared_ptr<const Environment> env,
-      std::uint64_t seed);
+             std::uint64_t seed);
 
   /// Advances one step (SPEC 2.4: decide, execute, detect, record) and describes it.
   const StepRecord& step();

@@ -24,7 +24,9 @@ std::shared_ptr<ScenarioSpec> small_world() {
   return s;
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 TEST(Simulation, SameSeedSameStepsDifferentSeedDifferentSteps) {
   const auto spec = small_world();
@@ -62,7 +64,8 @@ TEST(Simulation, StepCountTimeAndBeamPhase) {
     EXPECT_EQ(r.step, k);
     EXPECT_DOUBLE_EQ(r.time, static_cast<double>(k) / 40.0);
     // The beam turns with the robot: absolute angle = heading + k·rate·dt.
-    const double expected = wrap_two_pi(r.pose.heading + static_cast<double>(k) * degrees_to_radians(100) / 40.0);
+    const double expected =
+        wrap_two_pi(r.pose.heading + static_cast<double>(k) * degrees_to_radians(100) / 40.0);
     const double diff = std::remainder(r.lidar.angle - expected, 2 * kPi);
     EXPECT_NEAR(diff, 0.0, 1e-9);
   }
@@ -77,15 +80,16 @@ TEST(Simulation, LidarMeasuresFromTheTruePoseAndPathLengthSumsMoves) {
   while (!run.finished()) {
     const StepRecord& r = run.step();
     ASSERT_TRUE(r.lidar.range.has_value());  // walls guarantee a hit
-    const auto hit = env->edges().cast(r.pose.position, direction(r.lidar.angle));
+    const auto hit = env->cast(r.pose.position, direction(r.lidar.angle));
     EXPECT_EQ(*r.lidar.range, hit->distance);
     EXPECT_EQ(r.lidar.beacon, hit->beacon);
-    const bool move = r.command.kind == CommandKind::forward || r.command.kind == CommandKind::backward;
+    const bool move =
+        r.command.kind == CommandKind::forward || r.command.kind == CommandKind::backward;
     if (move && !r.motion.collided) path += std::abs(r.motion.actual);
-    EXPECT_LE(r.command.amount, (r.command.kind == CommandKind::left ||
-                                 r.command.kind == CommandKind::right)
-                                    ? spec->robot.turn_rate / spec->step_rate + 1e-15
-                                    : spec->robot.move_rate / spec->step_rate + 1e-15);
+    EXPECT_LE(r.command.amount,
+              (r.command.kind == CommandKind::left || r.command.kind == CommandKind::right)
+                  ? spec->robot.turn_rate / spec->step_rate + 1e-15
+                  : spec->robot.move_rate / spec->step_rate + 1e-15);
   }
   EXPECT_NEAR(run.metrics().path_length, path, 1e-9 * path);
 }
@@ -104,7 +108,7 @@ TEST(Simulation, MaxRangeHidesFarHits) {
     } else {
       ++misses;
       EXPECT_FALSE(r.lidar.beacon);
-      EXPECT_GT(env->edges().cast(r.pose.position, direction(r.lidar.angle))->distance, 3.0);
+      EXPECT_GT(env->cast(r.pose.position, direction(r.lidar.angle))->distance, 3.0);
     }
   }
   EXPECT_GT(misses, 0);
@@ -129,13 +133,14 @@ TEST(StepClock, FramePacingDoesNotChangeTheTrajectory) {
   Simulation reference(spec, env, 99);
   for (int i = 0; i < 1200; ++i) reference.step();
 
-  for (const auto& [frame, speed] : {std::pair{1.0 / 60, 1.0}, {1.0 / 144, 1.0}, {1.0 / 23, 2.0},
-                                     {0.1, 5.0}, {0.037, 10.0}}) {
+  for (const auto& [frame, speed] :
+       {std::pair{1.0 / 60, 1.0}, {1.0 / 144, 1.0}, {1.0 / 23, 2.0}, {0.1, 5.0}, {0.037, 10.0}}) {
     StepClock clock(dt);
     Simulation run(spec, env, 99);
     std::int64_t steps = 0;
     while (steps < 1200) {
-      const std::int64_t due = std::min<std::int64_t>(clock.advance(frame, speed, 1000), 1200 - steps);
+      const std::int64_t due =
+          std::min<std::int64_t>(clock.advance(frame, speed, 1000), 1200 - steps);
       for (std::int64_t k = 0; k < due; ++k) run.step();
       steps += due;
     }

@@ -21,9 +21,9 @@ class RandomWalk final : public Strategy {
   }
 
  private:
-  double min_turn_;        ///< radians
-  double max_turn_;        ///< radians
-  double remaining_ = 0.0; ///< radians of the current escape turn still to do
+  double min_turn_;         ///< radians
+  double max_turn_;         ///< radians
+  double remaining_ = 0.0;  ///< radians of the current escape turn still to do
 };
 
 }  // namespace

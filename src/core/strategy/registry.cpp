@@ -16,7 +16,9 @@ const std::vector<StrategyInfo>& registry() {
 }
 }  // namespace
 
-std::span<const StrategyInfo> strategies() { return registry(); }
+std::span<const StrategyInfo> strategies() {
+  return registry();
+}
 
 const StrategyInfo* find_strategy(std::string_view key) {
   int number = 0;

@@ -20,9 +20,9 @@ namespace scout {
 /// built (issue 3).
 struct StrategyView {
   const RobotParams& robot;
-  double dt = 0.0;          ///< Seconds per step.
-  std::uint64_t step = 0;   ///< Steps completed before this one.
-  bool bumped = false;      ///< The previous command collided and was undone (bump sensor).
+  double dt = 0.0;         ///< Seconds per step.
+  std::uint64_t step = 0;  ///< Steps completed before this one.
+  bool bumped = false;     ///< The previous command collided and was undone (bump sensor).
 
   /// The largest translation one step may request, units.
   double max_move() const { return robot.move_rate * dt; }
@@ -52,9 +52,9 @@ using StrategyParams = std::map<std::string, double, std::less<>>;
 
 /// How a strategy is found, documented and built.
 struct StrategyInfo {
-  std::string name;         ///< e.g. "random-walk"
-  int number = 0;           ///< numeric alias (1–4 for the seed's strategies), 0 for none
-  std::string summary;      ///< one line for --help and docs
+  std::string name;     ///< e.g. "random-walk"
+  int number = 0;       ///< numeric alias (1–4 for the seed's strategies), 0 for none
+  std::string summary;  ///< one line for --help and docs
   std::vector<StrategyParam> params;
   /// Checks relations between parameters; returns what is wrong, or nullopt.
   std::function<std::optional<std::string>(const StrategyParams&)> check;

@@ -88,7 +88,8 @@ void expect_matches_brute(const EdgeGrid& grid, std::span<const Polygon> polys, 
       matched = true;
       bool mixed = false;
       for (const Candidate& h : hits) {
-        if (std::abs(static_cast<double>(h.t) - got->distance) <= tol && h.beacon != hits[i].beacon) {
+        if (std::abs(static_cast<double>(h.t) - got->distance) <= tol &&
+            h.beacon != hits[i].beacon) {
           mixed = true;
         }
       }
@@ -175,8 +176,8 @@ TEST(EdgeGrid, RayThroughAVertexHitsAtTheVertex) {
 TEST(EdgeGrid, FromInsideAConcavePocket) {
   // A U open at the top: [0,9]×[0,9] minus the pocket [3,6]×[3,9]. From (4.5, 4) every ray
   // except those leaving through the opening hits the pocket's walls.
-  const std::vector<Polygon> polys{Polygon(
-      {{0, 0}, {9, 0}, {9, 9}, {6, 9}, {6, 3}, {3, 3}, {3, 9}, {0, 9}}, false)};
+  const std::vector<Polygon> polys{
+      Polygon({{0, 0}, {9, 0}, {9, 9}, {6, 9}, {6, 3}, {3, 3}, {3, 9}, {0, 9}}, false)};
   const EdgeGrid grid(polys);
   auto d = [&](Vec2 dir) { return grid.cast({4.5, 4}, (1.0 / length(dir)) * dir); };
   EXPECT_DOUBLE_EQ(d({1, 0})->distance, 1.5);
@@ -229,6 +230,60 @@ TEST(EdgeGrid, NonFiniteInputsMiss) {
   EXPECT_FALSE(grid.cast({5, 2}, {NAN, 0}));
   EXPECT_FALSE(grid.cast({NAN, 2}, {1, 0}));
   EXPECT_FALSE(grid.cast({5, 2}, {0, 0}));
+}
+
+}  // namespace
+}  // namespace scout
+
+namespace scout {
+namespace {
+
+/// Environment::cast: walls in closed form, the grid for the rest; checked against brute force
+/// over every polygon including the walls, from origins inside the environment.
+TEST(EnvironmentCast, MatchesBruteForceIncludingWalls) {
+  Rng rng(31337, Stream::motion);
+  for (int world = 0; world < 30; ++world) {
+    const double w = rng.uniform(10, 80), h = rng.uniform(10, 80);
+    std::vector<Polygon> polys;
+    const int count = static_cast<int>(rng.next_u32() % 30);
+    for (int k = 0; k < count; ++k) polys.push_back(random_polygon(rng, std::max(w, h)));
+    const Environment env(w, h, polys);
+    for (int r = 0; r < 500; ++r) {
+      const Vec2 o{rng.uniform(0, w), rng.uniform(0, h)};
+      const Vec2 d = direction(rng.uniform(0, 2 * kPi));
+      const auto got = env.cast(o, d);
+      ASSERT_TRUE(got.has_value());  // walls guarantee a hit
+      const auto hits = brute_candidates(env.obstacles(), o, d);
+      ASSERT_FALSE(hits.empty());
+      bool matched = false;
+      for (const Candidate& c : hits) {
+        matched |= std::abs(static_cast<double>(c.t) - got->distance) <= 1e-9 * got->distance;
+        if (!c.grazing) break;
+      }
+      EXPECT_TRUE(matched) << got->distance << " vs " << static_cast<double>(hits.front().t);
+    }
+  }
+}
+
+TEST(EnvironmentCast, WallHitsAreTheBorder) {
+  const Environment env(50, 30, {});
+  EXPECT_EQ(env.cast({10, 10}, {1, 0})->distance, 40.0);
+  EXPECT_EQ(env.cast({10, 10}, {-1, 0})->distance, 10.0);
+  EXPECT_EQ(env.cast({10, 10}, {0, 1})->distance, 20.0);
+  EXPECT_EQ(env.cast({10, 10}, {0, -1})->distance, 10.0);
+  EXPECT_EQ(env.cast({10, 10}, {0, -1})->obstacle, 0u);  // the bottom wall
+  EXPECT_NEAR(env.cast({0, 0}, direction(kPi / 4))->distance, 30 * std::sqrt(2.0), 1e-12);
+  EXPECT_FALSE(env.cast({-1, 10}, {1, 0}));  // origin outside
+  EXPECT_FALSE(env.cast({10, 10}, {1, 0}, 39.0));
+  EXPECT_FALSE(env.cast({10, 10}, {0, 0}));
+}
+
+TEST(EnvironmentCast, ABeaconOnTheBorderWinsTheTieWithTheWall) {
+  const Environment env(50, 30, {Polygon({{50, 10}, {55, 10}, {55, 20}, {50, 20}}, true)});
+  const auto hit = env.cast({10, 15}, {1, 0});
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->distance, 40.0);
+  EXPECT_TRUE(hit->beacon);
 }
 
 }  // namespace

@@ -1,5 +1,9 @@
 #include "core/world/environment.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace scout {
 
 std::vector<Polygon> wall_polygons(double w, double h) {
@@ -21,7 +25,35 @@ Environment::Environment(double width, double height, std::vector<Polygon> obsta
     : width_(width),
       height_(height),
       obstacles_(with_walls(std::move(obstacles), width, height)),
-      edges_(obstacles_) {}
+      edges_(std::span<const Polygon>(obstacles_).first(obstacles_.size() - 4),
+             Aabb{{0, 0}, {width, height}}) {}
+
+std::optional<RayHit> Environment::cast(Vec2 origin, Vec2 dir, double max_distance) const {
+  if (!(origin.x >= 0.0 && origin.x <= width_ && origin.y >= 0.0 && origin.y <= height_)) {
+    return std::nullopt;
+  }
+  // A unit direction has |x|, |y| ≤ 1 and x² + y² ≈ 1; this also rejects NaN, ±∞ and zero.
+  if (!(std::abs(dir.x) <= 1.0 && std::abs(dir.y) <= 1.0 && dir.x * dir.x + dir.y * dir.y > 0.5)) {
+    return std::nullopt;
+  }
+  // The exit from the rectangle: t = (border − origin)/dir on each moving axis, the nearer wins.
+  // Selected arithmetically (no branch on the direction's signs, which a rotating or random beam
+  // makes unpredictable); an axis the ray does not move along never exits.
+  const double inf = std::numeric_limits<double>::infinity();
+  const Vec2 inv{1.0 / dir.x, 1.0 / dir.y};
+  const bool right = dir.x > 0.0, up = dir.y > 0.0;
+  const double tx = dir.x != 0.0 ? (width_ * static_cast<double>(right) - origin.x) * inv.x : inf;
+  const double ty = dir.y != 0.0 ? (height_ * static_cast<double>(up) - origin.y) * inv.y : inf;
+  const double t_wall = std::min(tx, ty);
+  // The grid's box starts at (0, 0) and covers the environment, so the origin is inside it.
+  if (auto hit = edges_.walk(origin, dir, inv, 0.0, std::min(t_wall, max_distance))) return hit;
+  if (t_wall > max_distance) return std::nullopt;
+  // Walls are stored last: bottom, top, left, right.
+  const std::size_t walls = obstacles_.size() - 4;
+  const std::size_t wall =
+      walls + (tx <= ty ? 2 + static_cast<std::size_t>(right) : static_cast<std::size_t>(up));
+  return RayHit{t_wall, static_cast<std::uint32_t>(wall), false};
+}
 
 bool Environment::collides(std::span<const Vec2> footprint) const {
   // Leaving the border is exactly overlapping a wall (they abut it); testing the bounds first

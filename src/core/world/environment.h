@@ -25,7 +25,16 @@ class Environment {
   /// All obstacles, the configured ones first and the four walls last.
   std::span<const Polygon> obstacles() const { return obstacles_; }
   std::size_t configured_obstacles() const { return obstacles_.size() - 4; }
+  /// The ray index over the configured obstacles (not the walls), covering [0, W] × [0, H].
   const EdgeGrid& edges() const { return edges_; }
+
+  /// The nearest obstacle or wall hit along origin + t·dir, t in [0, max_distance], `dir` a unit
+  /// vector, for an origin inside [0, W] × [0, H] (nullopt for an origin outside, or when the
+  /// nearest hit is beyond max_distance). The walls' inner faces are the environment's border, so
+  /// their hit is the ray's exit from the rectangle, in closed form; the grid then only has to
+  /// search up to that distance.
+  std::optional<RayHit> cast(Vec2 origin, Vec2 dir,
+                             double max_distance = std::numeric_limits<double>::infinity()) const;
 
   /// True when a convex footprint leaves [0, width] × [0, height] or its interior overlaps an
   /// obstacle's interior (SPEC 2.2; touching is not a collision).

@@ -1,0 +1,129 @@
+// Kernel and whole-run benchmarks. Run: build/bin/scout_bench [--benchmark_filter=…]
+//   BM_RayCast/<world>   rays per second per core (counter rays/s) from free points in a world
+//   BM_Collision/<world> footprint collision checks per second
+//   BM_Run/<world>       a whole 120 s headless random-walk run (counter x_realtime)
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/random/rng.h"
+#include "core/sim/simulation.h"
+#include "io/config.h"
+
+namespace scout {
+namespace {
+
+struct World {
+  std::string name;
+  std::shared_ptr<const ScenarioSpec> spec;
+  std::shared_ptr<const Environment> env;
+};
+
+/// A 200×200 world of 300 random star-shaped polygons with 5–12 vertices (≈ 2,500 edges).
+ScenarioSpec large_world() {
+  ScenarioSpec s;
+  s.environment.name = "large";
+  s.environment.width = 200;
+  s.environment.height = 200;
+  Rng rng(2000, Stream::motion);
+  for (int k = 0; k < 300; ++k) {
+    const Vec2 c{rng.uniform(5, 195), rng.uniform(5, 195)};
+    const int n = 5 + static_cast<int>(rng.next_u32() % 8);
+    const double r0 = rng.uniform(0.5, 3.0);
+    ObstacleSpec o;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * kPi * (i + rng.uniform(0.1, 0.9)) / n;
+      o.vertices.push_back(c + (r0 * rng.uniform(0.3, 1.0)) * direction(a));
+    }
+    s.environment.obstacles.push_back(o);
+  }
+  s.start = {{1.5, 1.5}, 0};
+  return s;
+}
+
+const std::vector<World>& worlds() {
+  static const std::vector<World> all = [] {
+    std::vector<World> w;
+    for (const char* name : {"example", "referenced", "cluttered"}) {
+      const io::Config c =
+          io::load_config(std::string(SCOUT_SOURCE_DIR) + "/configs/" + name + ".xml");
+      auto spec = std::make_shared<const ScenarioSpec>(c.scenario);
+      w.push_back({name, spec, build_environment(spec->environment)});
+    }
+    auto spec = std::make_shared<const ScenarioSpec>(large_world());
+    w.push_back({"large", spec, build_environment(spec->environment)});
+    return w;
+  }();
+  return all;
+}
+
+/// Points in free space (outside every obstacle), where a robot's centre can be.
+std::vector<Vec2> free_points(const Environment& env, std::size_t n, Rng& rng) {
+  std::vector<Vec2> pts;
+  while (pts.size() < n) {
+    const Vec2 p{rng.uniform(0, env.width()), rng.uniform(0, env.height())};
+    bool free = true;
+    for (const Polygon& o : env.obstacles()) free = free && !strictly_inside(o.vertices, p);
+    if (free) pts.push_back(p);
+  }
+  return pts;
+}
+
+void BM_RayCast(benchmark::State& state) {
+  const World& w = worlds()[static_cast<std::size_t>(state.range(0))];
+  state.SetLabel(w.name + ", " + std::to_string(w.env->edges().stored_edges()) + " stored edges");
+  Rng rng(1, Stream::motion);
+  const std::vector<Vec2> origins = free_points(*w.env, 4096, rng);
+  std::vector<Vec2> dirs(4096);
+  for (Vec2& d : dirs) d = direction(rng.uniform(0, 2 * kPi));
+  std::size_t i = 0;
+  double sum = 0;
+  for (auto _ : state) {
+    const auto hit = w.env->cast(origins[i & 4095], dirs[(i * 7) & 4095]);
+    sum += hit ? hit->distance : 0.0;
+    ++i;
+  }
+  benchmark::DoNotOptimize(sum);
+  state.counters["rays/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RayCast)->DenseRange(0, 3)->Unit(benchmark::kNanosecond);
+
+void BM_Collision(benchmark::State& state) {
+  const World& w = worlds()[static_cast<std::size_t>(state.range(0))];
+  state.SetLabel(w.name);
+  Rng rng(2, Stream::motion);
+  const std::vector<Vec2> origins = free_points(*w.env, 4096, rng);
+  std::vector<std::array<Vec2, 4>> prints;
+  for (Vec2 p : origins) prints.push_back(footprint({p, rng.uniform(0, 2 * kPi)}, 2.0, 1.5));
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) hits += w.env->collides(prints[i++ & 4095]);
+  benchmark::DoNotOptimize(hits);
+  state.counters["checks/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Collision)->DenseRange(0, 3);
+
+void BM_Run(benchmark::State& state) {
+  const World& w = worlds()[static_cast<std::size_t>(state.range(0))];
+  auto spec = std::make_shared<ScenarioSpec>(*w.spec);
+  spec->runtime = 120;
+  spec->strategy = "random-walk";
+  state.SetLabel(w.name + ", 120 s random-walk");
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    Simulation sim(spec, w.env, seed++);
+    while (!sim.finished()) sim.step();
+    benchmark::DoNotOptimize(sim.metrics().path_length);
+  }
+  state.counters["x_realtime"] = benchmark::Counter(120.0 * static_cast<double>(state.iterations()),
+                                                    benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Run)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace scout
+
+BENCHMARK_MAIN();

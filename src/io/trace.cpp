@@ -1,0 +1,61 @@
+#include "io/trace.h"
+
+#include "io/json.h"
+
+namespace scout::io {
+
+std::string trace_header(const ScenarioSpec& spec, std::uint64_t seed) {
+  std::string s = R"({"format":"scout-trace","version":1,"seed":)";
+  append_number(s, seed);
+  s += R"(,"step_rate":)";
+  append_number(s, spec.step_rate);
+  s += R"(,"robot":{"width":)";
+  append_number(s, spec.robot.width);
+  s += R"(,"height":)";
+  append_number(s, spec.robot.height);
+  s += R"(,"noise":)";
+  append_number(s, spec.robot.noise);
+  s += R"(,"turn_noise":)";
+  append_number(s, spec.robot.turn_noise);
+  s += R"(},"environment":{"width":)";
+  append_number(s, spec.environment.width);
+  s += R"(,"height":)";
+  append_number(s, spec.environment.height);
+  s += "}}";
+  return s;
+}
+
+std::string trace_line(const StepRecord& r) {
+  const bool turn = r.command.kind == CommandKind::left || r.command.kind == CommandKind::right;
+  const auto amount = [&](double v) { return turn ? radians_to_degrees(v) : v; };
+  std::string s;
+  s.reserve(256);
+  s += R"({"step":)";
+  append_number(s, r.step);
+  s += R"(,"t":)";
+  append_number(s, r.time);
+  s += R"(,"pose":[)";
+  append_number(s, r.pose.position.x);
+  s += ',';
+  append_number(s, r.pose.position.y);
+  s += ',';
+  append_number(s, radians_to_degrees(r.pose.heading));
+  s += R"(],"cmd":)";
+  append_string(s, command_name(r.command.kind));
+  s += R"(,"requested":)";
+  append_number(s, amount(r.motion.requested));
+  s += R"(,"actual":)";
+  append_number(s, amount(r.motion.actual));
+  s += R"(,"collided":)";
+  append_bool(s, r.motion.collided);
+  s += R"(,"lidar":{"angle":)";
+  append_number(s, radians_to_degrees(r.lidar.angle));
+  s += R"(,"range":)";
+  append_number(s, r.lidar.range);
+  s += R"(,"beacon":)";
+  append_bool(s, r.lidar.beacon);
+  s += "}}";
+  return s;
+}
+
+}  // namespace scout::io

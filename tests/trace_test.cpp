@@ -1,0 +1,145 @@
+// The trace of SPEC 5.1, checked line by line against independent recomputation, and the
+// determinism guarantees of SPEC 2.11 (byte-identical traces; a golden hash in every build type).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "core/random/rng.h"
+#include "core/world/environment.h"
+#include "io/config.h"
+#include "oracle.h"
+#include "support.h"
+
+namespace scout {
+namespace {
+
+using nlohmann::json;
+
+std::vector<json> parse_lines(const std::string& text) {
+  std::vector<json> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(json::parse(line));
+  return lines;
+}
+
+std::set<std::string> keys(const json& j) {
+  std::set<std::string> k;
+  for (auto it = j.begin(); it != j.end(); ++it) k.insert(it.key());
+  return k;
+}
+
+TEST(Trace, EveryLineMatchesTheSpecAndTheGeometry) {
+  testing::TempDir dir;
+  const std::string config_path = testing::source_path("configs/cluttered.xml");
+  const auto r = testing::run_scout({"run", config_path, "--headless", "--runtime", "30", "--seed",
+                                     "5", "--trace", dir.file("t.jsonl")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<json> lines = parse_lines(testing::read_file(dir.file("t.jsonl")));
+  const io::Config config = io::load_config(config_path);
+  const ScenarioSpec& spec = config.scenario;
+  ASSERT_EQ(lines.size(), 1u + 30 * 60);
+
+  const json& h = lines[0];
+  EXPECT_EQ(keys(h), (std::set<std::string>{"format", "version", "seed", "step_rate", "robot",
+                                            "environment"}));
+  EXPECT_EQ(h["format"], "scout-trace");
+  EXPECT_EQ(h["version"], 1);
+  EXPECT_EQ(h["seed"].get<std::uint64_t>(), test_seed(5, spec.environment.name, spec.strategy, 0));
+  EXPECT_EQ(h["step_rate"].get<double>(), 60.0);
+  EXPECT_EQ(keys(h["robot"]), (std::set<std::string>{"width", "height", "noise", "turn_noise"}));
+  EXPECT_EQ(h["robot"]["width"].get<double>(), spec.robot.width);
+  EXPECT_EQ(h["environment"]["width"].get<double>(), spec.environment.width);
+
+  std::vector<oracle::Ring> rings;
+  for (const ObstacleSpec& o : spec.environment.obstacles) rings.push_back(o.vertices);
+  for (const Polygon& w : wall_polygons(spec.environment.width, spec.environment.height)) {
+    rings.push_back(w.vertices);
+  }
+  const std::set<std::string> step_keys{"step",      "t",      "pose",     "cmd",
+                                        "requested", "actual", "collided", "lidar"};
+  double x = spec.start.position.x, y = spec.start.position.y;
+  double heading = radians_to_degrees(spec.start.heading);
+  int collided = 0;
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const json& l = lines[k];
+    ASSERT_EQ(keys(l), step_keys) << l;
+    ASSERT_EQ(keys(l["lidar"]), (std::set<std::string>{"angle", "range", "beacon"}));
+    EXPECT_EQ(l["step"].get<std::uint64_t>(), k);
+    EXPECT_DOUBLE_EQ(l["t"].get<double>(), static_cast<double>(k) / 60.0);
+    const std::string cmd = l["cmd"];
+    ASSERT_TRUE(cmd == "forward" || cmd == "backward" || cmd == "left" || cmd == "right" ||
+                cmd == "none");
+    const double req = l["requested"], act = l["actual"];
+    EXPECT_GE(req, 0.0);
+    const bool hit = l["collided"];
+    collided += hit;
+    // The pose moves by exactly the executed amount, or not at all when the move was undone.
+    double ex = x, ey = y, eh = heading;
+    if (!hit && (cmd == "forward" || cmd == "backward")) {
+      const double s = cmd == "forward" ? act : -act;
+      ex += s * std::cos(degrees_to_radians(heading));
+      ey += s * std::sin(degrees_to_radians(heading));
+      EXPECT_LE(req, spec.robot.move_rate / 60.0 * (1 + 1e-12));
+    } else if (!hit && (cmd == "left" || cmd == "right")) {
+      eh = std::fmod(heading + (cmd == "left" ? act : -act) + 720.0, 360.0);
+      EXPECT_LE(req, radians_to_degrees(spec.robot.turn_rate) / 60.0 * (1 + 1e-12));
+    }
+    const json& p = l["pose"];
+    EXPECT_NEAR(p[0].get<double>(), ex, 1e-9);
+    EXPECT_NEAR(p[1].get<double>(), ey, 1e-9);
+    EXPECT_NEAR(std::remainder(p[2].get<double>() - eh, 360.0), 0.0, 1e-9);
+    x = p[0];
+    y = p[1];
+    heading = p[2];
+    EXPECT_GE(heading, 0.0);
+    EXPECT_LT(heading, 360.0);
+    // The beam: its true absolute angle, measured from the pose, to the nearest edge.
+    const double angle = l["lidar"]["angle"];
+    EXPECT_GE(angle, 0.0);
+    EXPECT_LT(angle, 360.0);
+    const Vec2 d = direction(degrees_to_radians(angle));
+    const auto want = oracle::brute_ray(rings, {x, y}, d);
+    ASSERT_TRUE(want.has_value());
+    ASSERT_TRUE(l["lidar"]["range"].is_number());
+    const double range = l["lidar"]["range"];
+    EXPECT_NEAR(range, static_cast<double>(*want), 1e-9 * std::max(1.0, range)) << l;
+  }
+  EXPECT_GT(collided, 0);
+}
+
+TEST(Trace, SameSeedGivesByteIdenticalTraces) {
+  testing::TempDir dir;
+  const std::string config = testing::source_path("configs/cluttered.xml");
+  for (const char* name : {"a", "b"}) {
+    const auto r = testing::run_scout(
+        {"run", config, "--headless", "--runtime", "20", "--trace", dir.file(name)});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const auto r = testing::run_scout(
+      {"run", config, "--headless", "--runtime", "20", "--seed", "2", "--trace", dir.file("c")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string a = testing::read_file(dir.file("a"));
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, testing::read_file(dir.file("b")));
+  EXPECT_NE(a, testing::read_file(dir.file("c")));
+}
+
+// A golden hash of a fixed scenario's trace: it pins the model's bits across builds. The Release
+// and the Debug (sanitizer) builds of CI both run this test against the same constant. When a
+// deliberate model change alters it, update the constant in the same commit and say why.
+TEST(Trace, GoldenHashOfAFixedScenario) {
+  testing::TempDir dir;
+  const auto r = testing::run_scout({"run", testing::source_path("configs/cluttered.xml"),
+                                     "--headless", "--runtime", "60", "--seed", "2011", "--test",
+                                     "0", "--trace", dir.file("g")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string trace = testing::read_file(dir.file("g"));
+  EXPECT_EQ(fnv1a64(trace), 0x938d1e12c4b5cd98ULL) << std::hex << fnv1a64(trace);
+}
+
+}  // namespace
+}  // namespace scout
