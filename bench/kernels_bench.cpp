@@ -91,6 +91,34 @@ void BM_RayCast(benchmark::State& state) {
 }
 BENCHMARK(BM_RayCast)->DenseRange(0, 3)->Unit(benchmark::kNanosecond);
 
+/// The detector's own workload: the rotating beam from the poses of a recorded 120 s
+/// random-walk run (consecutive rays share an origin neighbourhood and advance 6° per step).
+void BM_BeamSweep(benchmark::State& state) {
+  const World& w = worlds()[static_cast<std::size_t>(state.range(0))];
+  state.SetLabel(w.name);
+  auto spec = std::make_shared<ScenarioSpec>(*w.spec);
+  spec->runtime = 120;
+  spec->strategy = "random-walk";
+  Simulation sim(spec, w.env, 7);
+  std::vector<std::pair<Vec2, Vec2>> rays;
+  while (!sim.finished()) {
+    const StepRecord& r = sim.step();
+    rays.emplace_back(r.pose.position, direction(r.lidar.angle));
+  }
+  std::size_t i = 0;
+  double sum = 0;
+  for (auto _ : state) {
+    const auto& [o, d] = rays[i];
+    const auto hit = w.env->cast(o, d);
+    sum += hit ? hit->distance : 0.0;
+    if (++i == rays.size()) i = 0;
+  }
+  benchmark::DoNotOptimize(sum);
+  state.counters["rays/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BeamSweep)->DenseRange(0, 3)->Unit(benchmark::kNanosecond);
+
 void BM_Collision(benchmark::State& state) {
   const World& w = worlds()[static_cast<std::size_t>(state.range(0))];
   state.SetLabel(w.name);

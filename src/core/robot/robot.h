@@ -14,7 +14,7 @@ struct RobotParams {
   double width = 2.0;         ///< Footprint extent along the heading (front to back), units.
   double height = 1.5;        ///< Footprint extent across the heading (side to side), units.
   double move_rate = 2.0;     ///< Translation speed, units per second.
-  double turn_rate = 1.5708;  ///< Turning speed, radians per second.
+  double turn_rate = kPi / 2;  ///< Turning speed, radians per second.
   double noise = 0.05;        ///< η for translations: executed ~ N(r, η·r), r in units.
   double turn_noise = 0.05;   ///< η for turns: executed ~ N(a, η·a), a in degrees (as the seed).
 };

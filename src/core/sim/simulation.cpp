@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+
+#include "core/check.h"
 
 namespace scout {
 
@@ -32,9 +33,17 @@ std::optional<std::string> start_pose_defect(const Environment& env, const Robot
 }
 
 namespace {
+/// The spec, after the checks every later member initialiser relies on.
+std::shared_ptr<const ScenarioSpec> checked(std::shared_ptr<const ScenarioSpec> spec) {
+  SCOUT_CHECK(spec != nullptr);
+  SCOUT_CHECK(std::isfinite(spec->step_rate) && spec->step_rate > 0);
+  SCOUT_CHECK(std::isfinite(spec->runtime) && spec->runtime > 0);
+  return spec;
+}
+
 std::unique_ptr<Strategy> make_strategy(const ScenarioSpec& spec) {
   const StrategyInfo* info = find_strategy(spec.strategy);
-  if (info == nullptr) throw std::invalid_argument("unknown strategy " + spec.strategy);
+  SCOUT_CHECK(info != nullptr);
   StrategyParams params = default_params(*info);
   for (const auto& [name, value] : spec.strategy_params) params[name] = value;
   return info->make(params);
@@ -43,12 +52,12 @@ std::unique_ptr<Strategy> make_strategy(const ScenarioSpec& spec) {
 
 Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
                        std::shared_ptr<const Environment> env, std::uint64_t seed)
-    : spec_(std::move(spec)),
+    : spec_(checked(std::move(spec))),
       env_(std::move(env)),
       seed_(seed),
       dt_(1.0 / spec_->step_rate),
-      total_steps_(
-          static_cast<std::uint64_t>(std::max(1.0, std::round(spec_->runtime * spec_->step_rate)))),
+      total_steps_(static_cast<std::uint64_t>(
+          std::clamp(std::round(spec_->runtime * spec_->step_rate), 1.0, 0x1p53))),
       motion_rng_(seed, Stream::motion),
       strategy_rng_(seed, Stream::strategy),
       sensor_rng_(seed, Stream::sensor),

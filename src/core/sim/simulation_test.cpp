@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 
+#include "core/check.h"
 #include "core/sim/step_clock.h"
 
 namespace scout {
@@ -156,6 +157,26 @@ TEST(StepClock, CountsStepsAndCapsSlowFrames) {
   EXPECT_EQ(clock.advance(100.0, 1.0, 3), 3);   // capped; the surplus is dropped
   EXPECT_EQ(clock.fraction(), 0.0);
   EXPECT_EQ(clock.advance(0.1, 10.0, 100), 4);
+}
+
+}  // namespace
+}  // namespace scout
+
+namespace scout {
+namespace {
+
+TEST(Simulation, InvalidSpecsAreRejectedByAlwaysOnChecks) {
+  auto spec = small_world();
+  const auto env = build_environment(spec->environment);
+  spec->step_rate = std::nan("");
+  EXPECT_THROW(Simulation(spec, env, 1), InvariantError);
+  spec->step_rate = 60;
+  spec->runtime = -1;
+  EXPECT_THROW(Simulation(spec, env, 1), InvariantError);
+  spec->runtime = 1;
+  spec->strategy = "no-such-strategy";
+  EXPECT_THROW(Simulation(spec, env, 1), InvariantError);
+  EXPECT_THROW(Environment(std::numeric_limits<double>::infinity(), 10, {}), InvariantError);
 }
 
 }  // namespace

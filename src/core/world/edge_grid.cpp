@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/check.h"
+
 namespace scout {
 
 namespace {
@@ -39,12 +41,17 @@ EdgeGrid::EdgeGrid(std::span<const Polygon> obstacles)
 EdgeGrid::EdgeGrid(std::span<const Polygon> obstacles, const Aabb& box, double cells_per_edge) {
   std::size_t edge_count = 0;
   for (const Polygon& p : obstacles) edge_count += p.vertices.size();
+  SCOUT_CHECK(std::isfinite(box.min.x) && std::isfinite(box.min.y) && std::isfinite(box.max.x) &&
+              std::isfinite(box.max.y) && std::isfinite(cells_per_edge) && cells_per_edge > 0);
   const double w = std::max(box.max.x - box.min.x, 1e-9);
   const double h = std::max(box.max.y - box.min.y, 1e-9);
-  const double target_cells = std::max(1.0, cells_per_edge * static_cast<double>(edge_count));
+  // At most 2^22 cells (≈ 50 MB of tables in all) and 4096 per axis; the clamps are done in
+  // floating point so no out-of-range value is ever converted to int.
+  const double target_cells =
+      std::clamp(cells_per_edge * static_cast<double>(edge_count), 1.0, 4194304.0);
   cell_ = std::sqrt(w * h / target_cells);
-  nx_ = std::clamp(static_cast<int>(std::ceil(w / cell_)), 1, 4096);
-  ny_ = std::clamp(static_cast<int>(std::ceil(h / cell_)), 1, 4096);
+  nx_ = static_cast<int>(std::clamp(std::ceil(w / cell_), 1.0, 4096.0));
+  ny_ = static_cast<int>(std::clamp(std::ceil(h / cell_), 1.0, 4096.0));
   cell_ = std::max(w / nx_, h / ny_);
   inv_cell_ = 1.0 / cell_;
   origin_ = box.min;

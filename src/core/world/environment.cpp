@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/check.h"
+
 namespace scout {
 
 std::vector<Polygon> wall_polygons(double w, double h) {
@@ -16,6 +18,7 @@ std::vector<Polygon> wall_polygons(double w, double h) {
 
 namespace {
 std::vector<Polygon> with_walls(std::vector<Polygon> obstacles, double w, double h) {
+  SCOUT_CHECK(std::isfinite(w) && std::isfinite(h) && w > 0 && h > 0);
   for (Polygon& wall : wall_polygons(w, h)) obstacles.push_back(std::move(wall));
   return obstacles;
 }
@@ -26,7 +29,46 @@ Environment::Environment(double width, double height, std::vector<Polygon> obsta
       height_(height),
       obstacles_(with_walls(std::move(obstacles), width, height)),
       edges_(std::span<const Polygon>(obstacles_).first(obstacles_.size() - 4),
-             Aabb{{0, 0}, {width, height}}) {}
+             Aabb{{0, 0}, {width, height}}) {
+  build_bins();
+}
+
+void Environment::build_bins() {
+  // About one bin per obstacle, square, at most 1024 per axis.
+  const auto n = static_cast<double>(std::max<std::size_t>(configured_obstacles(), 1));
+  bin_size_ = std::sqrt(width_ * height_ / n);
+  bins_x_ = static_cast<int>(std::clamp(std::ceil(width_ / bin_size_), 1.0, 1024.0));
+  bins_y_ = static_cast<int>(std::clamp(std::ceil(height_ / bin_size_), 1.0, 1024.0));
+  bin_size_ = std::max(width_ / bins_x_, height_ / bins_y_);
+  const auto bins = static_cast<std::size_t>(bins_x_) * static_cast<std::size_t>(bins_y_);
+  std::vector<std::uint32_t> counts(bins + 1, 0);
+  const auto lo = [&](double v, int count) {
+    return static_cast<int>(std::clamp(std::floor(v / bin_size_), 0.0, count - 1.0));
+  };
+  first_bin_.clear();
+  for (std::size_t k = 0; k < configured_obstacles(); ++k) {
+    const Aabb& b = obstacles_[k].bounds;
+    first_bin_.push_back({lo(b.min.x, bins_x_), lo(b.min.y, bins_y_)});
+  }
+  auto for_each_bin = [&](const Aabb& b, auto&& visit) {
+    for (int j = lo(b.min.y, bins_y_); j <= lo(b.max.y, bins_y_); ++j) {
+      for (int i = lo(b.min.x, bins_x_); i <= lo(b.max.x, bins_x_); ++i) {
+        visit(static_cast<std::size_t>(j) * bins_x_ + i);
+      }
+    }
+  };
+  for (std::size_t k = 0; k < configured_obstacles(); ++k) {
+    for_each_bin(obstacles_[k].bounds, [&](std::size_t c) { ++counts[c + 1]; });
+  }
+  for (std::size_t c = 0; c < bins; ++c) counts[c + 1] += counts[c];
+  bin_start_ = counts;
+  bin_obstacles_.resize(bin_start_.back());
+  for (std::size_t k = 0; k < configured_obstacles(); ++k) {
+    for_each_bin(obstacles_[k].bounds, [&](std::size_t c) {
+      bin_obstacles_[counts[c]++] = static_cast<std::uint32_t>(k);
+    });
+  }
+}
 
 std::optional<RayHit> Environment::cast(Vec2 origin, Vec2 dir, double max_distance) const {
   if (!(origin.x >= 0.0 && origin.x <= width_ && origin.y >= 0.0 && origin.y <= height_)) {
@@ -62,10 +104,29 @@ bool Environment::collides(std::span<const Vec2> footprint) const {
     if (p.x < 0.0 || p.x > width_ || p.y < 0.0 || p.y > height_) return true;
   }
   const Aabb fb = bounds_of(footprint);
-  const std::size_t n = configured_obstacles();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Polygon& o = obstacles_[k];
-    if (convex_overlaps(footprint, fb, o.vertices, o.bounds)) return true;
+  // The footprint lies within [0, W] × [0, H] here, so truncation is floor.
+  const double inv_bin = 1.0 / bin_size_;
+  const auto bin = [&](double v, int count) {
+    return std::min(static_cast<int>(v * inv_bin), count - 1);
+  };
+  const int i0 = bin(fb.min.x, bins_x_), i1 = bin(fb.max.x, bins_x_);
+  const int j0 = bin(fb.min.y, bins_y_), j1 = bin(fb.max.y, bins_y_);
+  const bool one_bin = i0 == i1 && j0 == j1;
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * bins_x_ + i;
+      for (std::uint32_t k = bin_start_[c]; k < bin_start_[c + 1]; ++k) {
+        const std::uint32_t o = bin_obstacles_[k];
+        // An obstacle listed in several of the footprint's bins is tested in the first only:
+        // the lowest (i, j) of the bins it shares with the footprint.
+        if (!one_bin &&
+            (i != std::max(i0, first_bin_[o][0]) || j != std::max(j0, first_bin_[o][1]))) {
+          continue;
+        }
+        const Polygon& p = obstacles_[o];
+        if (convex_overlaps(footprint, fb, p.vertices, p.bounds)) return true;
+      }
+    }
   }
   return false;
 }

@@ -37,7 +37,8 @@ class Environment {
                              double max_distance = std::numeric_limits<double>::infinity()) const;
 
   /// True when a convex footprint leaves [0, width] × [0, height] or its interior overlaps an
-  /// obstacle's interior (SPEC 2.2; touching is not a collision).
+  /// obstacle's interior (SPEC 2.2; touching is not a collision). Only obstacles whose bounding
+  /// boxes share a bin with the footprint's are tested (overlapping boxes are necessary).
   bool collides(std::span<const Vec2> footprint) const;
 
  private:
@@ -45,6 +46,16 @@ class Environment {
   double height_;
   std::vector<Polygon> obstacles_;
   EdgeGrid edges_;
+  // Bins over [0, W] × [0, H], each listing (CSR) the configured obstacles whose bounding box
+  // touches it.
+  int bins_x_ = 1;
+  int bins_y_ = 1;
+  double bin_size_ = 1.0;
+  std::vector<std::uint32_t> bin_start_;
+  std::vector<std::uint32_t> bin_obstacles_;
+  std::vector<std::array<int, 2>> first_bin_;  ///< Per obstacle, the lowest (i, j) bin it touches.
+
+  void build_bins();
 };
 
 /// The four wall polygons around [0, width] × [0, height], each kWallThickness thick.
