@@ -138,7 +138,7 @@ TEST(Trace, GoldenHashOfAFixedScenario) {
                                      "0", "--trace", dir.file("g")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string trace = testing::read_file(dir.file("g"));
-  EXPECT_EQ(fnv1a64(trace), 0x938d1e12c4b5cd98ULL) << std::hex << fnv1a64(trace);
+  EXPECT_EQ(fnv1a64(trace), 0x279d217ace6bdc7bULL) << std::hex << fnv1a64(trace);
 }
 
 }  // namespace

@@ -132,10 +132,20 @@ bool convex_overlaps(std::span<const Vec2> convex, const Aabb& convex_bounds,
                      std::span<const Vec2> polygon, const Aabb& polygon_bounds) {
   if (!convex_bounds.interiors_overlap(polygon_bounds)) return false;
   const size_t n = convex.size(), m = polygon.size();
+  // A degenerate contact (a vertex on the other's edge, collinear edges) needs some orientation
+  // to be exactly zero; without one, every boundary intersection is a proper crossing.
+  bool degenerate = false;
   for (size_t i = 0; i < n; ++i) {
     const Vec2 a = convex[i], b = convex[(i + 1) % n];
     for (size_t j = 0; j < m; ++j) {
-      if (segments_cross_properly(a, b, polygon[j], polygon[(j + 1) % m])) return true;
+      const Vec2 c = polygon[j], d = polygon[(j + 1) % m];
+      const double o1 = orient(a, b, c), o2 = orient(a, b, d);
+      const double o3 = orient(c, d, a), o4 = orient(c, d, b);
+      if (((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) &&
+          ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))) {
+        return true;
+      }
+      degenerate |= (o1 == 0.0) | (o2 == 0.0) | (o3 == 0.0) | (o4 == 0.0);
     }
   }
   for (Vec2 p : polygon) {
@@ -146,6 +156,7 @@ bool convex_overlaps(std::span<const Vec2> convex, const Aabb& convex_bounds,
   }
   // No crossing and no vertex strictly inside: in general position the interiors are disjoint.
   // Degenerate contacts (coincident edges, a diagonal along an edge) are decided by area.
+  if (!degenerate) return false;
   return intersection_area(polygon, convex) > 1e-9 * std::abs(signed_area(convex));
 }
 

@@ -62,8 +62,13 @@ constexpr double radians_to_degrees(double rad) {
   return rad * (180.0 / kPi);
 }
 
-/// Wraps an angle into [0, 2π).
+/// Wraps an angle into [0, 2π). Angles within one turn of the range (every per-step update) take
+/// a single exact subtraction or addition — exactly what fmod would return there, since r − 2π is
+/// exact for r in [2π, 4π] (Sterbenz) — and only others pay for fmod.
 inline double wrap_two_pi(double radians) {
+  constexpr double kTwoPi = 2.0 * kPi;
+  if (radians >= 0.0 && radians < kTwoPi) return radians;
+  if (radians >= kTwoPi && radians < 2.0 * kTwoPi) return radians - kTwoPi;
   double r = std::fmod(radians, 2.0 * kPi);
   if (r < 0.0) r += 2.0 * kPi;
   if (r >= 2.0 * kPi) r = 0.0;  // fmod of a value just below -0 can round up to 2π

@@ -21,10 +21,12 @@ std::string_view command_name(CommandKind kind) {
 }
 
 std::array<Vec2, 4> footprint(const Pose& pose, double width, double height) {
-  const Vec2 f = direction(pose.heading);  // forward
-  const Vec2 l{-f.y, f.x};                 // left
+  return footprint(pose.position, direction(pose.heading), width, height);
+}
+
+std::array<Vec2, 4> footprint(Vec2 c, Vec2 f, double width, double height) {
+  const Vec2 l{-f.y, f.x};  // left of the heading f
   const Vec2 hf = (0.5 * width) * f, hl = (0.5 * height) * l;
-  const Vec2 c = pose.position;
   return {c + hf - hl, c + hf + hl, c - hf + hl, c - hf - hl};
 }
 
@@ -43,12 +45,14 @@ Motion execute(const Environment& env, const RobotParams& robot, Pose& pose, Com
   const Pose before = pose;
   Motion m;
   m.requested = command.amount;
+  Vec2 forward;  // the heading's unit vector after the command
   switch (command.kind) {
     case CommandKind::forward:
     case CommandKind::backward: {
       m.actual = noisy(command.amount, robot.noise, motion);
       const double sign = command.kind == CommandKind::forward ? 1.0 : -1.0;
-      pose.position = pose.position + (sign * m.actual) * direction(pose.heading);
+      forward = direction(pose.heading);
+      pose.position = pose.position + (sign * m.actual) * forward;
       break;
     }
     case CommandKind::left:

@@ -11,12 +11,12 @@ namespace scout {
 
 /// Static properties of the robot (SPEC 2.2), validated by the config loader.
 struct RobotParams {
-  double width = 2.0;         ///< Footprint extent along the heading (front to back), units.
-  double height = 1.5;        ///< Footprint extent across the heading (side to side), units.
-  double move_rate = 2.0;     ///< Translation speed, units per second.
+  double width = 2.0;          ///< Footprint extent along the heading (front to back), units.
+  double height = 1.5;         ///< Footprint extent across the heading (side to side), units.
+  double move_rate = 2.0;      ///< Translation speed, units per second.
   double turn_rate = kPi / 2;  ///< Turning speed, radians per second.
-  double noise = 0.05;        ///< η for translations: executed ~ N(r, η·r), r in units.
-  double turn_noise = 0.05;   ///< η for turns: executed ~ N(a, η·a), a in degrees (as the seed).
+  double noise = 0.05;         ///< η for translations: executed ~ N(r, η·r), r in units.
+  double turn_noise = 0.05;  ///< η for turns: executed ~ N(a, η·a), a in degrees (as the seed).
 };
 
 /// What a strategy asks the robot to do in one step.
@@ -47,6 +47,8 @@ struct Motion {
 /// The four corners, counter-clockwise, of the footprint at `pose`: `width` along the heading,
 /// `height` across it, centred on the position. Corner 0 is front-right.
 std::array<Vec2, 4> footprint(const Pose& pose, double width, double height);
+/// The same, given the heading's unit vector (so a caller that has it needs no sin/cos).
+std::array<Vec2, 4> footprint(Vec2 position, Vec2 forward, double width, double height);
 
 /// Executes `command` from `pose` (updated in place): draws the executed amount from
 /// N(r, η·r) with one Gaussian from `motion` (drawn for every command except none), moves or

@@ -11,19 +11,40 @@ class RandomWalk final : public Strategy {
   RandomWalk(double min_turn, double max_turn) : min_turn_(min_turn), max_turn_(max_turn) {}
 
   Command decide(const StrategyView& view, Rng& random) override {
-    if (view.bumped && remaining_ == 0.0) remaining_ = random.uniform(min_turn_, max_turn_);
-    if (remaining_ > 0.0) {
+    if (view.bumped) {
+      switch (last_.kind) {
+        case CommandKind::forward:  // hit something: pick an escape turn
+          remaining_ = random.uniform(min_turn_, max_turn_);
+          break;
+        case CommandKind::left:  // the turn was undone: back off a step, then retry it
+          remaining_ += last_.amount;
+          back_off_ = true;
+          break;
+        default:  // blocked behind as well: keep trying the turn
+          break;
+      }
+    }
+    Command c;
+    if (back_off_) {
+      back_off_ = false;
+      c = Command::backward(view.max_move());
+    } else if (remaining_ > 0.0) {
       const double a = std::min(remaining_, view.max_turn());
       remaining_ = a == remaining_ ? 0.0 : remaining_ - a;
-      return Command::left(a);
+      c = Command::left(a);
+    } else {
+      c = Command::forward(view.max_move());
     }
-    return Command::forward(view.max_move());
+    last_ = c;
+    return c;
   }
 
  private:
   double min_turn_;         ///< radians
   double max_turn_;         ///< radians
   double remaining_ = 0.0;  ///< radians of the current escape turn still to do
+  bool back_off_ = false;   ///< the next command backs off one step
+  Command last_;            ///< the previous command, to know what a bump undid
 };
 
 }  // namespace
@@ -32,7 +53,9 @@ StrategyInfo random_walk_info() {
   StrategyInfo info;
   info.name = "random-walk";
   info.number = 0;
-  info.summary = "forward until a bump, then a uniformly random left turn (a floor baseline)";
+  info.summary =
+      "forward until a bump, then a uniformly random left turn, backing off a step whenever the "
+      "turn is blocked (a floor baseline)";
   info.params = {
       {"minTurn", 90.0, 0.0, 360.0, "smallest escape turn after a bump, degrees"},
       {"maxTurn", 270.0, 0.0, 360.0, "largest escape turn after a bump, degrees"},

@@ -52,3 +52,37 @@ TEST(RandomWalk, ParameterCheckRejectsInvertedRange) {
 
 }  // namespace
 }  // namespace scout
+
+namespace scout {
+namespace {
+
+TEST(RandomWalk, BacksOffWhenATurnIsBlockedAndRetriesIt) {
+  const StrategyInfo* info = find_strategy("random-walk");
+  auto walk = info->make(default_params(*info));
+  RobotParams robot;
+  robot.move_rate = 3;
+  robot.turn_rate = degrees_to_radians(60);
+  Rng rng(8, Stream::strategy);
+  StrategyView view{robot, 0.1, 0, false};
+  EXPECT_EQ(walk->decide(view, rng).kind, CommandKind::forward);
+  view.bumped = true;  // the forward move hit
+  const Command t1 = walk->decide(view, rng);
+  ASSERT_EQ(t1.kind, CommandKind::left);
+  const Command back = walk->decide(view, rng);  // that turn was undone too
+  EXPECT_EQ(back.kind, CommandKind::backward);
+  EXPECT_DOUBLE_EQ(back.amount, 0.3);
+  view.bumped = false;
+  // The undone step is retried: the full escape turn is still made.
+  double turned = 0;
+  Command c = walk->decide(view, rng);
+  while (c.kind == CommandKind::left) {
+    turned += c.amount;
+    c = walk->decide(view, rng);
+  }
+  EXPECT_EQ(c.kind, CommandKind::forward);
+  EXPECT_GE(turned, degrees_to_radians(90) - 1e-12);
+  EXPECT_LE(turned, degrees_to_radians(270) + 1e-12);
+}
+
+}  // namespace
+}  // namespace scout
