@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 namespace scout {
 namespace {
 
@@ -13,13 +15,20 @@ TEST(Registry, FindsByNameAndRejectsUnknown) {
   EXPECT_EQ(find_strategy(""), nullptr);
 }
 
-TEST(RandomWalk, DrivesForwardUntilABumpThenTurnsLeftWithinTheRange) {
+/// A random walk with default parameters, a robot moving 0.3 units or turning 6° per 0.1 s step.
+class RandomWalk : public ::testing::Test {
+ protected:
+  RandomWalk() {
+    robot.move_rate = 3;
+    robot.turn_rate = degrees_to_radians(60);
+  }
   const StrategyInfo* info = find_strategy("random-walk");
-  auto walk = info->make(default_params(*info));
+  std::unique_ptr<Strategy> walk = info->make(default_params(*info));
   RobotParams robot;
-  robot.move_rate = 3;
-  robot.turn_rate = degrees_to_radians(60);
-  Rng rng(8, Stream::strategy);
+  Rng rng{8, Stream::strategy};
+};
+
+TEST_F(RandomWalk, DrivesForwardUntilABumpThenTurnsLeftWithinTheRange) {
   StrategyView view{robot, 0.1, 0, false};
   for (int i = 0; i < 5; ++i) {
     const Command c = walk->decide(view, rng);
@@ -42,27 +51,14 @@ TEST(RandomWalk, DrivesForwardUntilABumpThenTurnsLeftWithinTheRange) {
   }
 }
 
-TEST(RandomWalk, ParameterCheckRejectsInvertedRange) {
-  const StrategyInfo* info = find_strategy("random-walk");
+TEST_F(RandomWalk, ParameterCheckRejectsInvertedRange) {
   StrategyParams p = default_params(*info);
   EXPECT_FALSE(info->check(p));
   p["minTurn"] = 300;
   EXPECT_TRUE(info->check(p));
 }
 
-}  // namespace
-}  // namespace scout
-
-namespace scout {
-namespace {
-
-TEST(RandomWalk, BacksOffWhenATurnIsBlockedAndRetriesIt) {
-  const StrategyInfo* info = find_strategy("random-walk");
-  auto walk = info->make(default_params(*info));
-  RobotParams robot;
-  robot.move_rate = 3;
-  robot.turn_rate = degrees_to_radians(60);
-  Rng rng(8, Stream::strategy);
+TEST_F(RandomWalk, BacksOffWhenATurnIsBlockedAndRetriesIt) {
   StrategyView view{robot, 0.1, 0, false};
   EXPECT_EQ(walk->decide(view, rng).kind, CommandKind::forward);
   view.bumped = true;  // the forward move hit
