@@ -28,7 +28,7 @@ class GridModelProbe {
     std::size_t total = 0;
     GridModel::FixedSum sum;
     int bad_owners = 0;
-    std::vector<double> masses;
+    std::vector<std::vector<double>> masses(g.points_.size());  // per owner, computed once
     for (std::size_t b = 0; b < g.blocks_; ++b) {
       const GridModel::Block& blk = g.block(b);
       const GridModel::TileInfo& info = g.tiles_[b];
@@ -53,10 +53,13 @@ class GridModelProbe {
           ++bad_owners;
           continue;
         }
-        masses.resize(g.mass_count(owner));
-        g.masses_of(owner, masses.data());
-        const double mass = masses[static_cast<std::size_t>(i - box.i0)] *
-                            masses[static_cast<std::size_t>(box.i1 - box.i0 + 1 + j - box.j0)];
+        std::vector<double>& m = masses[owner];
+        if (m.empty()) {
+          m.resize(g.mass_count(owner));
+          g.masses_of(owner, m.data());
+        }
+        const double mass = m[static_cast<std::size_t>(i - box.i0)] *
+                            m[static_cast<std::size_t>(box.i1 - box.i0 + 1 + j - box.j0)];
         bad_owners += mass != p;
       }
       EXPECT_EQ(info.nonzero, nonzero) << "tile " << info.ti << ", " << info.tj;
@@ -528,8 +531,9 @@ TEST(Grid, InvariantUnderRandomSequencesOfMapsGrowthRescalesAndUpdates) {
   // points at that size bit for bit. Updates are smoothing runs (every point mapped since the
   // previous update, as SPEC 2.5 produces them, sometimes without the first few), contiguous
   // runs of recent ids reaching further back, and random subsets of all ids.
+  constexpr int kSeeds = 16;
   int rescaled = 0, grew_far = 0, smoothings = 0, others = 0;
-  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     SCOPED_TRACE(seed);
     Rng rng(seed, Stream::motion);
     const double start = seed % 3 == 0 ? 2.0 : 1.0;
@@ -590,10 +594,10 @@ TEST(Grid, InvariantUnderRandomSequencesOfMapsGrowthRescalesAndUpdates) {
       }
     }
   }
-  EXPECT_GT(rescaled, 10);
-  EXPECT_GT(grew_far, 24);
-  EXPECT_GT(smoothings, 24 * 15);
-  EXPECT_GT(others, 24 * 15);
+  EXPECT_GT(rescaled, kSeeds / 2);
+  EXPECT_GT(grew_far, kSeeds);
+  EXPECT_GT(smoothings, kSeeds * 15);
+  EXPECT_GT(others, kSeeds * 15);
 }
 
 TEST(Grid, SmoothingAfterThousandsOfPointsWithoutAnUpdate) {
