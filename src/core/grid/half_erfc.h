@@ -9,7 +9,7 @@ extern const double kHalfErfcTable[kHalfErfcIntervals][12];
 /// for every x, and decided by these few lines alone: the same bits on every platform, build type
 /// and C library (no libm call). On [0, 6.5) a table of degree-11 polynomials over intervals of
 /// 1/4 (see half_erfc.cpp); beyond 6.5 it returns 0 (the exact value is below 2e-20); for x < 0,
-/// 1 − ½·erfc(−x). About 30 % cheaper than std::erfc, whose exp calls dominate for |x| ≥ 1.25.
+/// 1 − ½·erfc(−x). About a quarter cheaper than std::erfc, whose exp calls dominate beyond 1.25.
 inline double half_erfc(double x) {
   const double a = x < 0.0 ? -x : x;
   double r = 0.0;
