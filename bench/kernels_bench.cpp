@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/behaviour/behaviour.h"
 #include "core/random/rng.h"
 #include "core/sim/simulation.h"
 #include "io/config.h"
@@ -150,6 +151,41 @@ void BM_Run(benchmark::State& state) {
                                                     benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Run)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+/// The behaviour alone (localisation, fixes and smoothing, grid mapping): a recorded 120 s
+/// random-walk run's per-step inputs replayed into a fresh Behaviour. Compared with BM_Run it
+/// shows the grid's share of a run.
+void BM_BehaviourReplay(benchmark::State& state) {
+  const World& w = worlds()[static_cast<std::size_t>(state.range(0))];
+  auto spec = std::make_shared<ScenarioSpec>(*w.spec);
+  spec->runtime = 120;
+  spec->strategy = "random-walk";
+  Simulation sim(spec, w.env, 1);
+  struct Input {
+    StepRecord record;
+    double phase;
+  };
+  std::vector<Input> inputs;
+  double phase = 0;
+  while (!sim.finished()) {
+    const StepRecord& r = sim.step();
+    phase = wrap_two_pi(phase + spec->detector.lidar_rate * sim.dt());
+    inputs.push_back({r, phase});
+  }
+  std::uint64_t fixes = 0;
+  for (auto _ : state) {
+    Behaviour b(spec->robot, spec->start, spec->grid);
+    for (const Input& in : inputs) {
+      b.update(in.record.step, in.record.command, in.record.motion, in.record.lidar, in.phase,
+               in.record.pose);
+    }
+    fixes += b.current().fix;
+    benchmark::DoNotOptimize(b.grid().completeness());
+  }
+  benchmark::DoNotOptimize(fixes);
+  state.SetLabel(w.name + ", " + std::to_string(sim.metrics().fixes) + " fixes");
+}
+BENCHMARK(BM_BehaviourReplay)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace scout

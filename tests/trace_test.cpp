@@ -59,8 +59,9 @@ TEST(Trace, EveryLineMatchesTheSpecAndTheGeometry) {
   for (const Polygon& w : wall_polygons(spec.environment.width, spec.environment.height)) {
     rings.push_back(w.vertices);
   }
-  const std::set<std::string> step_keys{"step",      "t",      "pose",     "cmd",
-                                        "requested", "actual", "collided", "lidar"};
+  const std::set<std::string> step_keys{
+      "step",  "t",      "pose", "cmd", "requested",    "actual",  "collided",
+      "lidar", "belief", "var",  "fix", "completeness", "accuracy"};
   double x = spec.start.position.x, y = spec.start.position.y;
   double heading = radians_to_degrees(spec.start.heading);
   int collided = 0;
@@ -138,7 +139,7 @@ TEST(Trace, GoldenHashOfAFixedScenario) {
                                      "0", "--trace", dir.file("g")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string trace = testing::read_file(dir.file("g"));
-  EXPECT_EQ(fnv1a64(trace), 0x279d217ace6bdc7bULL) << std::hex << fnv1a64(trace);
+  EXPECT_EQ(fnv1a64(trace), 0xf10854b05fe4e64eULL) << std::hex << fnv1a64(trace);
 }
 
 }  // namespace

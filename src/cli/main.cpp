@@ -15,6 +15,7 @@
 #include "io/config.h"
 #include "io/error.h"
 #include "io/json.h"
+#include "io/map.h"
 #include "io/trace.h"
 
 namespace scout {
@@ -27,6 +28,7 @@ struct RunOptions {
   std::optional<int> test;
   std::optional<double> runtime;
   std::string trace;
+  std::string map_out;
   bool json = false;
 };
 
@@ -37,7 +39,11 @@ struct RunOptions {
 
 std::string result_json(const Simulation& sim) {
   const RunMetrics& m = sim.metrics();
-  std::string s = R"({"sim_time":)";
+  std::string s = R"({"completeness":)";
+  io::append_number(s, m.completeness);
+  s += R"(,"accuracy":)";
+  io::append_number(s, m.accuracy);
+  s += R"(,"sim_time":)";
   io::append_number(s, m.sim_time);
   s += R"(,"steps":)";
   io::append_number(s, m.steps);
@@ -64,9 +70,10 @@ int run_command(const RunOptions& opt) {
     usage_error("--test " + std::to_string(*opt.test) + " is out of range: " + opt.config +
                 " has tests 0.." + std::to_string(config.tests - 1));
   }
-  // --trace describes one test: test 0 unless --test says otherwise.
+  // --trace and --map-out describe one test: test 0 unless --test says otherwise.
+  const bool one_test = opt.test || !opt.trace.empty() || !opt.map_out.empty();
   int first = opt.test.value_or(0);
-  int last = opt.test || !opt.trace.empty() ? first : config.tests - 1;
+  int last = one_test ? first : config.tests - 1;
 
   const auto shared_spec = std::make_shared<const ScenarioSpec>(spec);
   const auto env = build_environment(spec.environment);
@@ -105,12 +112,14 @@ int run_command(const RunOptions& opt) {
       std::printf("%s\n", result_json(sim).c_str());
     } else {
       std::printf(
-          "test %d: seed %llu, %llu steps, %llu collisions, path %.3f units, %.4f s wall"
-          " (%.0f× real time)\n",
-          test, static_cast<unsigned long long>(seed), static_cast<unsigned long long>(m.steps),
-          static_cast<unsigned long long>(m.collisions), m.path_length, wall,
+          "test %d: seed %llu, completeness %.4f, accuracy %.4f, %llu steps, %llu collisions,"
+          " %llu fixes, path %.3f units, %.4f s wall (%.0f× real time)\n",
+          test, static_cast<unsigned long long>(seed), m.completeness, m.accuracy,
+          static_cast<unsigned long long>(m.steps), static_cast<unsigned long long>(m.collisions),
+          static_cast<unsigned long long>(m.fixes), m.path_length, wall,
           wall > 0 ? m.sim_time / wall : 0.0);
     }
+    if (!opt.map_out.empty()) io::write_map(opt.map_out, sim);
     std::fflush(stdout);
   }
   if (trace) trace->commit();
@@ -146,6 +155,8 @@ int main_impl(int argc, char** argv) {
   run_cmd->add_option("--runtime", run.runtime,
                       "simulated seconds per test (overrides the config)");
   run_cmd->add_option("--trace", run.trace, "write a JSON Lines trace of one test to FILE");
+  run_cmd->add_option("--map-out", run.map_out,
+                      "write the final grid map of one test to PREFIX.json");
   run_cmd->add_flag("--json", run.json, "print one JSON object per test on stdout");
 
   std::string validate_path;

@@ -54,7 +54,23 @@ std::string trace_line(const StepRecord& r) {
   append_number(s, r.lidar.range);
   s += R"(,"beacon":)";
   append_bool(s, r.lidar.beacon);
-  s += "}}";
+  s += R"(},"belief":[)";
+  append_number(s, r.belief.position.x);
+  s += ',';
+  append_number(s, r.belief.position.y);
+  s += ',';
+  append_number(s, radians_to_degrees(r.belief.heading));
+  s += R"(],"var":[)";
+  append_number(s, r.var_x);
+  s += ',';
+  append_number(s, r.var_y);
+  s += R"(],"fix":)";
+  append_bool(s, r.fix);
+  s += R"(,"completeness":)";
+  append_number(s, r.completeness);
+  s += R"(,"accuracy":)";
+  append_number(s, r.accuracy);
+  s += '}';
   return s;
 }
 

@@ -8,7 +8,6 @@
 
 #include "core/check.h"
 #include "core/grid/half_erfc.h"
-#include "core/sim/scenario.h"
 
 namespace scout {
 namespace {

@@ -11,7 +11,12 @@
 
 namespace scout {
 
-struct GridParams;  // core/sim/scenario.h
+/// The grid model's parameters (SPEC 2.6), validated by the config loader.
+struct GridParams {
+  double start_gran = 2.0;  ///< Initial cell size, units.
+  double min_gran = 0.5;    ///< Smallest cell size, units.
+  double split = 0.5;       ///< Halve the cell size when a cell and a neighbour exceed this.
+};
 
 /// A mapped measurement: the mean and per-axis variances (units²) of one obstacle point.
 struct MappedPoint {

@@ -6,6 +6,7 @@
 
 #include "core/detector/detector.h"
 #include "core/geometry/vec2.h"
+#include "core/grid/grid.h"
 #include "core/robot/robot.h"
 #include "core/strategy/strategy.h"
 
@@ -23,13 +24,6 @@ struct EnvironmentSpec {
   double width = 50.0;
   double height = 50.0;
   std::vector<ObstacleSpec> obstacles;
-};
-
-/// The grid model's parameters (SPEC 2.6), used by the behaviour.
-struct GridParams {
-  double start_gran = 2.0;  ///< Initial cell size, units.
-  double min_gran = 0.5;    ///< Smallest cell size, units.
-  double split = 0.5;       ///< Halve the cell size when a cell and a neighbour exceed this.
 };
 
 /// Everything a run needs, in plain validated values (internal units: radians).

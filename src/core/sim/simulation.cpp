@@ -62,8 +62,10 @@ Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
       strategy_rng_(seed, Stream::strategy),
       sensor_rng_(seed, Stream::sensor),
       strategy_(make_strategy(*spec_)),
-      pose_(spec_->start) {
+      pose_(spec_->start),
+      behaviour_(spec_->robot, spec_->start, spec_->grid) {
   last_.pose = pose_;
+  last_.belief = pose_;
 }
 
 const StepRecord& Simulation::step() {
@@ -73,7 +75,7 @@ const StepRecord& Simulation::step() {
   r.time = static_cast<double>(r.step) * dt_;
 
   // 1. The strategy decides from its read-only view; the amount is clamped to one step's worth.
-  const StrategyView view{spec_->robot, dt_, last_.step, bumped};
+  const StrategyView view{spec_->robot, dt_, last_.step, bumped, behaviour_};
   Command c = strategy_->decide(view, strategy_rng_);
   const bool turn = c.kind == CommandKind::left || c.kind == CommandKind::right;
   const double cap = turn ? view.max_turn() : view.max_move();
@@ -90,7 +92,26 @@ const StepRecord& Simulation::step() {
                     wrap_two_pi(pose_.heading + beam_phase_), sensor_rng_);
   r.pose = pose_;
 
-  // 5. Metrics.
+  // 4. The behaviour: belief, beacon fix and smoothing, mapping.
+  behaviour_.update(r.step, c, r.motion, r.lidar, beam_phase_, pose_);
+  const BeliefRecord& belief = behaviour_.current();
+  r.belief = {belief.position, belief.heading};
+  r.var_x = belief.var_x;
+  r.var_y = belief.var_y;
+  r.fix = belief.fix;
+  r.completeness = behaviour_.grid().completeness();
+  r.accuracy = behaviour_.grid().accuracy();
+
+  // 5. Metrics, and the per-second feedback sample when this step reaches a whole second.
+  if (r.fix) ++metrics_.fixes;
+  metrics_.completeness = r.completeness;
+  metrics_.accuracy = r.accuracy;
+  const auto second = [&](std::uint64_t k) {
+    return static_cast<std::uint64_t>(std::floor(static_cast<double>(k) * dt_ + 1e-9));
+  };
+  if (second(r.step) > second(r.step - 1)) {
+    samples_.push_back({static_cast<double>(second(r.step)), r.completeness, r.accuracy});
+  }
   metrics_.steps = r.step;
   metrics_.sim_time = r.time;
   if (r.motion.collided) ++metrics_.collisions;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "core/behaviour/behaviour.h"
 #include "core/detector/detector.h"
 #include "core/robot/robot.h"
 #include "core/sim/scenario.h"
@@ -28,14 +29,23 @@ struct StepRecord {
   Command command;
   Motion motion;
   LidarReading lidar;
+  Pose belief;         ///< Believed pose after the step (the fixed pose on a beacon fix).
+  double var_x = 0.0;  ///< Belief variances after the step, units².
+  double var_y = 0.0;
+  bool fix = false;           ///< The beam hit a beacon: belief fixed and the path smoothed.
+  double completeness = 0.0;  ///< The grid's feedback after the step (SPEC 2.6).
+  double accuracy = 0.0;
 };
 
-/// The metrics of a run so far (SPEC 2.10; the grid's completeness and accuracy join in issue 3).
+/// The metrics of a run so far (SPEC 2.10).
 struct RunMetrics {
   std::uint64_t steps = 0;
   std::uint64_t collisions = 0;  ///< Moves undone.
   double path_length = 0.0;      ///< True distance travelled, units.
   double sim_time = 0.0;         ///< Seconds simulated.
+  double completeness = 0.0;     ///< The grid's, after the last step.
+  double accuracy = 0.0;
+  std::uint64_t fixes = 0;  ///< Beacon fixes.
 };
 
 /// One test: the mutable state of a run (true pose, beam phase, random streams, strategy state,
@@ -58,6 +68,9 @@ class Simulation {
   const StepRecord& last() const { return last_; }
   const RunMetrics& metrics() const { return metrics_; }
   const Environment& environment() const { return *env_; }
+  const Behaviour& behaviour() const { return behaviour_; }
+  /// Completeness and accuracy at each whole simulated second (SPEC 2.10).
+  const std::vector<MapSample>& samples() const { return samples_; }
   const ScenarioSpec& spec() const { return *spec_; }
 
  private:
@@ -72,8 +85,10 @@ class Simulation {
   std::unique_ptr<Strategy> strategy_;
   Pose pose_;
   double beam_phase_ = 0.0;  ///< φ, radians relative to the heading.
+  Behaviour behaviour_;
   StepRecord last_;
   RunMetrics metrics_;
+  std::vector<MapSample> samples_;
 };
 
 }  // namespace scout

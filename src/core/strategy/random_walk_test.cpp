@@ -1,5 +1,7 @@
 #include "core/strategy/random_walk.h"
 
+#include "core/behaviour/behaviour.h"
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -26,10 +28,11 @@ class RandomWalk : public ::testing::Test {
   std::unique_ptr<Strategy> walk = info->make(default_params(*info));
   RobotParams robot;
   Rng rng{8, Stream::strategy};
+  Behaviour behaviour{robot, Pose{}, GridParams{}};
 };
 
 TEST_F(RandomWalk, DrivesForwardUntilABumpThenTurnsLeftWithinTheRange) {
-  StrategyView view{robot, 0.1, 0, false};
+  StrategyView view{robot, 0.1, 0, false, behaviour};
   for (int i = 0; i < 5; ++i) {
     const Command c = walk->decide(view, rng);
     EXPECT_EQ(c.kind, CommandKind::forward);
@@ -59,7 +62,7 @@ TEST_F(RandomWalk, ParameterCheckRejectsInvertedRange) {
 }
 
 TEST_F(RandomWalk, BacksOffWhenATurnIsBlockedAndRetriesIt) {
-  StrategyView view{robot, 0.1, 0, false};
+  StrategyView view{robot, 0.1, 0, false, behaviour};
   EXPECT_EQ(walk->decide(view, rng).kind, CommandKind::forward);
   view.bumped = true;  // the forward move hit
   const Command t1 = walk->decide(view, rng);

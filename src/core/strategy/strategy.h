@@ -14,15 +14,20 @@
 #include "core/robot/robot.h"
 
 namespace scout {
+class Behaviour;
+}
 
-/// The read-only view of the behaviour a strategy decides from (SPEC 2.8). It never shows the
-/// true pose or the world. The behaviour's belief, grid and collision query join it as they are
-/// built (issue 3).
+namespace scout {
+
+/// The read-only view of the behaviour a strategy decides from (SPEC 2.8): the robot's static
+/// properties, the step, the bump sensor and the behaviour (belief, variances, grid, collision
+/// query; core/behaviour/behaviour.h). It never shows the true pose or the world.
 struct StrategyView {
   const RobotParams& robot;
   double dt = 0.0;         ///< Seconds per step.
   std::uint64_t step = 0;  ///< Steps completed before this one.
   bool bumped = false;     ///< The previous command collided and was undone (bump sensor).
+  const Behaviour& behaviour;
 
   /// The largest translation one step may request, units.
   double max_move() const { return robot.move_rate * dt; }

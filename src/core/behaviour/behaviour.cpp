@@ -1,0 +1,58 @@
+#include "core/behaviour/behaviour.h"
+
+namespace scout {
+
+Behaviour::Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid)
+    : robot_(robot), localisation_(start, robot.noise), grid_(grid), point_of_record_(1) {}
+
+void Behaviour::update(std::uint64_t step, const Command& command, const Motion& motion,
+                       const LidarReading& lidar, double beam_phase, const Pose& truth) {
+  localisation_.step(step, command, motion, lidar.range, beam_phase);
+  point_of_record_.emplace_back();
+  if (lidar.range && lidar.beacon) {
+    const auto [first, last] = localisation_.fix(truth);
+    // Records [first, last − 1) were smoothed; the last is this step's, not mapped yet.
+    updates_.clear();
+    const auto records = localisation_.records();
+    for (std::size_t k = first; k + 1 < last; ++k) {
+      if (!point_of_record_[k]) continue;
+      const BeliefRecord& r = records[k];
+      updates_.push_back({*point_of_record_[k], *r.measured_point(), r.var_x, r.var_y});
+    }
+    if (!updates_.empty()) grid_.update_points(updates_);
+  }
+  const BeliefRecord& now = localisation_.current();
+  if (const auto p = now.measured_point()) {
+    point_of_record_.back() = grid_.map_point(*p, now.var_x, now.var_y);
+  }
+}
+
+Pose Behaviour::belief() const {
+  const BeliefRecord& r = localisation_.current();
+  return {r.position, r.heading};
+}
+
+double Behaviour::collision(const Command& move) const {
+  const Pose before = belief();
+  Pose after = before;
+  switch (move.kind) {
+    case CommandKind::forward:
+      after.position = before.position + move.amount * direction(before.heading);
+      break;
+    case CommandKind::backward:
+      after.position = before.position - move.amount * direction(before.heading);
+      break;
+    case CommandKind::left:
+      after.heading = wrap_two_pi(before.heading + move.amount);
+      break;
+    case CommandKind::right:
+      after.heading = wrap_two_pi(before.heading - move.amount);
+      break;
+    case CommandKind::none:
+      return 0.0;
+  }
+  return grid_.collision(footprint(before, robot_.width, robot_.height),
+                         footprint(after, robot_.width, robot_.height));
+}
+
+}  // namespace scout

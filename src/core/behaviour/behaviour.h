@@ -1,0 +1,55 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/behaviour/localisation.h"
+#include "core/detector/detector.h"
+#include "core/grid/grid.h"
+#include "core/robot/robot.h"
+#include "core/sim/scenario.h"
+
+namespace scout {
+
+/// One sample of the map's feedback (SPEC 2.10), taken once per simulated second.
+struct MapSample {
+  double time = 0.0;  ///< Seconds.
+  double completeness = 0.0;
+  double accuracy = 0.0;
+};
+
+/// The robot's mind (SPEC 2.5–2.7, seed 3.4): its belief about where it is and the grid map it
+/// builds from its measurements, kept consistent with each other through beacon fixes.
+class Behaviour {
+ public:
+  Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid);
+
+  /// SPEC 2.4 step 4 for one step: dead reckoning for the executed command; if the beam hit a
+  /// beacon, the fix (belief := `truth`, the seed's simplification) and backward smoothing, with
+  /// the smoothed records' points re-derived and remapped; then the new measured point mapped.
+  void update(std::uint64_t step, const Command& command, const Motion& motion,
+              const LidarReading& lidar, double beam_phase, const Pose& truth);
+
+  /// The believed pose now.
+  Pose belief() const;
+  const BeliefRecord& current() const { return localisation_.current(); }
+  const Localisation& localisation() const { return localisation_; }
+  const GridModel& grid() const { return grid_; }
+
+  /// The collision query (SPEC 2.7, eqs. 3.12–3.13) for a move from the believed pose:
+  /// min(1, Σ p over the cells the footprint would newly cover). 0 for `none`.
+  double collision(const Command& move) const;
+
+  /// The grid point id of each record's measurement (nullopt where there was none).
+  const std::vector<std::optional<std::size_t>>& point_ids() const { return point_of_record_; }
+
+ private:
+  RobotParams robot_;
+  Localisation localisation_;
+  GridModel grid_;
+  std::vector<std::optional<std::size_t>> point_of_record_;
+  std::vector<PointUpdate> updates_;  ///< Scratch for smoothing.
+};
+
+}  // namespace scout

@@ -1,0 +1,62 @@
+#include "io/map.h"
+
+#include "io/atomic_file.h"
+#include "io/json.h"
+
+namespace scout::io {
+
+std::string map_json(const Simulation& sim) {
+  const GridModel& grid = sim.behaviour().grid();
+  std::string s = R"({"format":"scout-grid","version":1,"origin":[)";
+  append_number(s, grid.i0() * grid.cell_size());
+  s += ',';
+  append_number(s, grid.j0() * grid.cell_size());
+  s += R"(],"cell":)";
+  append_number(s, grid.cell_size());
+  s += R"(,"size":[)";
+  append_number(s, static_cast<std::uint64_t>(grid.columns()));
+  s += ',';
+  append_number(s, static_cast<std::uint64_t>(grid.rows()));
+  s += R"(],"p":[)";
+  std::vector<double> values;
+  grid.copy_values(values);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (k > 0) s += ',';
+    append_number(s, values[k]);
+  }
+  s += R"(],"points":[)";
+  const auto records = sim.behaviour().localisation().records();
+  const auto& ids = sim.behaviour().point_ids();
+  const auto points = grid.points();
+  bool first = true;
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    if (!ids[k]) continue;
+    const MappedPoint& p = points[*ids[k]];
+    s += first ? "[" : ",[";
+    first = false;
+    append_number(s, records[k].step);
+    s += ',';
+    append_number(s, p.mean.x);
+    s += ',';
+    append_number(s, p.mean.y);
+    s += ',';
+    append_number(s, p.var_x);
+    s += ',';
+    append_number(s, p.var_y);
+    s += ']';
+  }
+  s += R"(],"completeness":)";
+  append_number(s, grid.completeness());
+  s += R"(,"accuracy":)";
+  append_number(s, grid.accuracy());
+  s += "}\n";
+  return s;
+}
+
+void write_map(const std::string& prefix, const Simulation& sim) {
+  AtomicFile file(prefix + ".json");
+  file.write(map_json(sim));
+  file.commit();
+}
+
+}  // namespace scout::io
