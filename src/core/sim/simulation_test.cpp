@@ -181,3 +181,70 @@ TEST(Simulation, InvalidSpecsAreRejectedByAlwaysOnChecks) {
 
 }  // namespace
 }  // namespace scout
+
+namespace scout {
+namespace {
+
+// The wiring of SPEC 2.4 step 4: after a run with many fixes, every record's measured point, as
+// re-derived from its current (smoothed) position, is exactly the grid's point for it, and the
+// grid equals a fresh one built from those points.
+TEST(Simulation, GridHoldsEveryRecordsCurrentPoint) {
+  const auto spec = small_world();
+  const auto env = build_environment(spec->environment);
+  Simulation sim(spec, env, 21);
+  while (!sim.finished()) sim.step();
+  ASSERT_GT(sim.metrics().fixes, 10u);
+  const Behaviour& b = sim.behaviour();
+  const auto records = b.localisation().records();
+  const auto points = b.grid().points();
+  GridModel fresh(spec->grid);
+  std::size_t mapped = 0, smoothed = 0;
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const auto p = records[k].measured_point();
+    ASSERT_EQ(p.has_value(), b.point_ids()[k].has_value()) << k;
+    if (!p) continue;
+    const MappedPoint& g = points[*b.point_ids()[k]];
+    ASSERT_EQ(g.mean, *p) << "record " << k;
+    ASSERT_EQ(g.var_x, records[k].var_x);
+    ASSERT_EQ(g.var_y, records[k].var_y);
+    fresh.map_point(g.mean, g.var_x, g.var_y);
+    ++mapped;
+    smoothed += records[k].var_x > 0 && k + 1 < records.size() && records[k + 1].var_x == 0;
+  }
+  EXPECT_EQ(mapped, points.size());
+  EXPECT_GT(smoothed, 0u);
+  // Mapped afresh in id order the points reach the same granularity here (the split rule sees
+  // them in the same order), and then every cell is equal.
+  ASSERT_EQ(fresh.cell_size(), b.grid().cell_size());
+  std::vector<double> a, c;
+  b.grid().copy_values(a);
+  fresh.copy_values(c);
+  EXPECT_EQ(a, c);
+  EXPECT_EQ(b.grid().completeness(), fresh.completeness());
+  // The per-second samples: one per whole second, each the state at that step.
+  ASSERT_EQ(sim.samples().size(), 60u);
+  EXPECT_EQ(sim.samples().back().time, 60.0);
+  EXPECT_EQ(sim.samples().back().completeness, sim.metrics().completeness);
+}
+
+TEST(Behaviour, CollisionQueryUsesTheBeliefAndTheGrid) {
+  RobotParams robot;
+  robot.width = 2;
+  robot.height = 1;
+  robot.noise = 0;
+  Behaviour b(robot, {{5, 5}, 0}, GridParams{0.5, 0.5, 1.0});
+  // Certain readings straight ahead map a wall of cells at x ∈ [6.5, 7).
+  for (int k = 0; k < 20; ++k) {
+    LidarReading reading;
+    reading.range = 1.6;
+    reading.angle = 0;
+    b.update(static_cast<std::uint64_t>(k + 1), Command::none(), {}, reading, 0.0, {{5, 5}, 0});
+  }
+  EXPECT_EQ(b.collision(Command::forward(0.2)), 0.0);  // front reaches 6.2: free cells
+  EXPECT_EQ(b.collision(Command::forward(0.6)), 1.0);  // front reaches 6.6: the wall, clamped
+  EXPECT_EQ(b.collision(Command::backward(0.6)), 0.0);
+  EXPECT_EQ(b.collision(Command::none()), 0.0);
+}
+
+}  // namespace
+}  // namespace scout
