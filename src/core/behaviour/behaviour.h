@@ -41,6 +41,12 @@ class Behaviour {
   /// min(1, Σ p over the cells the footprint would newly cover). 0 for `none`.
   double collision(const Command& move) const;
 
+  /// Reserves room for `steps` more steps of records.
+  void reserve(std::size_t steps) {
+    localisation_.reserve(steps);
+    point_of_record_.reserve(point_of_record_.size() + steps);
+  }
+
   /// The grid point id of each record's measurement (nullopt where there was none).
   const std::vector<std::optional<std::size_t>>& point_ids() const { return point_of_record_; }
 

@@ -60,6 +60,10 @@ class Localisation {
   /// position and variance changed (the fixed record included).
   std::pair<std::size_t, std::size_t> fix(const Pose& truth);
 
+  /// Reserves room for `steps` more records (a run knows its length), so recording never moves
+  /// the history.
+  void reserve(std::size_t steps) { records_.reserve(records_.size() + steps); }
+
   const BeliefRecord& current() const { return records_.back(); }
   std::span<const BeliefRecord> records() const { return records_; }
   double eta() const { return eta_; }

@@ -66,6 +66,8 @@ Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
       behaviour_(spec_->robot, spec_->start, spec_->grid) {
   last_.pose = pose_;
   last_.belief = pose_;
+  // Room for the records of a typical run up front (capped: a run of hours grows as it goes).
+  behaviour_.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(total_steps_, 1u << 16)));
 }
 
 const StepRecord& Simulation::step() {
