@@ -33,24 +33,11 @@ Pose Behaviour::belief() const {
 }
 
 double Behaviour::collision(const Command& move) const {
+  if (move.kind == CommandKind::none) return 0.0;
   const Pose before = belief();
-  Pose after = before;
-  switch (move.kind) {
-    case CommandKind::forward:
-      after.position = before.position + move.amount * direction(before.heading);
-      break;
-    case CommandKind::backward:
-      after.position = before.position - move.amount * direction(before.heading);
-      break;
-    case CommandKind::left:
-      after.heading = wrap_two_pi(before.heading + move.amount);
-      break;
-    case CommandKind::right:
-      after.heading = wrap_two_pi(before.heading - move.amount);
-      break;
-    case CommandKind::none:
-      return 0.0;
-  }
+  const IntendedMotion m = intended_motion(before.heading, move);
+  const Pose after{before.position + m.displacement,
+                   m.turn != 0.0 ? wrap_two_pi(before.heading + m.turn) : before.heading};
   return grid_.collision(footprint(before, robot_.width, robot_.height),
                          footprint(after, robot_.width, robot_.height));
 }

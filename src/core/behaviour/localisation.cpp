@@ -34,27 +34,17 @@ void Localisation::step(std::uint64_t step, const Command& command, const Motion
   r.heading = prev.heading;
   r.var_x = prev.var_x;
   r.var_y = prev.var_y;
-  if (!motion.collided) {
-    switch (command.kind) {
-      case CommandKind::forward:
-      case CommandKind::backward: {
-        // The belief moves by the requested length along the believed heading.
-        const double sign = command.kind == CommandKind::forward ? 1.0 : -1.0;
-        r.displacement = (sign * motion.requested) * direction(r.heading);
-        r.position = r.position + r.displacement;
-        r.increment = eta_ * motion.requested;
-        r.var_x += r.increment;
-        r.var_y += r.increment;
-        break;
-      }
-      case CommandKind::left:
-        r.heading = wrap_two_pi(r.heading + motion.requested);
-        break;
-      case CommandKind::right:
-        r.heading = wrap_two_pi(r.heading - motion.requested);
-        break;
-      case CommandKind::none:
-        break;
+  if (!motion.collided && command.kind != CommandKind::none) {
+    // The belief moves by the requested amount along the believed heading; only translations
+    // add variance.
+    const IntendedMotion m = intended_motion(r.heading, {command.kind, motion.requested});
+    r.displacement = m.displacement;
+    r.position = r.position + m.displacement;
+    if (m.turn != 0.0) r.heading = wrap_two_pi(r.heading + m.turn);
+    if (command.kind == CommandKind::forward || command.kind == CommandKind::backward) {
+      r.increment = eta_ * motion.requested;
+      r.var_x += r.increment;
+      r.var_y += r.increment;
     }
   }
   r.range = range;

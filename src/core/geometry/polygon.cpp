@@ -99,13 +99,6 @@ bool strictly_inside(std::span<const Vec2> poly, Vec2 p) {
   return inside;
 }
 
-bool segments_cross_properly(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const double o1 = orient(a, b, c), o2 = orient(a, b, d);
-  const double o3 = orient(c, d, a), o4 = orient(c, d, b);
-  return ((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) &&
-         ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0));
-}
-
 double intersection_area(std::span<const Vec2> subject, std::span<const Vec2> convex) {
   std::vector<Vec2> current(subject.begin(), subject.end());
   std::vector<Vec2> next;

@@ -22,10 +22,6 @@ std::optional<std::string> polygon_defect(std::span<const Vec2> vertices);
 /// True when p lies strictly inside the simple polygon (points on its boundary are outside).
 bool strictly_inside(std::span<const Vec2> polygon, Vec2 p);
 
-/// True when closed segments ab and cd cross at a single point interior to both (each segment's
-/// endpoints lie strictly on opposite sides of the other's line).
-bool segments_cross_properly(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
-
 /// Area of the intersection of a simple polygon with a convex polygon (Sutherland–Hodgman clip of
 /// `subject` by each edge of `convex`; exact in real arithmetic even for a concave subject).
 double intersection_area(std::span<const Vec2> subject, std::span<const Vec2> convex);

@@ -20,6 +20,22 @@ std::string_view command_name(CommandKind kind) {
   return "none";
 }
 
+IntendedMotion intended_motion(double heading, const Command& command) {
+  switch (command.kind) {
+    case CommandKind::forward:
+      return {command.amount * direction(heading), 0.0};
+    case CommandKind::backward:
+      return {(-command.amount) * direction(heading), 0.0};
+    case CommandKind::left:
+      return {{}, command.amount};
+    case CommandKind::right:
+      return {{}, -command.amount};
+    case CommandKind::none:
+      break;
+  }
+  return {};
+}
+
 std::array<Vec2, 4> footprint(const Pose& pose, double width, double height) {
   return footprint(pose.position, direction(pose.heading), width, height);
 }

@@ -44,6 +44,14 @@ struct Motion {
   bool collided = false;   ///< The move overlapped an obstacle and was undone exactly.
 };
 
+/// What a command does when executed exactly as requested (no noise, no collision): the robot's
+/// own model of its motion, used by dead reckoning and by the collision query.
+struct IntendedMotion {
+  Vec2 displacement;  ///< Along the heading, units (zero for turns).
+  double turn = 0.0;  ///< Change of heading, radians (+ left, − right).
+};
+IntendedMotion intended_motion(double heading, const Command& command);
+
 /// The four corners, counter-clockwise, of the footprint at `pose`: `width` along the heading,
 /// `height` across it, centred on the position. Corner 0 is front-right.
 std::array<Vec2, 4> footprint(const Pose& pose, double width, double height);
