@@ -34,6 +34,17 @@ void append_bool(std::string& out, bool v) {
   out += v ? "true" : "false";
 }
 
+void append_numbers(std::string& out, std::initializer_list<double> values) {
+  out += '[';
+  bool first = true;
+  for (double v : values) {
+    if (!first) out += ',';
+    first = false;
+    append_number(out, v);
+  }
+  out += ']';
+}
+
 void append_string(std::string& out, std::string_view s) {
   static constexpr char kHex[] = "0123456789abcdef";
   out += '"';

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +15,8 @@ void append_number(std::string& out, std::uint64_t v);
 /// Appends `v` or `null`.
 void append_number(std::string& out, std::optional<double> v);
 void append_bool(std::string& out, bool v);
+/// Appends a JSON array of numbers, `[a,b,…]`.
+void append_numbers(std::string& out, std::initializer_list<double> values);
 /// Appends a JSON string literal with the required escapes.
 void append_string(std::string& out, std::string_view s);
 

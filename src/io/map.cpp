@@ -7,11 +7,9 @@ namespace scout::io {
 
 std::string map_json(const Simulation& sim) {
   const GridModel& grid = sim.behaviour().grid();
-  std::string s = R"({"format":"scout-grid","version":1,"origin":[)";
-  append_number(s, grid.i0() * grid.cell_size());
-  s += ',';
-  append_number(s, grid.j0() * grid.cell_size());
-  s += R"(],"cell":)";
+  std::string s = R"({"format":"scout-grid","version":1,"origin":)";
+  append_numbers(s, {grid.i0() * grid.cell_size(), grid.j0() * grid.cell_size()});
+  s += R"(,"cell":)";
   append_number(s, grid.cell_size());
   s += R"(,"size":[)";
   append_number(s, static_cast<std::uint64_t>(grid.columns()));
@@ -32,18 +30,9 @@ std::string map_json(const Simulation& sim) {
   for (std::size_t k = 0; k < records.size(); ++k) {
     if (!ids[k]) continue;
     const MappedPoint& p = points[*ids[k]];
-    s += first ? "[" : ",[";
+    if (!first) s += ',';
     first = false;
-    append_number(s, records[k].step);
-    s += ',';
-    append_number(s, p.mean.x);
-    s += ',';
-    append_number(s, p.mean.y);
-    s += ',';
-    append_number(s, p.var_x);
-    s += ',';
-    append_number(s, p.var_y);
-    s += ']';
+    append_numbers(s, {static_cast<double>(records[k].step), p.mean.x, p.mean.y, p.var_x, p.var_y});
   }
   s += R"(],"completeness":)";
   append_number(s, grid.completeness());
