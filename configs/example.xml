@@ -1,9 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!DOCTYPE root [
-<!ELEMENT root (tests, seed?, stepRate?, environment, robot, behaviour, display, results?)>
+<!ELEMENT root (tests, seed?, stepRate?, stuckDistance?, stuckTime?, environment, robot,
+  behaviour, display, results?)>
 <!ELEMENT tests (#PCDATA)>
 <!ELEMENT seed (#PCDATA)>
 <!ELEMENT stepRate (#PCDATA)>
+<!ELEMENT stuckDistance (#PCDATA)>
+<!ELEMENT stuckTime (#PCDATA)>
 <!ELEMENT results (#PCDATA)>
 <!ELEMENT environment (polygon*)>
 <!ATTLIST environment
@@ -32,11 +35,12 @@
 <!ATTLIST detector
   maxRange CDATA #IMPLIED
   rangeNoise CDATA #IMPLIED>
-<!ELEMENT behaviour (grid, strategy, param*)>
+<!ELEMENT behaviour (grid, collisionThreshold?, strategy, param*)>
 <!ELEMENT grid (startGran, minGran, split)>
 <!ELEMENT startGran (#PCDATA)>
 <!ELEMENT minGran (#PCDATA)>
 <!ELEMENT split (#PCDATA)>
+<!ELEMENT collisionThreshold (#PCDATA)>
 <!ELEMENT strategy (#PCDATA)>
 <!ELEMENT param EMPTY>
 <!ATTLIST param

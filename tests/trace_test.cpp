@@ -36,12 +36,22 @@ TEST(Trace, EveryLineMatchesTheSpecAndTheGeometry) {
   testing::TempDir dir;
   const std::string config_path = testing::source_path("configs/cluttered.xml");
   const auto r = testing::run_scout({"run", config_path, "--headless", "--runtime", "30", "--seed",
-                                     "5", "--trace", dir.file("t.jsonl")});
+                                     "5", "--trace", dir.file("t.jsonl"), "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<json> lines = parse_lines(testing::read_file(dir.file("t.jsonl")));
   const io::Config config = io::load_config(config_path);
   const ScenarioSpec& spec = config.scenario;
-  ASSERT_EQ(lines.size(), 1u + 30 * 60);
+  // A line per step: 30 s at 60 Hz, or up to the early exit the summary reports.
+  const json summary = json::parse(r.out);
+  const std::uint64_t steps = summary["steps"];
+  ASSERT_EQ(lines.size(), 1u + steps);
+  if (summary["early_exit"]) {
+    EXPECT_LT(steps, 30u * 60);
+    EXPECT_DOUBLE_EQ(summary["exit_time"].get<double>(), lines.back()["t"].get<double>());
+  } else {
+    EXPECT_EQ(steps, 30u * 60);
+    EXPECT_TRUE(summary["exit_time"].is_null());
+  }
 
   const json& h = lines[0];
   EXPECT_EQ(keys(h), (std::set<std::string>{"format", "version", "seed", "step_rate", "robot",
@@ -139,7 +149,7 @@ TEST(Trace, GoldenHashOfAFixedScenario) {
                                      "0", "--trace", dir.file("g")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string trace = testing::read_file(dir.file("g"));
-  EXPECT_EQ(fnv1a64(trace), 0xf10854b05fe4e64eULL) << std::hex << fnv1a64(trace);
+  EXPECT_EQ(fnv1a64(trace), 0x5ab79ce2cbd66f40ULL) << std::hex << fnv1a64(trace);
 }
 
 }  // namespace

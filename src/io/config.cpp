@@ -400,12 +400,27 @@ Config load_config(const std::string& path) {
   if (const std::optional<XmlElement> rate = root.child("stepRate")) {
     scenario.step_rate = number(element_field(path, *rate), Sign::positive, kMaxStepRate);
   }
+  scenario.stuck_distance.reset();  // the robot's width
+  if (const std::optional<XmlElement> d = root.child("stuckDistance")) {
+    scenario.stuck_distance = number(element_field(path, *d), Sign::positive);
+  }
+  scenario.stuck_time = 10.0;
+  if (const std::optional<XmlElement> t = root.child("stuckTime")) {
+    scenario.stuck_time = number(element_field(path, *t), Sign::positive, kMaxRuntime);
+  }
 
   EnvironmentReader environments(path);
   scenario.environment = environments.read(required_child(path, root, "environment"), path);
   read_robot(scenario, required_child(path, root, "robot"), path);
   const XmlElement behaviour = required_child(path, root, "behaviour");
   read_grid(scenario, required_child(path, behaviour, "grid"), path);
+  scenario.collision_threshold = 0.0;
+  if (const std::optional<XmlElement> t = behaviour.child("collisionThreshold")) {
+    const Field f = element_field(path, *t);
+    const std::optional<double> v = parse_finite(f.text);
+    if (!v || !(*v >= 0.0 && *v <= 1.0)) f.fail("a finite number in [0, 1]");
+    scenario.collision_threshold = *v;
+  }
   read_strategy(scenario, behaviour, path);
 
   const XmlElement display = required_child(path, root, "display");

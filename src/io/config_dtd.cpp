@@ -7,10 +7,13 @@ namespace {
 // content model, plus Scout's optional extensions (see docs/config.md). Numbers are CDATA here
 // and checked by the loader, which also knows units, ranges and defaults.
 constexpr std::string_view kDtd =
-    R"dtd(<!ELEMENT root (tests, seed?, stepRate?, environment, robot, behaviour, display, results?)>
+    R"dtd(<!ELEMENT root (tests, seed?, stepRate?, stuckDistance?, stuckTime?, environment, robot,
+  behaviour, display, results?)>
 <!ELEMENT tests (#PCDATA)>
 <!ELEMENT seed (#PCDATA)>
 <!ELEMENT stepRate (#PCDATA)>
+<!ELEMENT stuckDistance (#PCDATA)>
+<!ELEMENT stuckTime (#PCDATA)>
 <!ELEMENT results (#PCDATA)>
 <!ELEMENT environment (polygon*)>
 <!ATTLIST environment
@@ -39,11 +42,12 @@ constexpr std::string_view kDtd =
 <!ATTLIST detector
   maxRange CDATA #IMPLIED
   rangeNoise CDATA #IMPLIED>
-<!ELEMENT behaviour (grid, strategy, param*)>
+<!ELEMENT behaviour (grid, collisionThreshold?, strategy, param*)>
 <!ELEMENT grid (startGran, minGran, split)>
 <!ELEMENT startGran (#PCDATA)>
 <!ELEMENT minGran (#PCDATA)>
 <!ELEMENT split (#PCDATA)>
+<!ELEMENT collisionThreshold (#PCDATA)>
 <!ELEMENT strategy (#PCDATA)>
 <!ELEMENT param EMPTY>
 <!ATTLIST param

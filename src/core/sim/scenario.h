@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,13 @@ struct ScenarioSpec {
   GridParams grid;
   std::string strategy = "random-walk";  ///< Canonical registered name.
   StrategyParams strategy_params;        ///< Resolved, defaults filled in.
+  double collision_threshold = 0.0;      ///< A move is blocked above this (SPEC 2.7).
   double step_rate = 60.0;               ///< Steps per simulated second.
   double runtime = 120.0;                ///< Simulated seconds per test.
+  /// Stuck detection (SPEC 2.9): a test exits early once the true position has stayed within
+  /// `stuck_distance` units (nullopt: the robot's width) for `stuck_time` seconds.
+  std::optional<double> stuck_distance;
+  double stuck_time = 10.0;
   std::uint64_t base_seed = 1;
 };
 

@@ -38,6 +38,9 @@ std::shared_ptr<const ScenarioSpec> checked(std::shared_ptr<const ScenarioSpec> 
   SCOUT_CHECK(spec != nullptr);
   SCOUT_CHECK(std::isfinite(spec->step_rate) && spec->step_rate > 0);
   SCOUT_CHECK(std::isfinite(spec->runtime) && spec->runtime > 0);
+  SCOUT_CHECK(std::isfinite(spec->stuck_time) && spec->stuck_time > 0);
+  SCOUT_CHECK(!spec->stuck_distance ||
+              (std::isfinite(*spec->stuck_distance) && *spec->stuck_distance > 0));
   return spec;
 }
 
@@ -63,7 +66,10 @@ Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
       sensor_rng_(seed, Stream::sensor),
       strategy_(make_strategy(*spec_)),
       pose_(spec_->start),
-      behaviour_(spec_->robot, spec_->start, spec_->grid) {
+      behaviour_(spec_->robot, spec_->start, spec_->grid),
+      stuck_(spec_->start.position, spec_->stuck_distance.value_or(spec_->robot.width),
+             static_cast<std::uint64_t>(
+                 std::clamp(std::round(spec_->stuck_time * spec_->step_rate), 1.0, 0x1p53))) {
   last_.pose = pose_;
   last_.belief = pose_;
   // Room for the records of a typical run up front (capped: a run of hours grows as it goes).
@@ -77,7 +83,8 @@ const StepRecord& Simulation::step() {
   r.time = static_cast<double>(r.step) * dt_;
 
   // 1. The strategy decides from its read-only view; the amount is clamped to one step's worth.
-  const StrategyView view{spec_->robot, dt_, last_.step, bumped, behaviour_};
+  const StrategyView view{spec_->robot, dt_,        last_.step,
+                          bumped,       behaviour_, spec_->collision_threshold};
   Command c = strategy_->decide(view, strategy_rng_);
   const bool turn = c.kind == CommandKind::left || c.kind == CommandKind::right;
   const double cap = turn ? view.max_turn() : view.max_move();
@@ -104,7 +111,8 @@ const StepRecord& Simulation::step() {
   r.completeness = behaviour_.grid().completeness();
   r.accuracy = behaviour_.grid().accuracy();
 
-  // 5. Metrics, and the per-second feedback sample when this step reaches a whole second.
+  // 5. Metrics, the per-second feedback sample when this step reaches a whole second, the stuck
+  // check.
   if (r.fix) ++metrics_.fixes;
   metrics_.completeness = r.completeness;
   metrics_.accuracy = r.accuracy;
@@ -118,6 +126,10 @@ const StepRecord& Simulation::step() {
   metrics_.sim_time = r.time;
   if (r.motion.collided) ++metrics_.collisions;
   metrics_.path_length += length(pose_.position - before);
+  if (stuck_.observe(r.step, pose_.position)) {
+    metrics_.early_exit = true;
+    metrics_.exit_time = r.time;
+  }
   last_ = r;
   return last_;
 }

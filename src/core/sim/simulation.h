@@ -9,6 +9,7 @@
 #include "core/detector/detector.h"
 #include "core/robot/robot.h"
 #include "core/sim/scenario.h"
+#include "core/sim/stuck.h"
 #include "core/strategy/strategy.h"
 #include "core/world/environment.h"
 
@@ -46,6 +47,8 @@ struct RunMetrics {
   double completeness = 0.0;     ///< The grid's, after the last step.
   double accuracy = 0.0;
   std::uint64_t fixes = 0;  ///< Beacon fixes.
+  bool early_exit = false;  ///< The robot was declared stuck (SPEC 2.9) and the test ended.
+  double exit_time = 0.0;   ///< When it was declared, seconds (meaningful when early_exit).
 };
 
 /// One test: the mutable state of a run (true pose, beam phase, random streams, strategy state,
@@ -58,8 +61,8 @@ class Simulation {
 
   /// Advances one step (SPEC 2.4: decide, execute, detect, record) and describes it.
   const StepRecord& step();
-  /// Whether the configured runtime has been simulated.
-  bool finished() const { return last_.step >= total_steps_; }
+  /// Whether the test is over: the configured runtime simulated, or the robot stuck.
+  bool finished() const { return metrics_.early_exit || last_.step >= total_steps_; }
 
   std::uint64_t seed() const { return seed_; }
   std::uint64_t total_steps() const { return total_steps_; }
@@ -69,6 +72,10 @@ class Simulation {
   const RunMetrics& metrics() const { return metrics_; }
   const Environment& environment() const { return *env_; }
   const Behaviour& behaviour() const { return behaviour_; }
+  /// The strategy, for its display state (read-only).
+  const Strategy& strategy() const { return *strategy_; }
+  /// The stuck detector's state (its anchor), for display.
+  const StuckDetector& stuck() const { return stuck_; }
   /// Completeness and accuracy at each whole simulated second (SPEC 2.10).
   const std::vector<MapSample>& samples() const { return samples_; }
   const ScenarioSpec& spec() const { return *spec_; }
@@ -86,6 +93,7 @@ class Simulation {
   Pose pose_;
   double beam_phase_ = 0.0;  ///< φ, radians relative to the heading.
   Behaviour behaviour_;
+  StuckDetector stuck_;
   StepRecord last_;
   RunMetrics metrics_;
   std::vector<MapSample> samples_;

@@ -31,6 +31,7 @@ bool same_bits(double a, double b) {
 
 TEST(Simulation, SameSeedSameStepsDifferentSeedDifferentSteps) {
   const auto spec = small_world();
+  spec->stuck_time = 1e6;  // the whole minute, even if the walk gets wedged
   const auto env = build_environment(spec->environment);
   Simulation a(spec, env, 42), b(spec, env, 42), c(spec, env, 43);
   bool differs = false;
@@ -244,6 +245,62 @@ TEST(Behaviour, CollisionQueryUsesTheBeliefAndTheGrid) {
   EXPECT_EQ(b.collision(Command::forward(0.6)), 1.0);  // front reaches 6.6: the wall, clamped
   EXPECT_EQ(b.collision(Command::backward(0.6)), 0.0);
   EXPECT_EQ(b.collision(Command::none()), 0.0);
+}
+
+/// A box 2.2 × 1.8 inside out: the 2 × 1.5 robot fits with 0.1 to spare lengthwise and
+/// 0.15 across, too narrow to turn (its half-diagonal is 1.25).
+std::shared_ptr<ScenarioSpec> wedged(const std::string& strategy) {
+  auto s = std::make_shared<ScenarioSpec>();
+  s->environment.name = "trap";
+  s->environment.width = 20;
+  s->environment.height = 10;
+  // A frame around the pocket [9, 11.2] × [4, 5.8]: four bars.
+  s->environment.obstacles = {
+      {{{8, 3}, {12.2, 3}, {12.2, 4}, {8, 4}}, false},
+      {{{8, 5.8}, {12.2, 5.8}, {12.2, 6.8}, {8, 6.8}}, false},
+      {{{8, 4}, {9, 4}, {9, 5.8}, {8, 5.8}}, false},
+      {{{11.2, 4}, {12.2, 4}, {12.2, 5.8}, {11.2, 5.8}}, false},
+  };
+  s->start = {{10.1, 4.9}, 0.0};
+  s->strategy = strategy;
+  s->runtime = 60;
+  return s;
+}
+
+TEST(Simulation, AWedgedRobotExitsEarlyAtExactlyTheStuckTime) {
+  for (const StrategyInfo& info : strategies()) {
+    SCOPED_TRACE(info.name);
+    const auto spec = wedged(info.name);
+    const auto env = build_environment(spec->environment);
+    ASSERT_FALSE(start_pose_defect(*env, spec->robot, spec->start));
+    Simulation run(spec, env, 5);
+    double farthest = 0;
+    while (!run.finished()) {
+      run.step();
+      farthest = std::max(farthest, length(run.pose().position - spec->start.position));
+    }
+    // It can never get 2 (its width) from where it started, so the anchor never moves and the
+    // test ends at step 10 s × 60 Hz = 600.
+    EXPECT_LT(farthest, 0.2);
+    EXPECT_TRUE(run.metrics().early_exit);
+    EXPECT_EQ(run.metrics().steps, 600u);
+    EXPECT_DOUBLE_EQ(run.metrics().exit_time, 10.0);
+    EXPECT_DOUBLE_EQ(run.metrics().sim_time, 10.0);
+  }
+}
+
+TEST(Simulation, StuckDistanceAndTimeAreConfigurable) {
+  auto spec = wedged("random-walk");
+  spec->stuck_time = 2.5;
+  const auto env = build_environment(spec->environment);
+  Simulation quick(spec, env, 5);
+  while (!quick.finished()) quick.step();
+  EXPECT_EQ(quick.metrics().steps, 150u);
+  spec = wedged("random-walk");
+  spec->stuck_distance = 0.01;  // the noisy jiggle in the pocket counts as moving
+  Simulation jiggle(spec, env, 5);
+  while (!jiggle.finished()) jiggle.step();
+  EXPECT_GT(jiggle.metrics().steps, 600u);
 }
 
 }  // namespace

@@ -12,22 +12,24 @@ class RandomWalk final : public Strategy {
 
   Command decide(const StrategyView& view, Rng& random) override {
     if (view.bumped) {
-      switch (last_.kind) {
-        case CommandKind::forward:  // hit something: pick an escape turn
-          remaining_ = random.uniform(min_turn_, max_turn_);
-          break;
-        case CommandKind::left:  // the turn was undone: back off a step, then retry it
-          remaining_ += last_.amount;
-          back_off_ = true;
-          break;
-        default:  // blocked behind as well: keep trying the turn
-          break;
+      if (escaping_) {
+        // The escape step was undone as well: try the next one (back, forward, right, back, …).
+        escape_ = last_.kind == CommandKind::backward  ? CommandKind::forward
+                  : last_.kind == CommandKind::forward ? CommandKind::right
+                                                       : CommandKind::backward;
+      } else if (last_.kind == CommandKind::forward) {  // hit something: pick an escape turn
+        remaining_ = random.uniform(min_turn_, max_turn_);
+      } else if (last_.kind == CommandKind::left) {  // the turn was undone: escape, then retry
+        remaining_ += last_.amount;
+        escape_ = CommandKind::backward;
       }
     }
+    escaping_ = escape_ != CommandKind::none;
     Command c;
-    if (back_off_) {
-      back_off_ = false;
-      c = Command::backward(view.max_move());
+    if (escaping_) {
+      const bool turn = escape_ == CommandKind::right;
+      c = {escape_, turn ? view.max_turn() : view.max_move()};
+      escape_ = CommandKind::none;
     } else if (remaining_ > 0.0) {
       const double a = std::min(remaining_, view.max_turn());
       remaining_ = a == remaining_ ? 0.0 : remaining_ - a;
@@ -43,8 +45,10 @@ class RandomWalk final : public Strategy {
   double min_turn_;         ///< radians
   double max_turn_;         ///< radians
   double remaining_ = 0.0;  ///< radians of the current escape turn still to do
-  bool back_off_ = false;   ///< the next command backs off one step
-  Command last_;            ///< the previous command, to know what a bump undid
+  /// The escape step to take next when a turn was undone (none: no escape pending).
+  CommandKind escape_ = CommandKind::none;
+  bool escaping_ = false;  ///< The previous command was an escape step.
+  Command last_;           ///< the previous command, to know what a bump undid
 };
 
 }  // namespace

@@ -83,5 +83,21 @@ TEST_F(RandomWalk, BacksOffWhenATurnIsBlockedAndRetriesIt) {
   EXPECT_LE(turned, degrees_to_radians(270) + 1e-12);
 }
 
+TEST_F(RandomWalk, CyclesThroughEscapeStepsWhileTheyAreUndone) {
+  StrategyView view{robot, 0.1, 0, false, behaviour};
+  EXPECT_EQ(walk->decide(view, rng).kind, CommandKind::forward);
+  view.bumped = true;  // from here on every command is undone
+  ASSERT_EQ(walk->decide(view, rng).kind, CommandKind::left);
+  const CommandKind expected[] = {CommandKind::backward, CommandKind::forward, CommandKind::right,
+                                  CommandKind::backward, CommandKind::forward};
+  for (CommandKind k : expected) {
+    const Command c = walk->decide(view, rng);
+    EXPECT_EQ(c.kind, k);
+    EXPECT_DOUBLE_EQ(c.amount, k == CommandKind::right ? degrees_to_radians(6) : 0.3);
+  }
+  view.bumped = false;  // the escape step worked: the left turn resumes
+  EXPECT_EQ(walk->decide(view, rng).kind, CommandKind::left);
+}
+
 }  // namespace
 }  // namespace scout

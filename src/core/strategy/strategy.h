@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/geometry/vec2.h"
+#include "core/grid/grid.h"
 #include "core/random/rng.h"
 #include "core/robot/robot.h"
 
@@ -28,11 +30,35 @@ struct StrategyView {
   std::uint64_t step = 0;  ///< Steps completed before this one.
   bool bumped = false;     ///< The previous command collided and was undone (bump sensor).
   const Behaviour& behaviour;
+  double collision_threshold = 0.0;  ///< A move is blocked when its collision exceeds this.
 
   /// The largest translation one step may request, units.
   double max_move() const { return robot.move_rate * dt; }
   /// The largest turn one step may request, radians.
   double max_turn() const { return robot.turn_rate * dt; }
+  /// Whether the collision query (SPEC 2.7) says `move`, from the believed pose, is blocked.
+  bool blocked(const Command& move) const;
+};
+
+/// A strategy's internal state for display (SPEC 2.8), read-only. Spans point into the strategy
+/// and stay valid until its next decide(). Members a strategy does not have stay empty.
+struct StrategyDisplay {
+  /// Wall following: the DDA cells up to the nearest non-zero one (at `tracker_cell` size).
+  std::span<const CellIndex> tracker;
+  double tracker_cell = 0.0;
+  /// Quadrant strategies: the count structure, `quadrant_columns` × `quadrant_rows` row-major
+  /// from the lowest y, laid over `quadrant_frame` (world units: the grid's extent when counted).
+  int quadrant_columns = 0;
+  int quadrant_rows = 0;
+  std::span<const std::uint32_t> quadrant_counts;
+  Aabb quadrant_frame;
+  /// Indices (into the counts) of the neighbours considered, and of the chosen one (-1: none).
+  std::span<const int> quadrant_neighbours;
+  int quadrant_chosen = -1;
+  /// The seek vector: from the believed position to the chosen quadrant's centre, world units.
+  std::optional<Vec2> seek;
+  /// One line of decision state for the debug panel, e.g. "turning left, remaining 2.4".
+  std::string status;
 };
 
 /// An exploration strategy: one instance per run, holding that run's decision state.
@@ -41,6 +67,8 @@ class Strategy {
   virtual ~Strategy() = default;
   /// Exactly one command for this step. Its amount is clamped to the step's maximum.
   virtual Command decide(const StrategyView& view, Rng& random) = 0;
+  /// The state to draw; the default shows nothing but the status line.
+  virtual StrategyDisplay display() const { return {}; }
 };
 
 /// A numeric tunable of a strategy, set in the config with <param name=… value=…/>.

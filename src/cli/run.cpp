@@ -1,0 +1,151 @@
+// `scout run CONFIG`: a config's tests in sequence (the seed's automation, thesis 3.6.2).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/command.h"
+#include "core/random/rng.h"
+#include "core/sim/simulation.h"
+#include "io/atomic_file.h"
+#include "io/config.h"
+#include "io/json.h"
+#include "io/map.h"
+#include "io/results_file.h"
+#include "io/trace.h"
+
+namespace scout::cli {
+namespace {
+
+struct RunOptions {
+  std::string config;
+  bool headless = false;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> test;
+  std::optional<double> runtime;
+  std::string trace;
+  std::string map_out;
+  bool json = false;
+};
+
+/// SPEC 4's one-line JSON summary of a finished test.
+std::string result_json(const Simulation& sim) {
+  const RunMetrics& m = sim.metrics();
+  std::string s = R"({"completeness":)";
+  io::append_number(s, m.completeness);
+  s += R"(,"accuracy":)";
+  io::append_number(s, m.accuracy);
+  s += R"(,"early_exit":)";
+  io::append_bool(s, m.early_exit);
+  s += R"(,"exit_time":)";
+  io::append_number(s, m.early_exit ? std::optional<double>(m.exit_time) : std::nullopt);
+  s += R"(,"sim_time":)";
+  io::append_number(s, m.sim_time);
+  s += R"(,"steps":)";
+  io::append_number(s, m.steps);
+  s += R"(,"collisions":)";
+  io::append_number(s, m.collisions);
+  s += R"(,"path_length":)";
+  io::append_number(s, m.path_length);
+  s += R"(,"seed":)";
+  io::append_number(s, sim.seed());
+  s += "}";
+  return s;
+}
+
+int run_command(const RunOptions& opt) {
+  io::Config config = io::load_config(opt.config);
+  ScenarioSpec& spec = config.scenario;
+  if (opt.seed) spec.base_seed = *opt.seed;
+  if (opt.runtime) {
+    if (!std::isfinite(*opt.runtime) || *opt.runtime <= 0)
+      usage_error("--runtime must be a finite number of seconds > 0");
+    spec.runtime = *opt.runtime;
+  }
+  if (opt.test && (*opt.test < 0 || *opt.test >= config.tests)) {
+    usage_error("--test " + std::to_string(*opt.test) + " is out of range: " + opt.config +
+                " has tests 0.." + std::to_string(config.tests - 1));
+  }
+  // --trace and --map-out describe one test: test 0 unless --test says otherwise. Only a run of
+  // the whole sequence appends to the config's results file, as the seed's automation did.
+  const bool one_test = opt.test || !opt.trace.empty() || !opt.map_out.empty();
+  const int first = opt.test.value_or(0);
+  const int last = one_test ? first : config.tests - 1;
+  const std::string results = one_test ? std::string() : config.results_file;
+
+  const auto shared_spec = std::make_shared<const ScenarioSpec>(spec);
+  const auto env = build_environment(spec.environment);
+  std::unique_ptr<io::AtomicFile> trace;
+  if (!opt.trace.empty()) trace = std::make_unique<io::AtomicFile>(opt.trace);
+
+  if (!opt.json) {
+    std::printf("%s: %s in \"%s\" (%g × %g), %d test%s × %g s at %g Hz%s%s\n", opt.config.c_str(),
+                spec.strategy.c_str(), spec.environment.name.c_str(), spec.environment.width,
+                spec.environment.height, last - first + 1, last > first ? "s" : "", spec.runtime,
+                spec.step_rate, results.empty() ? "" : ", appending to ", results.c_str());
+  }
+  for (int test = first; test <= last; ++test) {
+    const std::uint64_t seed = test_seed(spec.base_seed, spec.environment.name, spec.strategy,
+                                         static_cast<std::uint64_t>(test));
+    Simulation sim(shared_spec, env, seed);
+    const auto start = std::chrono::steady_clock::now();
+    std::string line;
+    if (trace) {
+      line = io::trace_header(spec, seed);
+      line += '\n';
+      trace->write(line);
+    }
+    while (!sim.finished()) {
+      const StepRecord& r = sim.step();
+      if (trace) {
+        line = io::trace_line(r);
+        line += '\n';
+        trace->write(line);
+      }
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const RunMetrics& m = sim.metrics();
+    if (!results.empty()) io::append_line(results, io::results_line(m));
+    if (opt.json) {
+      std::printf("%s\n", result_json(sim).c_str());
+    } else {
+      char exit[64] = "";
+      if (m.early_exit) std::snprintf(exit, sizeof exit, ", stuck at %.3f s", m.exit_time);
+      std::printf(
+          "test %d: seed %llu, completeness %.4f, accuracy %.4f%s, %llu steps, %llu collisions,"
+          " %llu fixes, path %.3f units, %.4f s wall (%.0f× real time)\n",
+          test, static_cast<unsigned long long>(seed), m.completeness, m.accuracy, exit,
+          static_cast<unsigned long long>(m.steps), static_cast<unsigned long long>(m.collisions),
+          static_cast<unsigned long long>(m.fixes), m.path_length, wall,
+          wall > 0 ? m.sim_time / wall : 0.0);
+    }
+    if (!opt.map_out.empty()) io::write_map(opt.map_out, sim);
+    std::fflush(stdout);
+  }
+  if (trace) trace->commit();
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_run(CLI::App& app) {
+  auto opt = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Run a config's tests in sequence (headless until the viewer lands). A run of the whole "
+      "sequence appends a line per test to the config's <results> file.");
+  cmd->add_option("CONFIG", opt->config, "configuration file (XML)")->required();
+  cmd->add_flag("--headless", opt->headless, "no viewer (the only mode for now)");
+  cmd->add_option("--seed", opt->seed, "base seed (default: the config's, else 1)");
+  cmd->add_option("--test", opt->test, "run only test I (0-based)");
+  cmd->add_option("--runtime", opt->runtime, "simulated seconds per test (overrides the config)");
+  cmd->add_option("--trace", opt->trace, "write a JSON Lines trace of one test to FILE");
+  cmd->add_option("--map-out", opt->map_out, "write the final grid map of one test to PREFIX.json");
+  cmd->add_flag("--json", opt->json, "print one JSON object per test on stdout");
+  return {cmd, [opt] { return run_command(*opt); }};
+}
+
+}  // namespace scout::cli

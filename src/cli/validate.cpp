@@ -1,0 +1,27 @@
+// `scout validate CONFIG`: load and check a config; exit 0 or 2.
+#include <cstdio>
+#include <memory>
+
+#include "cli/command.h"
+#include "io/config.h"
+
+namespace scout::cli {
+
+Subcommand add_validate(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("validate", "Load and check a config; exit 0 or 2.");
+  cmd->add_option("CONFIG", *path, "configuration file (XML)")->required();
+  return {cmd, [path] {
+            const io::Config config = io::load_config(*path);
+            const ScenarioSpec& s = config.scenario;
+            std::printf(
+                "%s: ok: environment \"%s\" %g × %g with %zu obstacles, strategy %s, %d test%s × "
+                "%g s\n",
+                path->c_str(), s.environment.name.c_str(), s.environment.width,
+                s.environment.height, s.environment.obstacles.size(), s.strategy.c_str(),
+                config.tests, config.tests == 1 ? "" : "s", s.runtime);
+            return 0;
+          }};
+}
+
+}  // namespace scout::cli
