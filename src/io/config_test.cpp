@@ -553,7 +553,9 @@ TEST_F(ConfigTest, AttributeErrorsNameTheAttributesLine) {
 TEST_F(ConfigTest, UnknownStrategy) {
   const std::string path = variant(21, "    <strategy>spiral</strategy>");
   EXPECT_TRUE(
-      fails_with(path, path, 21, "unknown strategy \"spiral\"; known strategies: random-walk"));
+      fails_with(path, path, 21,
+                 "unknown strategy \"spiral\"; known strategies: wall-following (1), "
+                 "random-avoidance (2), direct-quadrants (3), implied-quadrants (4), random-walk"));
   const std::string empty = variant(21, "    <strategy> </strategy>");
   EXPECT_TRUE(fails_with(empty, empty, 21, "unknown strategy \"\""));
 }

@@ -1,8 +1,11 @@
 #include <charconv>
 #include <vector>
 
+#include "core/strategy/quadrants.h"
+#include "core/strategy/random_avoidance.h"
 #include "core/strategy/random_walk.h"
 #include "core/strategy/strategy.h"
+#include "core/strategy/wall_following.h"
 
 namespace scout {
 
@@ -10,7 +13,8 @@ namespace {
 /// The registry: adding a strategy is its own file plus one line here.
 const std::vector<StrategyInfo>& registry() {
   static const std::vector<StrategyInfo> all = {
-      random_walk_info(),
+      wall_following_info(),    random_avoidance_info(), direct_quadrants_info(),
+      implied_quadrants_info(), random_walk_info(),
   };
   return all;
 }
