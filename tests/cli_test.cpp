@@ -2,7 +2,9 @@
 // all-or-nothing trace file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -132,6 +134,44 @@ TEST(Cli, UnwritableTraceLeavesNothingBehind) {
   EXPECT_EQ(o.exit_code, 2);
   expect_one_error_line(o, trace);
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+TEST(Cli, TheSeedsAutomationAppendsALinePerTestToTheResultsFile) {
+  testing::TempDir dir;
+  std::string text = testing::read_file(source_path("configs/example.xml"));
+  text.replace(text.find("<tests>"), text.find("</tests>") - text.find("<tests>"), "<tests>4");
+  // Early exits after 1 s of staying within 1e6 units: every test exits at exactly 1 s.
+  text.insert(text.find("<environment"),
+              "<stuckDistance>1e6</stuckDistance><stuckTime>1</stuckTime>");
+  text.insert(text.find("</root>"), "<results>results.txt</results>\n");
+  const std::string path = dir.file("auto.xml");
+  testing::write_file(path, text);
+  for (int run = 0; run < 2; ++run) {  // appends: the second run adds four more lines
+    const auto o = run_scout({"run", path, "--headless", "--json"});
+    ASSERT_EQ(o.exit_code, 0) << o.err;
+    std::istringstream summaries(o.out), results(testing::read_file(dir.file("results.txt")));
+    std::string line;
+    std::vector<std::string> lines;
+    while (std::getline(results, line)) lines.push_back(line);
+    ASSERT_EQ(lines.size(), 4u * (run + 1));
+    for (int t = 0; t < 4; ++t) {
+      ASSERT_TRUE(std::getline(summaries, line));
+      const auto j = nlohmann::json::parse(line);
+      std::istringstream fields(lines[4 * run + t]);
+      double c = -1, a = -1, e = -1;
+      fields >> c >> a >> e;
+      EXPECT_EQ(c, j["completeness"].get<double>());  // exact: shortest round-trip form
+      EXPECT_EQ(a, j["accuracy"].get<double>());
+      ASSERT_TRUE(j["early_exit"].get<bool>());
+      EXPECT_EQ(e, 1.0);
+      EXPECT_EQ(j["exit_time"].get<double>(), 1.0);
+      EXPECT_EQ(j["steps"].get<int>(), 60);
+    }
+  }
+  // One test on its own (--test) does not append.
+  ASSERT_EQ(run_scout({"run", path, "--headless", "--test", "1"}).exit_code, 0);
+  std::istringstream results(testing::read_file(dir.file("results.txt")));
+  EXPECT_EQ(std::count(std::istreambuf_iterator<char>(results), {}, '\n'), 8);
 }
 
 }  // namespace
