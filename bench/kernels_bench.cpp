@@ -1,7 +1,9 @@
 // Kernel and whole-run benchmarks. Run: build/bin/scout_bench [--benchmark_filter=…]
 //   BM_RayCast/<world>   rays per second per core (counter rays/s) from free points in a world
 //   BM_Collision/<world> footprint collision checks per second
-//   BM_Run/<world>       a whole 120 s headless random-walk run (counter x_realtime)
+//   BM_Run/<world>/<strategy>  a whole 120 s headless run (counter x_realtime); strategies in
+//                        registry order: wall-following, random-avoidance, direct-quadrants,
+//                        implied-quadrants, random-walk
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -137,20 +139,50 @@ BENCHMARK(BM_Collision)->DenseRange(0, 3);
 
 void BM_Run(benchmark::State& state) {
   const World& w = worlds()[static_cast<std::size_t>(state.range(0))];
+  const StrategyInfo& strategy = strategies()[static_cast<std::size_t>(state.range(1))];
   auto spec = std::make_shared<ScenarioSpec>(*w.spec);
   spec->runtime = 120;
-  spec->strategy = "random-walk";
-  state.SetLabel(w.name + ", 120 s random-walk");
+  spec->stuck_time = 1e9;  // whole runs: a run's cost, not how soon it gets stuck
+  spec->strategy = strategy.name;
+  spec->strategy_params = default_params(strategy);
+  state.SetLabel(w.name + ", 120 s " + strategy.name);
   std::uint64_t seed = 1;
+  double simulated = 0;
   for (auto _ : state) {
     Simulation sim(spec, w.env, seed++);
     while (!sim.finished()) sim.step();
+    simulated += sim.metrics().sim_time;
     benchmark::DoNotOptimize(sim.metrics().path_length);
   }
-  state.counters["x_realtime"] = benchmark::Counter(120.0 * static_cast<double>(state.iterations()),
-                                                    benchmark::Counter::kIsRate);
+  state.counters["x_realtime"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Run)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Run)
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 3, 1), benchmark::CreateDenseRange(0, 4, 1)})
+    ->Unit(benchmark::kMillisecond);
+
+/// One strategy decision on the map of a 60 s run of the same strategy in the cluttered world:
+/// the strategy's own cost per step (its sensing, collision queries and bookkeeping).
+void BM_Decide(benchmark::State& state) {
+  const World& w = worlds()[2];
+  const StrategyInfo& strategy = strategies()[static_cast<std::size_t>(state.range(0))];
+  auto spec = std::make_shared<ScenarioSpec>(*w.spec);
+  spec->runtime = 60;
+  spec->stuck_time = 1e9;
+  spec->strategy = strategy.name;
+  spec->strategy_params = default_params(strategy);
+  Simulation sim(spec, w.env, 3);
+  while (!sim.finished()) sim.step();
+  auto decider = strategy.make(spec->strategy_params);
+  Rng rng(1, Stream::strategy);
+  std::uint64_t step = 0;
+  for (auto _ : state) {
+    const StrategyView view{spec->robot, sim.dt(), step++, false, sim.behaviour(), 0.0};
+    benchmark::DoNotOptimize(decider->decide(view, rng));
+  }
+  state.SetLabel(strategy.name);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_Decide)->DenseRange(0, 4);
 
 /// The behaviour alone (localisation, fixes and smoothing, grid mapping): a recorded 120 s
 /// random-walk run's per-step inputs replayed into a fresh Behaviour. Compared with BM_Run it

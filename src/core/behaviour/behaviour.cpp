@@ -35,11 +35,13 @@ Pose Behaviour::belief() const {
 double Behaviour::collision(const Command& move) const {
   if (move.kind == CommandKind::none) return 0.0;
   const Pose before = belief();
-  const IntendedMotion m = intended_motion(before.heading, move);
-  const Pose after{before.position + m.displacement,
-                   m.turn != 0.0 ? wrap_two_pi(before.heading + m.turn) : before.heading};
-  return grid_.collision(footprint(before, robot_.width, robot_.height),
-                         footprint(after, robot_.width, robot_.height));
+  const Vec2 f = direction(before.heading);  // one sin/cos: a move keeps the heading
+  const IntendedMotion m = intended_motion(f, move);
+  const auto after =
+      m.turn != 0.0 ? footprint({before.position, wrap_two_pi(before.heading + m.turn)},
+                                robot_.width, robot_.height)
+                    : footprint(before.position + m.displacement, f, robot_.width, robot_.height);
+  return grid_.collision(footprint(before.position, f, robot_.width, robot_.height), after);
 }
 
 }  // namespace scout

@@ -20,10 +20,11 @@ int first_index(double p, double d, double g) {
   return i;
 }
 
-/// The parameter at which the ray leaves cell `i` along one axis (∞ when parallel to it).
-double exit_t(double p, double d, double g, int i) {
-  if (d > 0.0) return (static_cast<double>(i + 1) * g - p) / d;
-  if (d < 0.0) return (static_cast<double>(i) * g - p) / d;
+/// The parameter at which the ray leaves cell `i` along one axis (∞ when parallel to it), from
+/// the exact edge and the reciprocal of the direction's component.
+double exit_t(double p, double d, double inverse, double g, int i) {
+  if (d > 0.0) return (static_cast<double>(i + 1) * g - p) * inverse;
+  if (d < 0.0) return (static_cast<double>(i) * g - p) * inverse;
   return std::numeric_limits<double>::infinity();
 }
 
@@ -37,11 +38,13 @@ void walk_cells(Vec2 origin, Vec2 direction, double g, double max_t, std::vector
   int j = first_index(origin.y, direction.y, g);
   const int di = direction.x > 0.0 ? 1 : -1;
   const int dj = direction.y > 0.0 ? 1 : -1;
+  const double inverse_x = direction.x != 0.0 ? 1.0 / direction.x : 0.0;
+  const double inverse_y = direction.y != 0.0 ? 1.0 / direction.y : 0.0;
   double t = 0.0;
   for (;;) {
     out.push_back({{i, j}, t});
-    const double tx = exit_t(origin.x, direction.x, g, i);
-    const double ty = exit_t(origin.y, direction.y, g, j);
+    const double tx = exit_t(origin.x, direction.x, inverse_x, g, i);
+    const double ty = exit_t(origin.y, direction.y, inverse_y, g, j);
     t = std::min(tx, ty);
     if (!(t < max_t)) return;  // the next cell would start at or beyond the end
     if (tx <= ty) i += di;

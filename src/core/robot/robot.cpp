@@ -21,11 +21,16 @@ std::string_view command_name(CommandKind kind) {
 }
 
 IntendedMotion intended_motion(double heading, const Command& command) {
+  const bool move = command.kind == CommandKind::forward || command.kind == CommandKind::backward;
+  return intended_motion(move ? direction(heading) : Vec2{}, command);
+}
+
+IntendedMotion intended_motion(Vec2 forward, const Command& command) {
   switch (command.kind) {
     case CommandKind::forward:
-      return {command.amount * direction(heading), 0.0};
+      return {command.amount * forward, 0.0};
     case CommandKind::backward:
-      return {(-command.amount) * direction(heading), 0.0};
+      return {(-command.amount) * forward, 0.0};
     case CommandKind::left:
       return {{}, command.amount};
     case CommandKind::right:

@@ -51,6 +51,8 @@ struct IntendedMotion {
   double turn = 0.0;  ///< Change of heading, radians (+ left, − right).
 };
 IntendedMotion intended_motion(double heading, const Command& command);
+/// The same, given the heading's unit vector (so a caller that has it needs no sin/cos).
+IntendedMotion intended_motion(Vec2 forward, const Command& command);
 
 /// The four corners, counter-clockwise, of the footprint at `pose`: `width` along the heading,
 /// `height` across it, centred on the position. Corner 0 is front-right.

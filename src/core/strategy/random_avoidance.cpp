@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 namespace scout {
 
@@ -43,6 +44,12 @@ Command Avoidance::next(const StrategyView& view, Rng& random, Steer steer) {
   // The backwards flag: right after a backward move the robot does not drive forwards.
   const bool backwards = !view.bumped && last_.kind == CommandKind::backward;
 
+  // The query costs about 0.1 µs; ask it at most once a step.
+  std::optional<bool> blocked_ahead;
+  const auto blocked = [&] {
+    if (!blocked_ahead) blocked_ahead = view.blocked(Command::forward(params_.look_ahead));
+    return *blocked_ahead;
+  };
   Command c;
   const bool steered = steered_;
   steered_ = false;
@@ -63,12 +70,11 @@ Command Avoidance::next(const StrategyView& view, Rng& random, Steer steer) {
       turn_remaining_ = c.amount == turn_remaining_ ? 0.0 : turn_remaining_ - c.amount;
       last_reason_ = "avoiding";
     } else if (steer.turn && keep_ <= 0.0 &&
-               !(params_.alternate && steered && !view.bumped &&
-                 !view.blocked(Command::forward(params_.look_ahead)))) {
+               !(params_.alternate && steered && !view.bumped && !blocked())) {
       c = turn_step(view, steer.left, view.max_turn());
       steered_ = true;
       last_reason_ = "steering";
-    } else if (free_run_ <= 0.0 && view.blocked(Command::forward(params_.look_ahead))) {
+    } else if (free_run_ <= 0.0 && blocked()) {
       begin_turn(view, random);
       c = turn_step(view, left_, turn_remaining_);
       turn_remaining_ = c.amount == turn_remaining_ ? 0.0 : turn_remaining_ - c.amount;

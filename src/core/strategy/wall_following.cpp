@@ -13,33 +13,31 @@ namespace scout {
 
 void sense_wall(const GridModel& grid, const Pose& belief, double width, double height,
                 double max_t, std::vector<CellVisit>& scratch, WallSensor& out) {
-  const Vec2 corner = footprint(belief, width, height)[0];  // front-right: P of eq. 4.1
-  walk_cells(corner, direction(belief.heading - kPi / 4), grid.cell_size(), max_t, scratch);
+  const Vec2 f = direction(belief.heading);
+  const Vec2 corner = footprint(belief.position, f, width, height)[0];  // front-right: P
+  // θ − 45°: the heading's unit vector turned clockwise by 45° (eq. 4.1's line).
+  const double h = std::sqrt(0.5);
+  walk_cells(corner, {(f.x + f.y) * h, (f.y - f.x) * h}, grid.cell_size(), max_t, scratch);
   const double g = grid.cell_size();
+  const auto distance_squared = [&](CellIndex c) {
+    const Vec2 d = Vec2{(c.i + 0.5) * g, (c.j + 0.5) * g} - belief.position;
+    return dot(d, d);
+  };
   // Eqs. 4.2–4.3: the nearest cell centre with p ≠ 0, measured from the robot's centre r.
   double best = std::numeric_limits<double>::infinity();
-  std::size_t best_k = scratch.size();
-  for (std::size_t k = 0; k < scratch.size(); ++k) {
-    const CellIndex c = scratch[k].cell;
-    if (grid.value(c.i, c.j) == 0.0) continue;
-    const Vec2 centre{(c.i + 0.5) * g, (c.j + 0.5) * g};
-    const double d = length(centre - belief.position);
-    if (d < best) {
-      best = d;
-      best_k = k;
-    }
+  for (const CellVisit& v : scratch) {
+    if (grid.value(v.cell.i, v.cell.j) != 0.0) best = std::min(best, distance_squared(v.cell));
   }
   out.tracker.clear();
-  if (best_k == scratch.size()) {
+  if (best == std::numeric_limits<double>::infinity()) {
     out.distance.reset();
     for (const CellVisit& v : scratch) out.tracker.push_back(v.cell);
     return;
   }
-  out.distance = best;
+  out.distance = std::sqrt(best);
   // The display set: the walked cells no farther than the nearest non-zero one.
   for (const CellVisit& v : scratch) {
-    const Vec2 centre{(v.cell.i + 0.5) * g, (v.cell.j + 0.5) * g};
-    if (length(centre - belief.position) <= best) out.tracker.push_back(v.cell);
+    if (distance_squared(v.cell) <= best) out.tracker.push_back(v.cell);
   }
 }
 
@@ -83,7 +81,7 @@ class WallFollowing final : public Strategy {
 
     // A non-zero cell whose centre is within far·w of r is met by the ray before
     // t = |P − r| + far·w + g (a cell's points are within g/√2 of its centre).
-    const double corner = 0.5 * std::hypot(w, view.robot.height);
+    const double corner = 0.5 * std::sqrt(w * w + view.robot.height * view.robot.height);
     sense_wall(grid, belief, w, view.robot.height, corner + far_ * w + grid.cell_size(), visits_,
                wall_);
     const double d = wall_.distance.value_or(std::numeric_limits<double>::infinity());
