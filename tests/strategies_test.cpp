@@ -40,21 +40,6 @@ std::shared_ptr<ScenarioSpec> spec_for(const char* config, const std::string& st
   return spec;
 }
 
-CommandKind inverse(CommandKind k) {
-  switch (k) {
-    case CommandKind::forward:
-      return CommandKind::backward;
-    case CommandKind::backward:
-      return CommandKind::forward;
-    case CommandKind::left:
-      return CommandKind::right;
-    case CommandKind::right:
-      return CommandKind::left;
-    default:
-      return CommandKind::none;
-  }
-}
-
 TEST(Strategies, NoOverlapAndTheirRulesHoldInEveryBundledEnvironment) {
   const double shrink = 2e-9;
   for (const char* config : kConfigs) {

@@ -25,6 +25,28 @@ enum class CommandKind { none, forward, backward, left, right };
 /// The user-facing name of a command kind ("forward", …), as in the trace.
 std::string_view command_name(CommandKind kind);
 
+/// Whether `kind` turns the robot on the spot.
+constexpr bool is_turn(CommandKind kind) {
+  return kind == CommandKind::left || kind == CommandKind::right;
+}
+
+/// The kind that undoes `kind` (eq. 4.4's ¬move): forward ↔ backward, left ↔ right.
+constexpr CommandKind inverse(CommandKind kind) {
+  switch (kind) {
+    case CommandKind::forward:
+      return CommandKind::backward;
+    case CommandKind::backward:
+      return CommandKind::forward;
+    case CommandKind::left:
+      return CommandKind::right;
+    case CommandKind::right:
+      return CommandKind::left;
+    case CommandKind::none:
+      break;
+  }
+  return CommandKind::none;
+}
+
 /// One command: a kind and a non-negative requested amount (units for moves, radians for turns).
 struct Command {
   CommandKind kind = CommandKind::none;

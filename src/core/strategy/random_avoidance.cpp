@@ -19,12 +19,6 @@ Command Avoidance::turn_step(const StrategyView& view, bool left, double limit) 
   return left ? Command::left(a) : Command::right(a);
 }
 
-namespace {
-bool is_turn(CommandKind k) {
-  return k == CommandKind::left || k == CommandKind::right;
-}
-}  // namespace
-
 Command Avoidance::next(const StrategyView& view, Rng& random, Steer steer) {
   const bool turned = is_turn(last_.kind);
   bool escape = false;

@@ -43,26 +43,6 @@ void sense_wall(const GridModel& grid, const Pose& belief, double width, double 
 
 namespace {
 
-CommandKind inverse(CommandKind k) {
-  switch (k) {
-    case CommandKind::forward:
-      return CommandKind::backward;
-    case CommandKind::backward:
-      return CommandKind::forward;
-    case CommandKind::left:
-      return CommandKind::right;
-    case CommandKind::right:
-      return CommandKind::left;
-    case CommandKind::none:
-      break;
-  }
-  return CommandKind::none;
-}
-
-bool is_turn(CommandKind k) {
-  return k == CommandKind::left || k == CommandKind::right;
-}
-
 /// Keeps a wall on its right between `near` and `far` robot widths (thesis 4.1).
 class WallFollowing final : public Strategy {
  public:
