@@ -3,13 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "core/random/rng.h"
+#include "core/sim/simulation.h"
 #include "core/world/environment.h"
 #include "io/config.h"
+#include "io/trace.h"
 #include "oracle.h"
 #include "support.h"
 
@@ -150,6 +154,30 @@ TEST(Trace, GoldenHashOfAFixedScenario) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string trace = testing::read_file(dir.file("g"));
   EXPECT_EQ(fnv1a64(trace), 0x5ab79ce2cbd66f40ULL) << std::hex << fnv1a64(trace);
+}
+
+// The same for each thesis strategy: 60 s in the example world, test 0, hashed over the trace
+// lines written in-process. Pins their decisions (and every random draw they make) across
+// builds and compilers.
+TEST(Trace, GoldenHashOfEachStrategy) {
+  const io::Config config = io::load_config(testing::source_path("configs/example.xml"));
+  const std::map<std::string, std::uint64_t> golden = {
+      {"wall-following", 0xea94b757979da22fULL},
+      {"random-avoidance", 0x3b31629319f54579ULL},
+      {"direct-quadrants", 0x0d1c77c8b2133fc3ULL},
+      {"implied-quadrants", 0x181eb22f79bb0e59ULL},
+  };
+  for (const auto& [name, want] : golden) {
+    auto spec = std::make_shared<ScenarioSpec>(config.scenario);
+    spec->strategy = name;
+    spec->strategy_params = default_params(*find_strategy(name));
+    spec->runtime = 60;
+    const auto env = build_environment(spec->environment);
+    Simulation sim(spec, env, test_seed(spec->base_seed, spec->environment.name, name, 0));
+    std::uint64_t hash = fnv1a64(io::trace_header(*spec, sim.seed()));
+    while (!sim.finished()) hash = fnv1a64(io::trace_line(sim.step()), hash);
+    EXPECT_EQ(hash, want) << name << ": 0x" << std::hex << hash;
+  }
 }
 
 }  // namespace
