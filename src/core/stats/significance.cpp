@@ -1,0 +1,103 @@
+#include "core/stats/significance.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "core/check.h"
+#include "core/stats/hypothesis.h"
+
+namespace scout::stats {
+namespace {
+
+std::vector<double> column(const std::vector<RunRow>& rows, Criterion c) {
+  std::vector<double> out;
+  for (const RunRow& r : rows) {
+    switch (c) {
+      case Criterion::c_mean:
+      case Criterion::c_var:
+        out.push_back(r.completeness);
+        break;
+      case Criterion::a_mean:
+      case Criterion::a_var:
+        out.push_back(r.accuracy);
+        break;
+      case Criterion::e_mean:
+        if (r.early_exit) out.push_back(r.exit_time);
+        break;
+      case Criterion::e_frac:
+        out.push_back(r.early_exit ? 1.0 : 0.0);
+        break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Lead> leads(const std::vector<PairStats>& stats, const std::vector<RunRow>& rows) {
+  std::vector<Lead> out;
+  for (const Criterion c : kCriteria) {
+    Lead lead;
+    lead.criterion = c;
+    std::vector<std::optional<double>> values;
+    for (const PairStats& s : stats) values.push_back(criterion_value(s, c));
+    const std::vector<int> ranks = competition_ranks(values, higher_is_better(c));
+    // Strategies in rank order, stable in listing order among equals.
+    std::vector<std::size_t> order(stats.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return ranks[a] < ranks[b]; });
+    if (order.empty()) {
+      out.push_back(lead);
+      continue;
+    }
+    const PairStats& best = stats[order[0]];
+    lead.best = best.strategy;
+    if (order.size() < 2) {
+      out.push_back(lead);
+      continue;
+    }
+    const PairStats& second = stats[order[1]];
+    lead.second = second.strategy;
+    lead.tied = ranks[order[0]] == ranks[order[1]];
+    if (lead.tied) {
+      out.push_back(lead);
+      continue;
+    }
+    const std::vector<RunRow> rb = select(rows, best.environment, best.strategy);
+    const std::vector<RunRow> rs = select(rows, second.environment, second.strategy);
+    SCOUT_CHECK(static_cast<int>(rb.size()) == best.n && static_cast<int>(rs.size()) == second.n);
+    const std::vector<double> xb = column(rb, c);
+    const std::vector<double> xs = column(rs, c);
+    std::optional<TestResult> result;
+    switch (c) {
+      case Criterion::c_mean:
+      case Criterion::a_mean:
+      case Criterion::e_mean:
+        if (xb.size() >= 2 && xs.size() >= 2) {
+          lead.test = "Welch t";
+          result = welch_t_test(xb, xs);
+        }
+        break;
+      case Criterion::c_var:
+      case Criterion::a_var:
+        if (xb.size() >= 2 && xs.size() >= 2) {
+          lead.test = "Brown–Forsythe";
+          result = brown_forsythe_test(xb, xs);
+        }
+        break;
+      case Criterion::e_frac:
+        lead.test = "Fisher exact";
+        result = fisher_exact_test(best.early_exits, best.n, second.early_exits, second.n);
+        break;
+    }
+    if (result) {
+      lead.p = result->p;
+      lead.significant = result->p < kAlpha;
+    }
+    out.push_back(lead);
+  }
+  return out;
+}
+
+}  // namespace scout::stats

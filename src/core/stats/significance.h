@@ -1,0 +1,34 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/stats/ranking.h"
+#include "core/stats/summary.h"
+
+namespace scout::stats {
+
+/// Whether the best strategy's lead over the second on one criterion is statistically
+/// significant: what the thesis's tables lacked.
+struct Lead {
+  Criterion criterion = Criterion::c_mean;
+  std::string best;    ///< strategy ranked first (the first listed when several share rank 1)
+  std::string second;  ///< the next strategy in rank order; empty with fewer than two strategies
+  bool tied = false;   ///< best and second share rank 1: no lead to test
+  std::string test;    ///< "Welch t", "Brown–Forsythe", "Fisher exact"; empty when untestable
+  std::optional<double> p;   ///< two-sided p-value; none when untested (tie, too few values)
+  bool significant = false;  ///< p < alpha
+};
+
+/// The significance level of the report.
+inline constexpr double kAlpha = 0.05;
+
+/// For one group (an environment, or kCombined) and each criterion in kCriteria order: the
+/// leader, the runner-up and the test of the difference between them on the raw rows. Means
+/// use Welch's t-test, variances the Brown–Forsythe test, e_mean Welch's t-test on the exit
+/// times (both need ≥ 2 early exits), e_frac Fisher's exact test. `stats` are the group's pairs
+/// (from summarise or summarise_combined) and `rows` all rows (select() picks the group's).
+std::vector<Lead> leads(const std::vector<PairStats>& stats, const std::vector<RunRow>& rows);
+
+}  // namespace scout::stats
