@@ -23,5 +23,7 @@ struct Subcommand {
 
 Subcommand add_run(CLI::App& app);
 Subcommand add_validate(CLI::App& app);
+Subcommand add_report(CLI::App& app);
+Subcommand add_rank(CLI::App& app);
 
 }  // namespace scout::cli

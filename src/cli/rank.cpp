@@ -1,0 +1,98 @@
+// `scout rank --stats CSV [--application NAME | --weights w1,…,w6] [--json]`: rank sums and
+// application scores from a statistics table (SPEC 5.4, 5.5, 6).
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "cli/command.h"
+#include "core/stats/ranking.h"
+#include "report/rank_output.h"
+#include "report/stats_csv.h"
+
+namespace scout::cli {
+namespace {
+
+struct RankOptions {
+  std::string stats;
+  std::string application;
+  std::string weights;
+  bool json = false;
+};
+
+std::string application_names() {
+  std::string out;
+  for (const stats::Application& a : stats::builtin_applications()) {
+    out += (out.empty() ? "" : ", ") + a.name;
+  }
+  return out;
+}
+
+/// Six comma-separated finite non-negative numbers.
+stats::Weights parse_weights(const std::string& text) {
+  stats::Weights w{};
+  std::size_t count = 0;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    double v = 0.0;
+    const char* end = item.data() + item.size();
+    const auto r = std::from_chars(item.data(), end, v);
+    if (item.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || v < 0) {
+      usage_error("--weights: \"" + item + "\" is not a finite non-negative number");
+    }
+    if (count < w.size()) w[count] = v;
+    ++count;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (count != w.size()) {
+    usage_error("--weights needs 6 numbers (c_mean, c_var, a_mean, a_var, e_mean, e_frac), got " +
+                std::to_string(count));
+  }
+  return w;
+}
+
+}  // namespace
+
+Subcommand add_rank(CLI::App& app) {
+  auto o = std::make_shared<RankOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "rank", "Rank strategies and score applications from a statistics table (CSV).");
+  cmd->add_option("--stats", o->stats,
+                  "statistics CSV: environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac")
+      ->required();
+  auto* application = cmd->add_option("--application", o->application,
+                                      "score one built-in application: " + application_names());
+  auto* weights = cmd->add_option("--weights", o->weights,
+                                  "score custom weights w1,…,w6 for c_mean, c_var, a_mean, a_var, "
+                                  "e_mean, e_frac");
+  application->excludes(weights);
+  cmd->add_flag("--json", o->json, "print SPEC 5.5's JSON object instead of text");
+  cmd->footer(
+      "Ranks: 1 is best within each environment; ties share the best rank. Scores are "
+      "rank sums times weights; lower is better.");
+  return {cmd, [o] {
+            std::optional<report::Selection> selection;
+            if (!o->application.empty()) {
+              const auto a = stats::find_application(o->application);
+              if (!a) {
+                usage_error("--application: unknown \"" + o->application + "\" (one of " +
+                            application_names() + ")");
+              }
+              selection = report::Selection{a->name, a->weights};
+            } else if (!o->weights.empty()) {
+              selection = report::Selection{"custom", parse_weights(o->weights)};
+            }
+            const stats::RankTable table = stats::rank(report::read_stats_csv(o->stats));
+            const std::string out =
+                o->json ? report::rank_json(table, selection) : report::rank_text(table, selection);
+            std::fwrite(out.data(), 1, out.size(), stdout);
+            return 0;
+          }};
+}
+
+}  // namespace scout::cli

@@ -1,0 +1,43 @@
+// `scout report DB [--out DIR]`: statistics, significance, rankings, application scores and
+// figures from a results database, as a Markdown report with CSVs and SVG/PNG plots.
+#include <cstdio>
+#include <memory>
+
+#include "cli/command.h"
+#include "report/report.h"
+#include "report/runs_db.h"
+
+namespace scout::cli {
+namespace {
+
+struct ReportOptions {
+  std::string db;
+  std::string out = "report";
+};
+
+}  // namespace
+
+Subcommand add_report(CLI::App& app) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "report", "Write statistics, rankings, application scores and plots for a results database.");
+  cmd->add_option("DB", o->db, "results database (SQLite) with a runs table")->required();
+  cmd->add_option("--out", o->out, "output directory (created if missing)")->capture_default_str();
+  cmd->footer(
+      "Writes DIR/report.md, DIR/stats.csv, DIR/stats-combined.csv and the figures "
+      "DIR/*.svg, DIR/*.png.");
+  return {cmd, [o] {
+            report::ReportInput input;
+            input.source = o->db;
+            input.rows = report::read_runs(o->db);
+            input.suites = report::read_suites(o->db);
+            std::fprintf(stderr, "scout report: %zu tests from %s\n", input.rows.size(),
+                         o->db.c_str());
+            const auto files = report::write_report(input, o->out);
+            std::printf("%s/report.md: %zu files written to %s\n", o->out.c_str(), files.size(),
+                        o->out.c_str());
+            return 0;
+          }};
+}
+
+}  // namespace scout::cli

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace scout::report {
+
+/// One strategy's points in a scatter plot.
+struct ScatterSeries {
+  std::string label;
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
+/// Labels of a figure.
+struct Labels {
+  std::string title;
+  std::string x;
+  std::string y;
+};
+
+/// Grouped bars: values[s][g] is series s (a strategy) in group g (an environment); none draws no
+/// bar and writes "none" at its foot.
+struct BarData {
+  std::vector<std::string> groups;
+  std::vector<std::string> series;
+  std::vector<std::vector<std::optional<double>>> values;
+  /// printf format of the value printed above each bar, e.g. "%.0f".
+  std::string value_format = "%.2g";
+};
+
+/// Draws a scatter plot (thesis Figs. 5.6–5.9) to `stem`.svg and `stem`.png, each written to a
+/// temporary name and renamed. Axes span [0, 1] widened to the data. Throws std::runtime_error
+/// when PLplot fails.
+void scatter_plot(const std::string& stem, const Labels& labels,
+                  const std::vector<ScatterSeries>& series);
+
+/// Draws a grouped bar chart (thesis Figs. 5.4, 5.5) to `stem`.svg and `stem`.png.
+void bar_chart(const std::string& stem, const Labels& labels, const BarData& data);
+
+}  // namespace scout::report

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/stats/ranking.h"
+
+namespace scout::report {
+
+/// A weighting chosen on the command line: a built-in application or custom weights.
+struct Selection {
+  std::string name;  ///< the application's name, or "custom"
+  stats::Weights weights{};
+};
+
+/// The rank sums (criteria × strategies, as thesis Table 5.5), the built-in applications' scores
+/// and, with a selection, its scores, as aligned plain text.
+std::string rank_text(const stats::RankTable& table, const std::optional<Selection>& selection);
+
+/// The same as one JSON object (SPEC 5.5), with "scores" only when there is a selection.
+std::string rank_json(const stats::RankTable& table, const std::optional<Selection>& selection);
+
+/// Formats a score: at most 9 decimals, trailing zeros dropped (8.3, 6.9, 9).
+std::string format_score(double score);
+
+}  // namespace scout::report

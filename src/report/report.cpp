@@ -1,0 +1,280 @@
+#include "report/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "core/stats/ranking.h"
+#include "core/stats/significance.h"
+#include "io/atomic_file.h"
+#include "io/error.h"
+#include "report/plots.h"
+#include "report/rank_output.h"
+#include "report/stats_csv.h"
+
+namespace scout::report {
+namespace {
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string significant(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+std::string with_ci(double mean, const std::optional<stats::Interval>& ci, int decimals) {
+  std::string s = fixed(mean, decimals);
+  if (ci) s += " (" + fixed(ci->low, decimals) + "–" + fixed(ci->high, decimals) + ")";
+  return s;
+}
+
+/// Markdown table cell text: pipes escaped.
+std::string cell(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+std::string p_text(double p) {
+  if (p < 1e-6) return "< 1e-6";
+  return significant(p, 3);
+}
+
+/// A file name stem from a label: letters, digits, '-', '_' and '.' kept, others '_'; made
+/// unique among `used`.
+std::string stem_for(const std::string& prefix, const std::string& label,
+                     std::set<std::string>& used) {
+  std::string s = prefix;
+  for (const char c : label) {
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '-' || c == '_' || c == '.';
+    s += keep ? c : '_';
+  }
+  std::string unique = s;
+  for (int k = 2; used.count(unique); ++k) unique = s + "-" + std::to_string(k);
+  used.insert(unique);
+  return unique;
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  io::AtomicFile f(path.string());
+  f.write(text);
+  f.commit();
+}
+
+std::string stats_table(const std::vector<stats::PairStats>& group) {
+  std::string md =
+      "| strategy | n | c_mean (95 % CI) | c_var | a_mean (95 % CI) | a_var | e_mean s (95 % CI) "
+      "| e_frac (95 % CI) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const stats::PairStats& s : group) {
+    md += "| " + cell(s.strategy) + " | " + std::to_string(s.n) + " | " +
+          with_ci(s.c_mean, s.c_ci, 4) + " | " + significant(s.c_var, 4) + " | " +
+          with_ci(s.a_mean, s.a_ci, 4) + " | " + significant(s.a_var, 4) + " | " +
+          (s.e_mean ? with_ci(*s.e_mean, s.e_ci, 2) : std::string("—")) + " | " +
+          with_ci(s.e_frac, s.e_frac_ci, 3) + " |\n";
+  }
+  return md;
+}
+
+std::string leads_table(const std::vector<stats::PairStats>& group,
+                        const std::vector<stats::RunRow>& rows) {
+  std::string md =
+      "| criterion | best | runner-up | test | p | lead significant (α = 0.05) |\n"
+      "|---|---|---|---|---:|---|\n";
+  for (const stats::Lead& l : stats::leads(group, rows)) {
+    std::string verdict;
+    if (l.second.empty()) {
+      verdict = "— (one strategy)";
+    } else if (l.tied) {
+      verdict = "no: tied for first";
+    } else if (!l.p) {
+      verdict = "untested: fewer than 2 early exits";
+    } else {
+      verdict = l.significant ? "**yes**" : "no";
+    }
+    md += "| " + std::string(stats::criterion_name(l.criterion)) + " | " + cell(l.best) + " | " +
+          cell(l.second) + " | " + (l.test.empty() ? "—" : l.test) + " | " +
+          (l.p ? p_text(*l.p) : "—") + " | " + verdict + " |\n";
+  }
+  return md;
+}
+
+std::vector<stats::PairStats> of_environment(const std::vector<stats::PairStats>& all,
+                                             const std::string& env) {
+  std::vector<stats::PairStats> out;
+  for (const stats::PairStats& s : all) {
+    if (s.environment == env) out.push_back(s);
+  }
+  return out;
+}
+
+bool complete(const std::vector<stats::PairStats>& all, std::size_t environments,
+              std::size_t strategies) {
+  return all.size() == environments * strategies;
+}
+
+}  // namespace
+
+std::vector<std::string> write_report(const ReportInput& input, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir)) {
+    throw io::InputError(out_dir, 0, "cannot create the output directory");
+  }
+  const fs::path dir(out_dir);
+  const std::vector<stats::PairStats> per_env = stats::summarise(input.rows);
+  const std::vector<stats::PairStats> combined = stats::summarise_combined(input.rows);
+  std::vector<std::string> environments;
+  for (const stats::PairStats& s : per_env) {
+    if (std::find(environments.begin(), environments.end(), s.environment) == environments.end()) {
+      environments.push_back(s.environment);
+    }
+  }
+  std::vector<std::string> strategies;
+  for (const stats::PairStats& s : combined) strategies.push_back(s.strategy);
+
+  std::vector<std::string> written;
+  std::set<std::string> stems;
+  const auto scatter = [&](const std::string& label, const std::string& environment) {
+    std::vector<ScatterSeries> series;
+    for (const std::string& st : strategies) {
+      ScatterSeries s{st, {}, {}};
+      for (const stats::RunRow& r : stats::select(input.rows, environment, st)) {
+        s.x.push_back(r.completeness);
+        s.y.push_back(r.accuracy);
+      }
+      series.push_back(std::move(s));
+    }
+    const std::string stem = stem_for("scatter-", label, stems);
+    scatter_plot((dir / stem).string(),
+                 {label + ": completeness vs accuracy", "completeness", "accuracy"}, series);
+    written.push_back(stem + ".svg");
+    written.push_back(stem + ".png");
+    return stem;
+  };
+  std::vector<std::string> env_stems;
+  for (const std::string& e : environments) env_stems.push_back(scatter(e, e));
+  const std::string combined_stem = scatter("all environments", stats::kCombined);
+
+  BarData exits{environments, strategies, {}, "%.0f"};
+  BarData times{environments, strategies, {}, "%.1f"};
+  for (const std::string& st : strategies) {
+    std::vector<std::optional<double>> e_frac;
+    std::vector<std::optional<double>> e_mean;
+    for (const std::string& e : environments) {
+      std::optional<double> f;
+      std::optional<double> m;
+      for (const stats::PairStats& s : per_env) {
+        if (s.environment == e && s.strategy == st) {
+          f = 100.0 * s.e_frac;
+          m = s.e_mean;
+        }
+      }
+      e_frac.push_back(f);
+      e_mean.push_back(m);
+    }
+    exits.values.push_back(e_frac);
+    times.values.push_back(e_mean);
+  }
+  bar_chart((dir / "early-exits").string(),
+            {"Tests that exited early (stuck)", "", "tests exited early (%)"}, exits);
+  written.insert(written.end(), {"early-exits.svg", "early-exits.png"});
+  bar_chart((dir / "exit-times").string(),
+            {"Mean time of the early exits", "", "mean exit time (s)"}, times);
+  written.insert(written.end(), {"exit-times.svg", "exit-times.png"});
+
+  write_file(dir / "stats.csv", format_stats_csv(per_env));
+  write_file(dir / "stats-combined.csv", format_stats_csv(combined));
+  written.insert(written.end(), {"stats.csv", "stats-combined.csv"});
+
+  std::string md = "# Scout evaluation report\n\n";
+  std::string suites;
+  for (const std::string& s : input.suites) suites += (suites.empty() ? "" : ", ") + s;
+  md += "Database `" + input.source + "`" + (suites.empty() ? "" : ", suite " + suites) + ": " +
+        std::to_string(input.rows.size()) + " tests, " + std::to_string(environments.size()) +
+        " environment" + (environments.size() == 1 ? "" : "s") + ", " +
+        std::to_string(strategies.size()) + " strateg" + (strategies.size() == 1 ? "y" : "ies") +
+        ".\n\n";
+  md +=
+      "Per (environment, strategy): means with 95 % Student-t confidence intervals, sample "
+      "variances (n − 1; 0 for a single test), e_mean the mean time of the tests that exited "
+      "early (— when none did) and e_frac the fraction that did, with a 95 % Wilson interval. "
+      "The lead of the best strategy over the runner-up is tested with Welch's t-test (means, "
+      "e_mean on the exit times), the Brown–Forsythe test (variances) and Fisher's exact test "
+      "(e_frac). The numbers are also in [stats.csv](stats.csv) and "
+      "[stats-combined.csv](stats-combined.csv); `docs/statistics.md` defines them.\n\n";
+  for (std::size_t i = 0; i < environments.size(); ++i) {
+    const std::vector<stats::PairStats> group = of_environment(per_env, environments[i]);
+    md += "## Environment " + cell(environments[i]) + "\n\n" + stats_table(group) + "\n" +
+          leads_table(group, input.rows) + "\n![" + cell(environments[i]) +
+          ": completeness vs accuracy](" + env_stems[i] + ".png)\n\n";
+  }
+  md += "## All environments combined\n\nEvery test of a strategy pooled (thesis Table 5.4).\n\n" +
+        stats_table(combined) + "\n" + leads_table(combined, input.rows) +
+        "\n![All environments: completeness vs accuracy](" + combined_stem + ".png)\n\n";
+  md +=
+      "## Early exits\n\n![Tests that exited early](early-exits.png)\n\n"
+      "![Mean time of the early exits](exit-times.png)\n\n";
+
+  md += "## Ranking\n\n";
+  if (!complete(per_env, environments.size(), strategies.size())) {
+    md += "Not ranked: not every strategy was run in every environment.\n";
+  } else {
+    const stats::RankTable table = stats::rank(per_env);
+    md += "Within each environment the strategies are ranked 1 … " +
+          std::to_string(strategies.size()) +
+          " per criterion (ties share the best rank; no early exit ranks best on e_mean); the "
+          "table sums the ranks over the environments (thesis Table 5.5, eq. 5.2). Lower is "
+          "better.\n\n| criterion |";
+    std::string rule = "|---|";
+    for (const std::string& st : strategies) {
+      md += " " + cell(st) + " |";
+      rule += "---:|";
+    }
+    md += "\n" + rule + "\n";
+    for (int c = 0; c < stats::kCriterionCount; ++c) {
+      md += "| " + std::string(stats::criterion_name(stats::kCriteria[c])) + " |";
+      for (const auto& sums : table.sums) md += " " + std::to_string(sums[c]) + " |";
+      md += "\n";
+    }
+    md +=
+        "\n## Application scores\n\nScore = rank sums · weights (criteria in the order "
+        "c_mean, c_var, a_mean, a_var, e_mean, e_frac); lower is better (thesis 5.5.2).\n\n"
+        "| application | weights |";
+    rule = "|---|---|";
+    for (const std::string& st : strategies) {
+      md += " " + cell(st) + " |";
+      rule += "---:|";
+    }
+    md += " best |\n" + rule + "---|\n";
+    for (const stats::Application& a : stats::builtin_applications()) {
+      const std::vector<double> s = stats::scores(table, a.weights);
+      std::string w;
+      for (const double x : a.weights) w += (w.empty() ? "" : ", ") + format_score(x);
+      md += "| " + a.name + " | " + w + " |";
+      const double best = *std::min_element(s.begin(), s.end());
+      std::string winners;
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        md += " " + format_score(s[i]) + " |";
+        if (s[i] == best) winners += (winners.empty() ? "" : ", ") + cell(strategies[i]);
+      }
+      md += " " + winners + " |\n";
+    }
+  }
+  write_file(dir / "report.md", md);
+  written.push_back("report.md");
+  return written;
+}
+
+}  // namespace scout::report

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/stats/summary.h"
+
+namespace scout::report {
+
+/// What a report is made from.
+struct ReportInput {
+  std::string source;               ///< the database path, named in the report
+  std::vector<std::string> suites;  ///< suite names found in it
+  std::vector<stats::RunRow> rows;
+};
+
+/// Writes the report into `out_dir` (created if missing): the figures (scatter-*.svg/png per
+/// environment and combined, early-exits and exit-times), stats.csv (per environment, SPEC 5.4),
+/// stats-combined.csv (environment "combined"), and last report.md, each file written to a
+/// temporary name and renamed. Returns the names of the files written, in order.
+std::vector<std::string> write_report(const ReportInput& input, const std::string& out_dir);
+
+}  // namespace scout::report
