@@ -239,7 +239,7 @@ void draw_bars(const std::string& device, const std::string& path, const Labels&
       plline(5, ox, oy);
       char text[64];
       std::snprintf(text, sizeof text, data.value_format.c_str(), *v);
-      plptex(mid, *v + top * 0.015, 1.0, 0.0, 0.5, text);
+      plptex(mid, *v + top * 0.03, 1.0, 0.0, 0.5, text);
     }
   }
   legend(data.series, true);

@@ -146,26 +146,30 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
 
   std::vector<std::string> written;
   std::set<std::string> stems;
-  const auto scatter = [&](const std::string& label, const std::string& environment) {
+  // environment empty: every environment pooled.
+  const auto scatter = [&](const std::string& title, const std::string& name,
+                           const std::string& environment) {
     std::vector<ScatterSeries> series;
     for (const std::string& st : strategies) {
       ScatterSeries s{st, {}, {}};
-      for (const stats::RunRow& r : stats::select(input.rows, environment, st)) {
+      for (const stats::RunRow& r : environment.empty()
+                                        ? stats::select_strategy(input.rows, st)
+                                        : stats::select(input.rows, environment, st)) {
         s.x.push_back(r.completeness);
         s.y.push_back(r.accuracy);
       }
       series.push_back(std::move(s));
     }
-    const std::string stem = stem_for("scatter-", label, stems);
+    const std::string stem = stem_for("scatter-", name, stems);
     scatter_plot((dir / stem).string(),
-                 {label + ": completeness vs accuracy", "completeness", "accuracy"}, series);
+                 {title + ": completeness vs accuracy", "completeness", "accuracy"}, series);
     written.push_back(stem + ".svg");
     written.push_back(stem + ".png");
     return stem;
   };
   std::vector<std::string> env_stems;
-  for (const std::string& e : environments) env_stems.push_back(scatter(e, e));
-  const std::string combined_stem = scatter("all environments", stats::kCombined);
+  for (const std::string& e : environments) env_stems.push_back(scatter("Environment " + e, e, e));
+  const std::string combined_stem = scatter("All environments", stats::kCombined, "");
 
   BarData exits{environments, strategies, {}, "%.0f"};
   BarData times{environments, strategies, {}, "%.1f"};

@@ -64,8 +64,8 @@ std::vector<Lead> leads(const std::vector<PairStats>& stats, const std::vector<R
       out.push_back(lead);
       continue;
     }
-    const std::vector<RunRow> rb = select(rows, best.environment, best.strategy);
-    const std::vector<RunRow> rs = select(rows, second.environment, second.strategy);
+    const std::vector<RunRow> rb = rows_of(rows, best);
+    const std::vector<RunRow> rs = rows_of(rows, second);
     SCOUT_CHECK(static_cast<int>(rb.size()) == best.n && static_cast<int>(rs.size()) == second.n);
     const std::vector<double> xb = column(rb, c);
     const std::vector<double> xs = column(rs, c);

@@ -86,11 +86,21 @@ std::vector<RunRow> select(const std::vector<RunRow>& rows, const std::string& e
                            const std::string& strategy) {
   std::vector<RunRow> out;
   for (const RunRow& r : rows) {
-    if (r.strategy == strategy && (environment == kCombined || r.environment == environment)) {
-      out.push_back(r);
-    }
+    if (r.strategy == strategy && r.environment == environment) out.push_back(r);
   }
   return out;
+}
+
+std::vector<RunRow> select_strategy(const std::vector<RunRow>& rows, const std::string& strategy) {
+  std::vector<RunRow> out;
+  for (const RunRow& r : rows) {
+    if (r.strategy == strategy) out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<RunRow> rows_of(const std::vector<RunRow>& rows, const PairStats& s) {
+  return s.pooled ? select_strategy(rows, s.strategy) : select(rows, s.environment, s.strategy);
 }
 
 std::vector<PairStats> summarise(const std::vector<RunRow>& rows) {
@@ -117,8 +127,10 @@ std::vector<PairStats> summarise_combined(const std::vector<RunRow>& rows) {
   std::vector<std::string> strategies;
   for (const RunRow& r : rows) add_unique(strategies, r.strategy);
   std::vector<PairStats> out;
-  for (const std::string& s : strategies)
-    out.push_back(pair_stats(kCombined, s, select(rows, kCombined, s)));
+  for (const std::string& s : strategies) {
+    out.push_back(pair_stats(kCombined, s, select_strategy(rows, s)));
+    out.back().pooled = true;
+  }
   return out;
 }
 

@@ -39,7 +39,8 @@ struct PairStats {
   std::optional<Interval> c_ci;
   std::optional<Interval> a_ci;
   std::optional<Interval> e_ci;
-  Interval e_frac_ci;  ///< 95 % Wilson score interval of e_frac
+  Interval e_frac_ci;   ///< 95 % Wilson score interval of e_frac
+  bool pooled = false;  ///< all environments pooled (summarise_combined)
 };
 
 /// The environment name of pooled statistics (Table 5.4).
@@ -64,8 +65,12 @@ std::vector<PairStats> summarise(const std::vector<RunRow>& rows);
 /// in order of first appearance.
 std::vector<PairStats> summarise_combined(const std::vector<RunRow>& rows);
 
-/// The rows of one (environment, strategy) pair; environment kCombined selects all environments.
+/// The rows of one (environment, strategy) pair.
 std::vector<RunRow> select(const std::vector<RunRow>& rows, const std::string& environment,
                            const std::string& strategy);
+/// The rows of one strategy in every environment.
+std::vector<RunRow> select_strategy(const std::vector<RunRow>& rows, const std::string& strategy);
+/// The rows `s` was computed from: its pair, or its strategy everywhere when pooled.
+std::vector<RunRow> rows_of(const std::vector<RunRow>& rows, const PairStats& s);
 
 }  // namespace scout::stats
