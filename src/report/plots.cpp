@@ -1,6 +1,7 @@
 #include "report/plots.h"
 
 #include <plplot.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -57,7 +58,7 @@ void on_abort(const char* message) {
 class Figure {
  public:
   Figure(const std::string& device, std::string path, double alpha) : path_(std::move(path)) {
-    temp_ = path_ + ".tmp";
+    temp_ = path_ + ".tmp." + std::to_string(::getpid());
     abort_message().clear();
     plsabort(on_abort);
     PLINT stream = 0;

@@ -98,7 +98,7 @@ std::string leads_table(const std::vector<stats::PairStats>& group,
     } else if (l.tied) {
       verdict = "no: tied for first";
     } else if (!l.p) {
-      verdict = "untested: fewer than 2 early exits";
+      verdict = "untested: fewer than 2 values in a sample";
     } else {
       verdict = l.significant ? "**yes**" : "no";
     }
