@@ -11,8 +11,12 @@
 // PLplot's cairo drivers reach fontconfig through Pango, which keeps its configuration (about
 // 160 kB, the same for 12 or 140 figures) until the process ends; LeakSanitizer would report it
 // at exit. Suppressed by library so that leaks of our own still fail the sanitizer tests.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\n"; }
-extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libfontconfig.so\n";
+}
+extern "C" const char* __lsan_default_options() {
+  return "print_suppressions=0";
+}
 #endif
 
 namespace scout::cli {

@@ -107,7 +107,7 @@ class Figure {
 /// The viewport, window, light grid, box and labels shared by both kinds of figure.
 void frame(const Labels& labels, double x0, double x1, double y0, double y1, const char* xopt) {
   plschr(0.0, 1.25);
-  plvpor(0.14, 0.70, 0.12, 0.90);
+  plvpor(0.14, 0.70, 0.14, 0.90);
   plwind(x0, x1, y0, y1);
   plcol0(kGridColour);
   plwidth(1.0);

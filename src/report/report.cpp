@@ -192,10 +192,10 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
     times.values.push_back(e_mean);
   }
   bar_chart((dir / "early-exits").string(),
-            {"Tests that exited early (stuck)", "", "tests exited early (%)"}, exits);
+            {"Tests that exited early (stuck)", "environment", "tests exited early (%)"}, exits);
   written.insert(written.end(), {"early-exits.svg", "early-exits.png"});
   bar_chart((dir / "exit-times").string(),
-            {"Mean time of the early exits", "", "mean exit time (s)"}, times);
+            {"Mean time of the early exits", "environment", "mean exit time (s)"}, times);
   written.insert(written.end(), {"exit-times.svg", "exit-times.png"});
 
   write_file(dir / "stats.csv", format_stats_csv(per_env));
