@@ -89,8 +89,8 @@ std::string stats_table(const std::vector<stats::PairStats>& group) {
 std::string leads_table(const std::vector<stats::PairStats>& group,
                         const std::vector<stats::RunRow>& rows) {
   std::string md =
-      "| criterion | best | runner-up | test | p | lead significant (α = 0.05) |\n"
-      "|---|---|---|---|---:|---|\n";
+      "| criterion | best | runner-up | test | p | Mann–Whitney p | lead significant (α = 0.05) "
+      "|\n|---|---|---|---|---:|---:|---|\n";
   for (const stats::Lead& l : stats::leads(group, rows)) {
     std::string verdict;
     if (l.second.empty()) {
@@ -104,7 +104,8 @@ std::string leads_table(const std::vector<stats::PairStats>& group,
     }
     md += "| " + std::string(stats::criterion_name(l.criterion)) + " | " + cell(l.best) + " | " +
           cell(l.second) + " | " + (l.test.empty() ? "—" : l.test) + " | " +
-          (l.p ? p_text(*l.p) : "—") + " | " + verdict + " |\n";
+          (l.p ? p_text(*l.p) : "—") + " | " +
+          (l.p_mann_whitney ? p_text(*l.p_mann_whitney) : "—") + " | " + verdict + " |\n";
   }
   return md;
 }
@@ -242,7 +243,7 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
           "table sums the ranks over the environments (thesis Table 5.5, eq. 5.2). Lower is "
           "better.\n\n| criterion |";
     std::string rule = "|---|";
-    for (const std::string& st : strategies) {
+    for (const std::string& st : table.strategies) {
       md += " " + cell(st) + " |";
       rule += "---:|";
     }
@@ -253,11 +254,29 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
       md += "\n";
     }
     md +=
+        "\nThe ranks per environment, criteria in the order c_mean, c_var, a_mean, a_var, "
+        "e_mean, e_frac:\n\n| environment |";
+    rule = "|---|";
+    for (const std::string& st : table.strategies) {
+      md += " " + cell(st) + " |";
+      rule += "---|";
+    }
+    md += "\n" + rule + "\n";
+    for (std::size_t e = 0; e < table.environments.size(); ++e) {
+      md += "| " + cell(table.environments[e]) + " |";
+      for (const auto& r : table.ranks[e]) {
+        std::string list;
+        for (const int x : r) list += (list.empty() ? "" : ", ") + std::to_string(x);
+        md += " " + list + " |";
+      }
+      md += "\n";
+    }
+    md +=
         "\n## Application scores\n\nScore = rank sums · weights (criteria in the order "
         "c_mean, c_var, a_mean, a_var, e_mean, e_frac); lower is better (thesis 5.5.2).\n\n"
         "| application | weights |";
     rule = "|---|---|";
-    for (const std::string& st : strategies) {
+    for (const std::string& st : table.strategies) {
       md += " " + cell(st) + " |";
       rule += "---:|";
     }
@@ -271,7 +290,7 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
       std::string winners;
       for (std::size_t i = 0; i < s.size(); ++i) {
         md += " " + format_score(s[i]) + " |";
-        if (s[i] == best) winners += (winners.empty() ? "" : ", ") + cell(strategies[i]);
+        if (s[i] == best) winners += (winners.empty() ? "" : ", ") + cell(table.strategies[i]);
       }
       md += " " + winners + " |\n";
     }

@@ -91,6 +91,9 @@ TEST(StatsSignificance, ClearLeadIsSignificantTieIsNot) {
   ASSERT_TRUE(l[0].p.has_value());
   EXPECT_LT(*l[0].p, 1e-10);
   EXPECT_TRUE(l[0].significant);
+  ASSERT_TRUE(l[0].p_mann_whitney.has_value());
+  EXPECT_LT(*l[0].p_mann_whitney, 1e-6);
+  EXPECT_FALSE(l[1].p_mann_whitney.has_value());
   EXPECT_EQ(l[1].test, "Brown–Forsythe");
   EXPECT_EQ(l[1].best, "good");
   EXPECT_TRUE(l[1].significant);

@@ -77,6 +77,7 @@ std::vector<Lead> leads(const std::vector<PairStats>& stats, const std::vector<R
         if (xb.size() >= 2 && xs.size() >= 2) {
           lead.test = "Welch t";
           result = welch_t_test(xb, xs);
+          lead.p_mann_whitney = mann_whitney_test(xb, xs).p;
         }
         break;
       case Criterion::c_var:

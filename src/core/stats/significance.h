@@ -17,7 +17,10 @@ struct Lead {
   std::string second;  ///< the next strategy in rank order; empty with fewer than two strategies
   bool tied = false;   ///< best and second share rank 1: no lead to test
   std::string test;    ///< "Welch t", "Brown–Forsythe", "Fisher exact"; empty when untestable
-  std::optional<double> p;   ///< two-sided p-value; none when untested (tie, too few values)
+  std::optional<double> p;  ///< two-sided p-value; none when untested (tie, too few values)
+  /// For the means (c_mean, a_mean, e_mean): the two-sided p of the Mann–Whitney U test on the
+  /// same samples, a check that does not assume normality; none otherwise or when untested.
+  std::optional<double> p_mann_whitney;
   bool significant = false;  ///< p < alpha
 };
 
