@@ -31,6 +31,8 @@ Db open_read_only(const std::string& path) {
   if (rc != SQLITE_OK) {
     throw io::InputError(path, 0, std::string("cannot open database: ") + sqlite3_errstr(rc));
   }
+  // A batch may be writing the database: wait for its transaction rather than fail at once.
+  sqlite3_busy_timeout(db.get(), 10000);
   return db;
 }
 
