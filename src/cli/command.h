@@ -23,5 +23,6 @@ struct Subcommand {
 
 Subcommand add_run(CLI::App& app);
 Subcommand add_validate(CLI::App& app);
+Subcommand add_view(CLI::App& app);
 
 }  // namespace scout::cli

@@ -21,6 +21,7 @@ int main_impl(int argc, char** argv) {
   const std::vector<Subcommand> commands = {
       add_run(app),
       add_validate(app),
+      add_view(app),
   };
 
   try {

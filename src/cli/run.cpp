@@ -15,6 +15,9 @@
 #include "io/map.h"
 #include "io/results_file.h"
 #include "io/trace.h"
+#ifdef SCOUT_HAVE_VIEWER
+#include "viewer/viewer.h"
+#endif
 
 namespace scout::cli {
 namespace {
@@ -74,6 +77,17 @@ int run_command(const RunOptions& opt) {
   const int first = opt.test.value_or(0);
   const int last = one_test ? first : config.tests - 1;
   const std::string results = one_test ? std::string() : config.results_file;
+#ifdef SCOUT_HAVE_VIEWER
+  // With a display and no headless output asked for (--trace, --map-out, --json imply
+  // --headless), the viewer runs the tests instead (SPEC 4).
+  if (!opt.headless && opt.trace.empty() && opt.map_out.empty() && !opt.json &&
+      viewer::display_available()) {
+    viewer::ViewerOptions v;
+    v.config = std::move(config);
+    v.first_test = static_cast<std::uint64_t>(first);
+    return viewer::run_viewer(v);
+  }
+#endif
 
   const auto shared_spec = std::make_shared<const ScenarioSpec>(spec);
   const auto env = build_environment(spec.environment);
@@ -135,10 +149,11 @@ Subcommand add_run(CLI::App& app) {
   auto opt = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand(
       "run",
-      "Run a config's tests in sequence (headless until the viewer lands). A run of the whole "
-      "sequence appends a line per test to the config's <results> file.");
+      "Run a config's tests in sequence: in the viewer when a display is present, else (or with "
+      "--headless, --trace, --map-out or --json) headless. A headless run of the whole sequence "
+      "appends a line per test to the config's <results> file.");
   cmd->add_option("CONFIG", opt->config, "configuration file (XML)")->required();
-  cmd->add_flag("--headless", opt->headless, "no viewer (the only mode for now)");
+  cmd->add_flag("--headless", opt->headless, "no viewer, even when a display is present");
   cmd->add_option("--seed", opt->seed, "base seed (default: the config's, else 1)");
   cmd->add_option("--test", opt->test, "run only test I (0-based)");
   cmd->add_option("--runtime", opt->runtime, "simulated seconds per test (overrides the config)");

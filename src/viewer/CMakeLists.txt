@@ -1,0 +1,23 @@
+# The viewer (SPEC 2.4, issue 6). Two layers: scout_viewer_model is plain code that needs no
+# window (viewport maths, overlays, key map, speed control, colour maps, the scene drawn on an
+# abstract Canvas, PNG encoding) and is unit-tested; scout_viewer adds GLFW, OpenGL 3.3 core
+# and Dear ImGui. Depends on core and io; neither knows it exists.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(OpenGL REQUIRED)
+
+add_library(scout_viewer_model STATIC canvas.cpp controls.cpp overlays.cpp scene.cpp
+                                      screenshot.cpp view_math.cpp)
+target_link_libraries(scout_viewer_model PUBLIC scout_io PRIVATE PkgConfig::STB scout_flags)
+
+add_library(scout_viewer STATIC viewer.cpp)
+pkg_get_variable(IMGUI_INCLUDEDIR imgui includedir)
+target_include_directories(scout_viewer SYSTEM PRIVATE ${IMGUI_INCLUDEDIR}/backends)
+target_link_libraries(scout_viewer PUBLIC scout_viewer_model
+                      PRIVATE PkgConfig::IMGUI PkgConfig::GLFW3 OpenGL::GL ${CMAKE_DL_LIBS}
+                              scout_flags)
+
+file(GLOB viewer_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+scout_add_tests(scout_viewer_tests SOURCES ${viewer_tests} LIBS scout_viewer_model)

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <array>
+#include <bitset>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace scout::viewer {
+
+/// Everything the viewer can draw, each switched on and off by the user (SPEC 3's <default>
+/// names them with a trailing "V": robotV, lidarV, …). `graph` is the viewer's own addition: the
+/// graph window of thesis 3.5, which the seed's DTD cannot name.
+enum class Overlay {
+  robot,
+  lidar,
+  obstacles,
+  beacons,
+  overlay,
+  collision,
+  detector,
+  ellipses,
+  path,
+  grid,
+  mappings,
+  vertices,
+  tracker,
+  quadrants,
+  seek,
+  debug,
+  graph,
+};
+inline constexpr int kOverlayCount = 17;
+
+/// How an overlay is named, described and toggled.
+struct OverlayInfo {
+  Overlay overlay;
+  std::string_view name;   ///< e.g. "robot"; the config element is name + "V".
+  std::string_view label;  ///< For the context menu.
+  char key;                ///< Its keyboard shortcut (an upper-case letter or a digit).
+};
+
+/// Every overlay in enum order.
+std::span<const OverlayInfo> overlay_table();
+const OverlayInfo& info(Overlay o);
+/// The overlay named `name` ("robot" or "robotV"), or nullopt.
+std::optional<Overlay> find_overlay(std::string_view name);
+/// The overlay toggled by `key` (an upper-case letter), or nullopt.
+std::optional<Overlay> overlay_for_key(char key);
+
+/// Which overlays are on.
+class OverlaySet {
+ public:
+  bool on(Overlay o) const { return bits_[static_cast<std::size_t>(o)]; }
+  void set(Overlay o, bool value) { bits_[static_cast<std::size_t>(o)] = value; }
+  void toggle(Overlay o) { bits_.flip(static_cast<std::size_t>(o)); }
+  static OverlaySet all();
+  friend bool operator==(const OverlaySet&, const OverlaySet&) = default;
+
+  /// The config's <default> list (element names such as "robotV", as io::DisplayConfig holds
+  /// them), plus the graph window, which is on unless `graph` is false. Unknown names are
+  /// ignored: the config's DTD has already checked them.
+  static OverlaySet from_config(std::span<const std::string> element_names, bool graph = true);
+  /// A user's comma-separated list ("robot,lidarV,grid", "all" or "none"): exactly those on.
+  /// Returns nullopt and sets `bad` to the first unknown name.
+  static std::optional<OverlaySet> parse(std::string_view list, std::string& bad);
+
+ private:
+  std::bitset<kOverlayCount> bits_;
+};
+
+}  // namespace scout::viewer

@@ -1,0 +1,246 @@
+#include "viewer/scene.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/behaviour/behaviour.h"
+
+namespace scout::viewer {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / kPi;
+
+void cell_rect(Canvas& canvas, CellIndex c, double g, Rgba colour, bool filled, float width) {
+  const Vec2 lo{c.i * g, c.j * g}, hi{(c.i + 1) * g, (c.j + 1) * g};
+  if (filled) {
+    canvas.fill_rect(lo, hi, colour);
+  } else {
+    const std::array<Vec2, 4> r = {lo, Vec2{hi.x, lo.y}, hi, Vec2{lo.x, hi.y}};
+    canvas.polyline(r, colour, width, true);
+  }
+}
+
+void draw_polygon(Canvas& canvas, const std::vector<std::array<Vec2, 3>>& triangles, Rgba colour) {
+  for (const auto& t : triangles) canvas.fill_convex(t, colour);
+}
+
+void draw_grid(const GridModel& grid, Canvas& canvas) {
+  const double g = grid.cell_size();
+  for (int r = 0; r < grid.rows(); ++r) {
+    const int j = grid.j0() + r;
+    for (int c = 0; c < grid.columns(); ++c) {
+      const int i = grid.i0() + c;
+      const double p = grid.value(i, j);
+      if (p > 0) cell_rect(canvas, {i, j}, g, probability_shade(p), true, 0);
+    }
+  }
+}
+
+void draw_quadrants(const StrategyDisplay& d, Canvas& canvas) {
+  if (d.quadrant_columns <= 0 || d.quadrant_rows <= 0) return;
+  const Aabb f = d.quadrant_frame;
+  const double w = (f.max.x - f.min.x) / d.quadrant_columns;
+  const double h = (f.max.y - f.min.y) / d.quadrant_rows;
+  auto rect_of = [&](int k, std::array<Vec2, 4>& r) {
+    const int c = k % d.quadrant_columns, row = k / d.quadrant_columns;
+    const Vec2 lo{f.min.x + c * w, f.min.y + row * h};
+    r = {lo, Vec2{lo.x + w, lo.y}, Vec2{lo.x + w, lo.y + h}, Vec2{lo.x, lo.y + h}};
+  };
+  std::array<Vec2, 4> r;
+  const int cells = d.quadrant_columns * d.quadrant_rows;
+  if (d.quadrant_chosen >= 0 && d.quadrant_chosen < cells) {
+    rect_of(d.quadrant_chosen, r);
+    canvas.fill_rect(r[0], r[2], palette::kQuadrantChosen);
+  }
+  for (int k = 0; k < cells; ++k) {
+    rect_of(k, r);
+    canvas.polyline(r, palette::kQuadrantLine, 1.0f, true);
+    if (static_cast<std::size_t>(k) < d.quadrant_counts.size()) {
+      canvas.text(r[3], std::to_string(d.quadrant_counts[static_cast<std::size_t>(k)]),
+                  palette::kText);
+    }
+  }
+  for (int k : d.quadrant_neighbours) {
+    if (k < 0 || k >= cells) continue;
+    rect_of(k, r);
+    canvas.polyline(r, palette::kQuadrantNeighbour, 2.0f, true);
+  }
+}
+
+void draw_ellipses(const Simulation& sim, Canvas& canvas) {
+  // One ellipse per simulated second (every step_rate-th record): the 1σ contour of the
+  // belief's axis-aligned Gaussian, radii √σx², √σy².
+  const auto records = sim.behaviour().localisation().records();
+  const auto every = static_cast<std::size_t>(std::max(1.0, std::round(sim.spec().step_rate)));
+  std::array<Vec2, 24> pts;
+  for (std::size_t k = 0; k < records.size(); k += every) {
+    const BeliefRecord& r = records[k];
+    const double rx = std::sqrt(r.var_x), ry = std::sqrt(r.var_y);
+    if (!(rx > 0) && !(ry > 0)) continue;
+    for (std::size_t s = 0; s < pts.size(); ++s) {
+      const double a = 2 * kPi * static_cast<double>(s) / static_cast<double>(pts.size());
+      pts[s] = {r.position.x + rx * std::cos(a), r.position.y + ry * std::sin(a)};
+    }
+    canvas.polyline(pts, palette::kEllipse, 1.0f, true);
+  }
+}
+
+}  // namespace
+
+SceneCache::SceneCache(const Environment& env) {
+  for (const Polygon& p : env.obstacles()) triangles.push_back(triangulate(p.vertices));
+}
+
+std::vector<CellIndex> collision_cells(const Simulation& sim) {
+  const RobotParams& robot = sim.spec().robot;
+  const Pose belief = sim.behaviour().belief();
+  const IntendedMotion m =
+      intended_motion(belief.heading, Command::forward(robot.move_rate * sim.dt()));
+  const Pose after{belief.position + m.displacement, belief.heading + m.turn};
+  std::vector<CellIndex> before_cells, after_cells, out;
+  const GridModel& grid = sim.behaviour().grid();
+  grid.overlay(footprint(belief, robot.width, robot.height), before_cells);
+  grid.overlay(footprint(after, robot.width, robot.height), after_cells);
+  for (CellIndex c : after_cells) {
+    if (std::find(before_cells.begin(), before_cells.end(), c) == before_cells.end())
+      out.push_back(c);
+  }
+  return out;
+}
+
+void draw_world(const SimController& controller, const OverlaySet& on, const SceneCache& cache,
+                Canvas& canvas) {
+  const Simulation& sim = controller.sim();
+  const Environment& env = sim.environment();
+  const Behaviour& behaviour = sim.behaviour();
+  const GridModel& grid = behaviour.grid();
+  const RobotParams& robot = sim.spec().robot;
+  const StrategyDisplay display = sim.strategy().display();
+  const Pose belief = behaviour.belief();
+
+  if (on.on(Overlay::grid)) draw_grid(grid, canvas);
+  if (on.on(Overlay::quadrants)) draw_quadrants(display, canvas);
+
+  const auto obstacles = env.obstacles();
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    if (on.on(Overlay::beacons) && obstacles[k].beacon) {
+      draw_polygon(canvas, cache.triangles[k], palette::kBeacon);
+    } else if (on.on(Overlay::obstacles)) {
+      draw_polygon(canvas, cache.triangles[k], palette::kObstacle);
+    }
+  }
+  if (on.on(Overlay::vertices)) {
+    for (std::size_t k = 0; k < env.configured_obstacles(); ++k) {
+      for (Vec2 v : obstacles[k].vertices) canvas.dot(v, 2.5f, palette::kVertex);
+    }
+  }
+  if (on.on(Overlay::mappings)) {
+    for (const MappedPoint& p : grid.points()) canvas.dot(p.mean, 1.5f, palette::kMapping);
+  }
+  if (on.on(Overlay::overlay)) {
+    std::vector<CellIndex> cells;
+    grid.overlay(footprint(belief, robot.width, robot.height), cells);
+    for (CellIndex c : cells)
+      cell_rect(canvas, c, grid.cell_size(), palette::kOverlayCell, false, 1.5f);
+  }
+  if (on.on(Overlay::collision)) {
+    for (CellIndex c : collision_cells(sim))
+      cell_rect(canvas, c, grid.cell_size(), palette::kCollisionCell, true, 0);
+  }
+  if (on.on(Overlay::tracker) && display.tracker_cell > 0) {
+    for (CellIndex c : display.tracker)
+      cell_rect(canvas, c, display.tracker_cell, palette::kTracker, false, 2.0f);
+  }
+  if (on.on(Overlay::path)) {
+    canvas.polyline(controller.true_path(), palette::kTruePath, 1.5f, false);
+    const auto records = behaviour.localisation().records();
+    std::vector<Vec2> believed;
+    believed.reserve(records.size());
+    for (const BeliefRecord& r : records) believed.push_back(r.position);
+    canvas.polyline(believed, palette::kBeliefPath, 1.0f, false);
+  }
+  if (on.on(Overlay::ellipses)) draw_ellipses(sim, canvas);
+
+  const StepRecord& last = sim.last();
+  const Vec2 position = sim.pose().position;
+  if (last.step > 0 && last.lidar.range) {
+    const Vec2 hit =
+        position + *last.lidar.range * Vec2{std::cos(last.lidar.angle), std::sin(last.lidar.angle)};
+    if (on.on(Overlay::lidar)) {
+      const std::array<Vec2, 2> beam = {position, hit};
+      canvas.polyline(beam, palette::kLidar, 1.0f, false);
+    }
+    if (on.on(Overlay::detector)) canvas.dot(hit, 3.5f, palette::kDetector);
+  }
+  if (on.on(Overlay::seek) && display.seek) {
+    const Vec2 tip = belief.position + *display.seek;
+    const std::array<Vec2, 2> arrow = {belief.position, tip};
+    canvas.polyline(arrow, palette::kSeek, 2.0f, false);
+    canvas.dot(tip, 3.0f, palette::kSeek);
+  }
+  if (on.on(Overlay::robot)) {
+    const auto body = footprint(sim.pose(), robot.width, robot.height);
+    canvas.fill_convex(body, palette::kRobot);
+    // Corners 0 and 1 are front-right and front-left: a thick front edge shows the heading.
+    const std::array<Vec2, 2> front = {body[0], body[1]};
+    canvas.polyline(front, palette::kRobotFront, 3.0f, false);
+    canvas.polyline(footprint(belief, robot.width, robot.height), palette::kBelief, 1.5f, true);
+  }
+}
+
+std::vector<std::string> debug_lines(const SimController& c) {
+  const Simulation& sim = c.sim();
+  const RunMetrics& m = sim.metrics();
+  const Pose pose = sim.pose();
+  const BeliefRecord& b = sim.behaviour().current();
+  char buf[256];
+  std::vector<std::string> lines;
+  auto add = [&](int n) {
+    if (n > 0)
+      lines.emplace_back(buf, std::min<std::size_t>(static_cast<std::size_t>(n), sizeof buf - 1));
+  };
+  add(std::snprintf(buf, sizeof buf, "test %llu  seed %llu  %s",
+                    static_cast<unsigned long long>(c.test_index()),
+                    static_cast<unsigned long long>(sim.seed()), sim.spec().strategy.c_str()));
+  add(std::snprintf(buf, sizeof buf, "time %.3f s  step %llu / %llu%s%s", m.sim_time,
+                    static_cast<unsigned long long>(m.steps),
+                    static_cast<unsigned long long>(sim.total_steps()),
+                    c.paused() ? "  paused" : "",
+                    m.early_exit ? "  stuck" : (sim.finished() ? "  finished" : "")));
+  add(std::snprintf(buf, sizeof buf, "pose   (%.3f, %.3f) %.1f°", pose.position.x, pose.position.y,
+                    pose.heading * kRadToDeg));
+  add(std::snprintf(buf, sizeof buf, "belief (%.3f, %.3f) %.1f°", b.position.x, b.position.y,
+                    b.heading * kRadToDeg));
+  add(std::snprintf(buf, sizeof buf, "var    x %.4f  y %.4f  fixes %llu", b.var_x, b.var_y,
+                    static_cast<unsigned long long>(m.fixes)));
+  add(std::snprintf(buf, sizeof buf, "completeness %.4f  accuracy %.4f  collisions %llu",
+                    m.completeness, m.accuracy, static_cast<unsigned long long>(m.collisions)));
+  add(std::snprintf(buf, sizeof buf, "cell %.4g  points %zu", sim.behaviour().grid().cell_size(),
+                    sim.behaviour().grid().points().size()));
+  const std::string status = sim.strategy().display().status;
+  lines.push_back("strategy: " + (status.empty() ? std::string("-") : status));
+  add(std::snprintf(buf, sizeof buf, "speed %s  %.1f× real time  %.0f fps",
+                    std::string(label(c.speed())).c_str(), c.rates().real_time_factor(),
+                    c.rates().frame_rate()));
+  return lines;
+}
+
+double nice_tick(double span, int max_ticks) {
+  if (!(span > 0) || max_ticks < 1) return 1.0;
+  double base = std::pow(10.0, std::floor(std::log10(span / max_ticks)));
+  for (int guard = 0; guard < 4; ++guard, base *= 10) {
+    for (double m : {1.0, 2.0, 5.0}) {
+      if (span / (m * base) <= max_ticks + 1e-9) return m * base;
+    }
+  }
+  return base;
+}
+
+GraphAxis graph_x_axis(double latest_time) {
+  GraphAxis a;
+  a.max = std::max(1.0, latest_time);
+  a.tick = nice_tick(a.max, 6);
+  return a;
+}
+
+}  // namespace scout::viewer

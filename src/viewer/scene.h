@@ -1,0 +1,43 @@
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "viewer/canvas.h"
+#include "viewer/controls.h"
+#include "viewer/overlays.h"
+
+namespace scout::viewer {
+
+/// What the scene needs of an environment that never changes during a run, computed once.
+struct SceneCache {
+  /// Per obstacle (Environment::obstacles() order), its triangles.
+  std::vector<std::vector<std::array<Vec2, 3>>> triangles;
+  explicit SceneCache(const Environment& env);
+};
+
+/// Draws the world and every overlay that is on, back to front (grid shading first, the robot
+/// last so nothing hides it), reading the controller's simulation and never changing it.
+void draw_world(const SimController& controller, const OverlaySet& overlays,
+                const SceneCache& cache, Canvas& canvas);
+
+/// The cells the collision query sums for the next forward step of the strategy's size from the
+/// believed pose (SPEC 2.7): overlay(after) \ overlay(before).
+std::vector<CellIndex> collision_cells(const Simulation& sim);
+
+/// The debug panel's lines: test and seed, time and step, true pose, belief, variances,
+/// metrics, the strategy's status line, speed and rates.
+std::vector<std::string> debug_lines(const SimController& controller);
+
+/// The graph window's x-axis (thesis 3.5): it rescales as samples arrive so the data spans the
+/// whole width: [0, max(1, latest sample time)] seconds, with ticks every `tick` seconds.
+struct GraphAxis {
+  double max = 1.0;
+  double tick = 1.0;
+};
+GraphAxis graph_x_axis(double latest_time);
+/// The smallest of 1, 2, 5 × 10^k that divides `span` into at most `max_ticks` intervals.
+double nice_tick(double span, int max_ticks);
+
+}  // namespace scout::viewer

@@ -1,0 +1,38 @@
+#include "viewer/view_math.h"
+
+#include <algorithm>
+
+namespace scout::viewer {
+
+PixelRect fit_aspect(double window_width, double window_height, double world_width,
+                     double world_height) {
+  if (window_width <= 0 || window_height <= 0 || world_width <= 0 || world_height <= 0) return {};
+  // Compare the aspect ratios by cross-multiplying: the window is wider than the world when
+  // W/H > w/h. Then the height is the limit and bars go left and right; else top and bottom.
+  if (window_width * world_height > world_width * window_height) {
+    const double width = window_height * world_width / world_height;
+    return {(window_width - width) / 2, 0.0, width, window_height};
+  }
+  const double height = window_width * world_height / world_width;
+  return {0.0, (window_height - height) / 2, window_width, height};
+}
+
+void Camera::zoom_about(double factor, Vec2 anchor, Vec2 world_centre) {
+  const double next = std::clamp(zoom * factor, kMinZoom, kMaxZoom);
+  // The point shown at the viewport's centre is c = world_centre + pan; a world point a sits at
+  // (a − c)·s·zoom from it. Keeping that offset fixed while zoom becomes next gives
+  // c' = a − (a − c)·zoom/next.
+  const Vec2 c{world_centre.x + pan.x, world_centre.y + pan.y};
+  const double k = zoom / next;
+  const Vec2 c2{anchor.x - (anchor.x - c.x) * k, anchor.y - (anchor.y - c.y) * k};
+  pan = {c2.x - world_centre.x, c2.y - world_centre.y};
+  zoom = next;
+}
+
+WorldToPixel::WorldToPixel(const PixelRect& viewport, double world_width, double world_height,
+                           const Camera& camera)
+    : origin_{viewport.x + viewport.width / 2, viewport.y + viewport.height / 2},
+      centre_{world_width / 2 + camera.pan.x, world_height / 2 + camera.pan.y},
+      scale_(world_width > 0 ? viewport.width / world_width * camera.zoom : 1.0) {}
+
+}  // namespace scout::viewer

@@ -1,0 +1,478 @@
+// The interactive viewer: GLFW window, OpenGL 3.3 core context, Dear ImGui. Everything it shows
+// comes from SimController and the pure scene code; this file only wires them to the window.
+#include "viewer/viewer.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/sim/simulation.h"
+#include "io/atomic_file.h"
+#include "viewer/scene.h"
+#include "viewer/screenshot.h"
+#include "viewer/view_math.h"
+
+namespace scout::viewer {
+namespace {
+
+ImU32 to_imgui(Rgba c) {
+  return IM_COL32(c.r, c.g, c.b, c.a);
+}
+
+/// The Canvas on an ImGui draw list, through a world→pixel map.
+class ImGuiCanvas final : public Canvas {
+ public:
+  ImGuiCanvas(ImDrawList* list, const WorldToPixel& map) : list_(list), map_(map) {}
+
+  void fill_convex(std::span<const Vec2> vertices, Rgba colour) override {
+    points(vertices);
+    // ImGui wants clockwise order on screen for its anti-aliased fringe; the y flip reverses
+    // the world's orientation, so reverse counter-clockwise-on-screen input.
+    double area = 0;
+    for (std::size_t i = 0; i < buffer_.size(); ++i) {
+      const ImVec2 a = buffer_[i], b = buffer_[(i + 1) % buffer_.size()];
+      area += static_cast<double>(a.x) * b.y - static_cast<double>(b.x) * a.y;
+    }
+    if (area < 0) std::reverse(buffer_.begin(), buffer_.end());
+    list_->AddConvexPolyFilled(buffer_.data(), static_cast<int>(buffer_.size()), to_imgui(colour));
+  }
+  void fill_rect(Vec2 lo, Vec2 hi, Rgba colour) override {
+    const Vec2 a = map_.to_pixel({lo.x, hi.y}), b = map_.to_pixel({hi.x, lo.y});
+    list_->AddRectFilled(ImVec2(static_cast<float>(a.x), static_cast<float>(a.y)),
+                         ImVec2(static_cast<float>(b.x), static_cast<float>(b.y)),
+                         to_imgui(colour));
+  }
+  void polyline(std::span<const Vec2> pts, Rgba colour, float width_px, bool closed) override {
+    if (pts.size() < 2) return;
+    points(pts);
+    list_->AddPolyline(buffer_.data(), static_cast<int>(buffer_.size()), to_imgui(colour),
+                       closed ? ImDrawFlags_Closed : ImDrawFlags_None, width_px);
+  }
+  void dot(Vec2 centre, float radius_px, Rgba colour) override {
+    const Vec2 p = map_.to_pixel(centre);
+    list_->AddCircleFilled(ImVec2(static_cast<float>(p.x), static_cast<float>(p.y)), radius_px,
+                           to_imgui(colour), 8);
+  }
+  void text(Vec2 at, std::string_view s, Rgba colour) override {
+    const Vec2 p = map_.to_pixel(at);
+    list_->AddText(ImVec2(static_cast<float>(p.x) + 2, static_cast<float>(p.y) + 1),
+                   to_imgui(colour), s.data(), s.data() + s.size());
+  }
+
+ private:
+  ImDrawList* list_;
+  const WorldToPixel& map_;
+  std::vector<ImVec2> buffer_;
+
+  void points(std::span<const Vec2> pts) {
+    buffer_.clear();
+    for (Vec2 v : pts) {
+      const Vec2 p = map_.to_pixel(v);
+      buffer_.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+    }
+  }
+};
+
+int key_from_glfw(int key) {
+  if ((key >= GLFW_KEY_A && key <= GLFW_KEY_Z) || (key >= GLFW_KEY_0 && key <= GLFW_KEY_9))
+    return key;
+  switch (key) {
+    case GLFW_KEY_SPACE:
+      return kKeySpace;
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD:
+      return '=';
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT:
+      return '-';
+    case GLFW_KEY_ESCAPE:
+      return kKeyEscape;
+    case GLFW_KEY_ENTER:
+      return kKeyEnter;
+    case GLFW_KEY_BACKSPACE:
+      return kKeyBackspace;
+    case GLFW_KEY_LEFT:
+      return kKeyLeft;
+    case GLFW_KEY_RIGHT:
+      return kKeyRight;
+    case GLFW_KEY_UP:
+      return kKeyUp;
+    case GLFW_KEY_DOWN:
+      return kKeyDown;
+    case GLFW_KEY_F5:
+      return kKeyF5;
+    case GLFW_KEY_F12:
+      return kKeyF12;
+    default:
+      return -1;
+  }
+}
+
+/// Keys pressed since the last frame, filled by the GLFW callback.
+struct KeyQueue {
+  std::vector<int> keys;
+};
+
+void on_key(GLFWwindow* window, int key, int, int action, int) {
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
+  auto* queue = static_cast<KeyQueue*>(glfwGetWindowUserPointer(window));
+  if (const int k = key_from_glfw(key); k >= 0) queue->keys.push_back(k);
+}
+
+/// Owns GLFW, the window and the ImGui context for the viewer's lifetime.
+class Window {
+ public:
+  Window(int width, int height, const std::string& title, KeyQueue* keys) {
+    glfwSetErrorCallback([](int, const char* description) { last_error() = description; });
+    if (!glfwInit())
+      throw std::runtime_error("no display for the viewer (" + last_error() +
+                               "); use --headless, or run under xvfb-run");
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+    if (!window_) {
+      glfwTerminate();
+      throw std::runtime_error("no OpenGL 3.3 core context for the viewer (" + last_error() + ")");
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSetWindowUserPointer(window_, keys);
+    glfwSetKeyCallback(window_, on_key);  // before ImGui's backend, which chains to it
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui::StyleColorsLight();
+    // Obstacles are drawn as triangles; anti-aliased fills would leave seams between them.
+    ImGui::GetStyle().AntiAliasedFill = false;
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+  }
+  ~Window() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+  GLFWwindow* get() const { return window_; }
+
+ private:
+  GLFWwindow* window_ = nullptr;
+  static std::string& last_error() {
+    static std::string e = "unknown GLFW error";
+    return e;
+  }
+};
+
+/// The back buffer just rendered, as a PNG.
+std::string capture_png(int width, int height) {
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) *
+                                   static_cast<std::size_t>(height) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  return encode_png(pixels, width, height, true);
+}
+
+void draw_graph(const Simulation& sim) {
+  ImGui::SetNextWindowPos(ImVec2(10, ImGui::GetIO().DisplaySize.y - 210), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  if (!ImGui::Begin("Graph: completeness and accuracy")) {
+    ImGui::End();
+    return;
+  }
+  const auto& samples = sim.samples();
+  const GraphAxis x_axis = graph_x_axis(samples.empty() ? 0.0 : samples.back().time);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float left = 34, bottom = 30, top = 16;
+  const ImVec2 p0(origin.x + left, origin.y + top);
+  const ImVec2 p1(origin.x + avail.x - 6, origin.y + avail.y - bottom);
+  if (p1.x > p0.x + 10 && p1.y > p0.y + 10) {
+    const ImU32 axis = IM_COL32(60, 60, 60, 255), faint = IM_COL32(200, 200, 200, 255);
+    auto px = [&](double t) { return p0.x + static_cast<float>(t / x_axis.max) * (p1.x - p0.x); };
+    auto py = [&](double v) { return p1.y - static_cast<float>(v) * (p1.y - p0.y); };
+    char label[32];
+    for (int k = 0; k <= 4; ++k) {
+      const double v = k * 0.25;
+      dl->AddLine(ImVec2(p0.x, py(v)), ImVec2(p1.x, py(v)), faint);
+      std::snprintf(label, sizeof label, "%.2g", v);
+      dl->AddText(ImVec2(origin.x, py(v) - 7), axis, label);
+    }
+    for (double t = 0; t <= x_axis.max + 1e-9; t += x_axis.tick) {
+      dl->AddLine(ImVec2(px(t), p1.y), ImVec2(px(t), p1.y + 4), axis);
+      std::snprintf(label, sizeof label, "%g", t);
+      dl->AddText(ImVec2(px(t) - 6, p1.y + 5), axis, label);
+    }
+    dl->AddRect(p0, p1, axis);
+    dl->AddText(ImVec2((p0.x + p1.x) / 2 - 40, p1.y + 16), axis, "simulated time (s)");
+    std::vector<ImVec2> c, a;
+    for (const MapSample& s : samples) {
+      c.emplace_back(px(s.time), py(s.completeness));
+      a.emplace_back(px(s.time), py(s.accuracy));
+    }
+    dl->AddPolyline(c.data(), static_cast<int>(c.size()), to_imgui(palette::kCompleteness), 0, 2);
+    dl->AddPolyline(a.data(), static_cast<int>(a.size()), to_imgui(palette::kAccuracy), 0, 2);
+    dl->AddText(ImVec2(p0.x + 4, origin.y), to_imgui(palette::kCompleteness), "completeness");
+    dl->AddText(ImVec2(p0.x + 110, origin.y), to_imgui(palette::kAccuracy), "accuracy");
+  }
+  ImGui::Dummy(avail);
+  ImGui::End();
+}
+
+void draw_debug(const SimController& controller) {
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.8f);
+  if (ImGui::Begin("Debug", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    for (const std::string& line : debug_lines(controller)) ImGui::TextUnformatted(line.c_str());
+  }
+  ImGui::End();
+}
+
+/// The viewer's state between frames.
+struct App {
+  const ViewerOptions& options;
+  SimController controller;
+  SceneCache cache;
+  OverlaySet overlays;
+  Camera camera;
+  bool quit = false;
+  bool screenshot_requested = false;
+  int screenshots = 0;
+
+  void apply(const KeyBinding& b, Vec2 world_centre, double world_span) {
+    const double pan_step = world_span * 0.1 / camera.zoom;
+    switch (b.action) {
+      case Action::toggle_pause:
+        controller.toggle_pause();
+        break;
+      case Action::single_step:
+        controller.single_step();
+        break;
+      case Action::restart:
+        controller.restart();
+        break;
+      case Action::next_test:
+        controller.next_test();
+        break;
+      case Action::set_speed:
+        controller.set_speed(b.speed);
+        break;
+      case Action::toggle_overlay:
+        overlays.toggle(b.overlay);
+        break;
+      case Action::screenshot:
+        screenshot_requested = true;
+        break;
+      case Action::zoom_in:
+        camera.zoom_about(1.25, world_centre + camera.pan, world_centre);
+        break;
+      case Action::zoom_out:
+        camera.zoom_about(0.8, world_centre + camera.pan, world_centre);
+        break;
+      case Action::pan_left:
+        camera.pan.x -= pan_step;
+        break;
+      case Action::pan_right:
+        camera.pan.x += pan_step;
+        break;
+      case Action::pan_up:
+        camera.pan.y += pan_step;
+        break;
+      case Action::pan_down:
+        camera.pan.y -= pan_step;
+        break;
+      case Action::reset_view:
+        camera = Camera{};
+        break;
+      case Action::quit:
+        quit = true;
+        break;
+    }
+  }
+
+  void context_menu(Vec2 world_centre, double world_span) {
+    if (!ImGui::BeginPopupContextVoid("menu")) return;
+    auto item = [&](const char* text, Action a, bool selected = false, Speed s = Speed::x1) {
+      if (ImGui::MenuItem(text, std::string(shortcut_label(a, s)).c_str(), selected))
+        apply(KeyBinding{a, s}, world_centre, world_span);
+    };
+    item(controller.paused() ? "Resume" : "Pause", Action::toggle_pause);
+    if (ImGui::MenuItem("Single step", "S", false, controller.paused())) controller.single_step();
+    item("Restart test", Action::restart);
+    item("Next test", Action::next_test);
+    if (ImGui::BeginMenu("Speed")) {
+      for (Speed s : {Speed::x1, Speed::x2, Speed::x5, Speed::x10, Speed::max})
+        item(std::string(label(s)).c_str(), Action::set_speed, controller.speed() == s, s);
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    for (const OverlayInfo& o : overlay_table()) {
+      const char key[2] = {o.key, 0};
+      if (ImGui::MenuItem(std::string(o.label).c_str(), key, overlays.on(o.overlay)))
+        overlays.toggle(o.overlay);
+    }
+    ImGui::Separator();
+    item("Screenshot", Action::screenshot);
+    item("Reset view", Action::reset_view);
+    item("Quit", Action::quit);
+    ImGui::EndPopup();
+  }
+};
+
+}  // namespace
+
+bool display_available() {
+  const char* x = std::getenv("DISPLAY");
+  const char* w = std::getenv("WAYLAND_DISPLAY");
+  return (x && *x) || (w && *w);
+}
+
+int run_viewer(const ViewerOptions& options) {
+  const io::Config& config = options.config;
+  const auto spec = std::make_shared<const ScenarioSpec>(config.scenario);
+  const auto env = build_environment(spec->environment);
+  const double world_w = spec->environment.width, world_h = spec->environment.height;
+  const Vec2 world_centre{world_w / 2, world_h / 2};
+
+  // Opened first, so an unwritable path fails before any window appears and a failed run leaves
+  // no partial file.
+  std::optional<io::AtomicFile> shot;
+  if (!options.screenshot.empty()) shot.emplace(options.screenshot);
+
+  KeyQueue keys;
+  Window window(config.display.width, config.display.height,
+                "Scout — " + config.path + " — " + spec->strategy, &keys);
+  glfwSwapInterval(options.at ? 0 : 1);
+
+  App app{options,
+          SimController(spec, env, options.first_test),
+          SceneCache(*env),
+          options.overlays.value_or(OverlaySet::from_config(config.display.overlays)),
+          {}};
+  app.controller.set_speed(options.speed);
+  if (options.at) {
+    app.controller.stop_at(static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate)));
+  }
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::uint64_t frames = 0;
+  int settled = 0;
+  constexpr int kSettleFrames = 2;
+  double last = glfwGetTime();
+  while (!glfwWindowShouldClose(window.get()) && !app.quit) {
+    glfwPollEvents();
+    const double now = glfwGetTime();
+    const double frame_seconds = frames == 0 ? 0.0 : now - last;
+    last = now;
+    ++frames;
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    const ImGuiIO& io = ImGui::GetIO();
+    const PixelRect viewport = fit_aspect(io.DisplaySize.x, io.DisplaySize.y, world_w, world_h);
+    const double span = std::max(world_w, world_h);
+
+    for (int k : keys.keys) {
+      if (const auto b = binding_for_key(k)) app.apply(*b, world_centre, span);
+    }
+    keys.keys.clear();
+    if (!io.WantCaptureMouse) {
+      const WorldToPixel map(viewport, world_w, world_h, app.camera);
+      if (io.MouseWheel != 0) {
+        const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
+        app.camera.zoom_about(std::pow(1.15, io.MouseWheel), anchor, world_centre);
+      }
+      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+        app.camera.pan.x -= io.MouseDelta.x / map.scale();
+        app.camera.pan.y += io.MouseDelta.y / map.scale();
+      }
+    }
+    app.context_menu(world_centre, span);
+
+    app.controller.frame(frame_seconds);
+    const Simulation& sim = app.controller.sim();
+    if (!options.at && sim.finished() && !app.controller.paused() &&
+        app.controller.test_index() + 1 < static_cast<std::uint64_t>(config.tests)) {
+      app.controller.next_test();  // the seed's automation: the config's tests in sequence
+    }
+
+    ImDrawList* bg = ImGui::GetBackgroundDrawList();
+    const ImVec2 v0(static_cast<float>(viewport.x), static_cast<float>(viewport.y));
+    const ImVec2 v1(static_cast<float>(viewport.x + viewport.width),
+                    static_cast<float>(viewport.y + viewport.height));
+    bg->PushClipRect(v0, v1, false);
+    bg->AddRectFilled(v0, v1, to_imgui(palette::kBackground));
+    const WorldToPixel map(viewport, world_w, world_h, app.camera);
+    ImGuiCanvas canvas(bg, map);
+    draw_world(app.controller, app.overlays, app.cache, canvas);
+    bg->PopClipRect();
+    if (app.overlays.on(Overlay::debug)) draw_debug(app.controller);
+    if (app.overlays.on(Overlay::graph)) draw_graph(app.controller.sim());
+
+    ImGui::Render();
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(window.get(), &fb_w, &fb_h);
+    glViewport(0, 0, fb_w, fb_h);
+    const Rgba bar = palette::kLetterbox;
+    glClearColor(bar.r / 255.0f, bar.g / 255.0f, bar.b / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    const Simulation& shown = app.controller.sim();
+    // ImGui sizes a new window during its first frames: a run to a time renders a few frames
+    // more (paused, so the simulation stays where it is) before it captures.
+    if (options.at && (app.controller.paused() || shown.finished())) ++settled;
+    const bool at_reached = settled > kSettleFrames;
+    if (app.screenshot_requested) {
+      app.screenshot_requested = false;
+      const std::string path = "scout-test" + std::to_string(app.controller.test_index()) +
+                               "-step" + std::to_string(shown.metrics().steps) + "-" +
+                               std::to_string(app.screenshots++) + ".png";
+      write_png(path, capture_png(fb_w, fb_h));
+      std::printf("screenshot: %s\n", path.c_str());
+      std::fflush(stdout);
+    }
+    if (at_reached) {
+      if (shot) {
+        shot->write(capture_png(fb_w, fb_h));
+        shot->commit();
+      }
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      const double simulated = shown.metrics().sim_time;
+      std::printf(
+          "view: %llu frames in %.3f s wall (%.1f fps), %.3f s simulated (%.1f× real time), "
+          "speed %s, %d × %d pixels\n",
+          static_cast<unsigned long long>(frames), wall,
+          wall > 0 ? static_cast<double>(frames) / wall : 0.0, simulated,
+          wall > 0 ? simulated / wall : 0.0, std::string(label(app.controller.speed())).c_str(),
+          fb_w, fb_h);
+      std::fflush(stdout);
+      break;
+    }
+    glfwSwapBuffers(window.get());
+  }
+  return 0;
+}
+
+}  // namespace scout::viewer

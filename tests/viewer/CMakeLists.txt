@@ -1,0 +1,1 @@
+# End-to-end viewer tests: the scout binary drawing under a private Xvfb server.
