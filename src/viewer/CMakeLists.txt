@@ -21,3 +21,6 @@ target_link_libraries(scout_viewer PUBLIC scout_viewer_model
 
 file(GLOB viewer_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 scout_add_tests(scout_viewer_tests SOURCES ${viewer_tests} LIBS scout_viewer_model)
+if(TARGET scout_viewer_tests)
+  target_link_libraries(scout_viewer_tests PRIVATE PkgConfig::STB)
+endif()
