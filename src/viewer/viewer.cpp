@@ -343,7 +343,12 @@ struct App {
 bool display_available() {
   const char* x = std::getenv("DISPLAY");
   const char* w = std::getenv("WAYLAND_DISPLAY");
-  return (x && *x) || (w && *w);
+  if (!(x && *x) && !(w && *w)) return false;
+  // A variable naming no reachable server is no display either: try to connect.
+  glfwSetErrorCallback(nullptr);
+  if (!glfwInit()) return false;
+  glfwTerminate();
+  return true;
 }
 
 int run_viewer(const ViewerOptions& options) {

@@ -22,7 +22,8 @@ struct ViewerOptions {
   std::string screenshot;
 };
 
-/// Whether a display server is named in the environment (DISPLAY or WAYLAND_DISPLAY).
+/// Whether a display server is named in the environment (DISPLAY or WAYLAND_DISPLAY) and GLFW
+/// can connect to it.
 bool display_available();
 
 /// Opens the window (GLFW, an OpenGL 3.3 core context, Dear ImGui) and runs until it is closed

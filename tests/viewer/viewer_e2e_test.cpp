@@ -1,0 +1,365 @@
+// The viewer end to end: `scout view --at T --screenshot FILE` under a private Xvfb server (Mesa
+// llvmpipe gives an OpenGL 3.3 core context), its pixels checked against the world geometry and a
+// headless run's pose through the same world→pixel map. Without Xvfb the GL tests skip, unless
+// SCOUT_REQUIRE_GL is set (scripts/test sets it), when they fail instead.
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/geometry/polygon.h"
+#include "core/random/rng.h"
+#include "core/sim/simulation.h"
+#include "io/config.h"
+#include "support.h"
+#include "viewer/canvas.h"
+#include "viewer/view_math.h"
+
+namespace scout::viewer {
+namespace {
+
+using testing::run_scout;
+using testing::source_path;
+using testing::TempDir;
+
+bool gl_required() {
+  const char* r = std::getenv("SCOUT_REQUIRE_GL");
+  return r && *r && std::string(r) != "0";
+}
+
+std::string find_xvfb() {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::filesystem::path p = std::filesystem::path(dirs.substr(start, end - start)) / "Xvfb";
+    if (::access(p.c_str(), X_OK) == 0) return p.string();
+    start = end + 1;
+  }
+  return "";
+}
+
+/// A private X server for this test process: Xvfb picks a free display and reports it on a
+/// pipe (-displayfd) once it accepts connections; DISPLAY then names it for the scout children.
+class Xvfb {
+ public:
+  Xvfb() {
+    const std::string xvfb = find_xvfb();
+    if (xvfb.empty()) {
+      error_ = "no Xvfb on PATH (scripts/setup installs xvfb)";
+      return;
+    }
+    int fds[2];
+    if (::pipe(fds) != 0) {
+      error_ = "pipe failed";
+      return;
+    }
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::close(fds[0]);
+      const std::string fd = std::to_string(fds[1]);
+      ::execl(xvfb.c_str(), "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1280x1024x24",
+              "-nolisten", "tcp", "-noreset", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::close(fds[1]);
+    std::string number;
+    pollfd p{fds[0], POLLIN, 0};
+    char c = 0;
+    while (::poll(&p, 1, 30000) > 0 && ::read(fds[0], &c, 1) == 1 && c != '\n') number += c;
+    ::close(fds[0]);
+    if (number.empty()) {
+      error_ = "Xvfb did not report a display";
+      return;
+    }
+    display_ = ":" + number;
+    ::setenv("DISPLAY", display_.c_str(), 1);
+  }
+  ~Xvfb() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGTERM);
+      ::waitpid(pid_, nullptr, 0);
+    }
+    ::unsetenv("DISPLAY");
+  }
+  Xvfb(const Xvfb&) = delete;
+  Xvfb& operator=(const Xvfb&) = delete;
+  bool ok() const { return !display_.empty(); }
+  const std::string& error() const { return error_; }
+
+ private:
+  pid_t pid_ = -1;
+  std::string display_;
+  std::string error_;
+};
+
+/// A decoded RGB image.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+  Rgba at(int x, int y) const {
+    const std::uint8_t* p = &rgb[(static_cast<std::size_t>(y) * width + x) * 3];
+    return {p[0], p[1], p[2], 255};
+  }
+};
+
+Image load_png(const std::string& path) {
+  Image img;
+  int channels = 0;
+  stbi_uc* data = stbi_load(path.c_str(), &img.width, &img.height, &channels, 3);
+  if (!data) return img;
+  img.rgb.assign(data, data + static_cast<std::size_t>(img.width) * img.height * 3);
+  stbi_image_free(data);
+  return img;
+}
+
+bool close_to(Rgba a, Rgba b) {
+  return std::abs(a.r - b.r) <= 3 && std::abs(a.g - b.g) <= 3 && std::abs(a.b - b.b) <= 3;
+}
+
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a, ap = p - a;
+  const double len2 = ab.x * ab.x + ab.y * ab.y;
+  const double t = len2 > 0 ? std::clamp((ap.x * ab.x + ap.y * ab.y) / len2, 0.0, 1.0) : 0.0;
+  const Vec2 q = a + t * ab;
+  return std::hypot(p.x - q.x, p.y - q.y);
+}
+
+double boundary_distance(std::span<const Vec2> polygon, Vec2 p) {
+  double d = INFINITY;
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+    d = std::min(d, segment_distance(p, polygon[i], polygon[(i + 1) % polygon.size()]));
+  return d;
+}
+
+/// The headless run of test 0 after `seconds`, as the viewer's --at stops it.
+struct Headless {
+  io::Config config;
+  std::shared_ptr<const Environment> env;
+  std::unique_ptr<Simulation> sim;
+  Headless(const std::string& path, double seconds) : config(io::load_config(path)) {
+    const auto spec = std::make_shared<const ScenarioSpec>(config.scenario);
+    env = build_environment(spec->environment);
+    sim = std::make_unique<Simulation>(
+        spec, env, test_seed(spec->base_seed, spec->environment.name, spec->strategy, 0));
+    const auto steps = static_cast<std::uint64_t>(std::llround(seconds * spec->step_rate));
+    while (sim->metrics().steps < steps && !sim->finished()) sim->step();
+  }
+};
+
+class ViewerE2E : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    xvfb_ = std::make_unique<Xvfb>();
+    if (!xvfb_->ok()) {
+      if (gl_required()) FAIL() << "SCOUT_REQUIRE_GL is set but " << xvfb_->error();
+      GTEST_SKIP() << "viewer tests skipped: " << xvfb_->error();
+    }
+  }
+
+  /// Runs scout view to `seconds` with `overlays`, returning the screenshot (empty on failure,
+  /// or skips when the viewer reports no GL and GL is not required).
+  Image shoot(const std::string& config, double seconds, const std::string& overlays) {
+    const std::string png = dir_.file("shot" + std::to_string(shots_++) + ".png");
+    char at[32];
+    std::snprintf(at, sizeof at, "%.17g", seconds);
+    const auto o =
+        run_scout({"view", config, "--at", at, "--screenshot", png, "--overlays", overlays});
+    if (o.exit_code != 0 && !gl_required() &&
+        (o.err.find("no OpenGL") != std::string::npos ||
+         o.err.find("no display") != std::string::npos)) {
+      skipped_ = true;
+      return {};
+    }
+    EXPECT_EQ(o.exit_code, 0) << o.err;
+    EXPECT_NE(o.out.find("real time"), std::string::npos) << o.out;
+    return load_png(png);
+  }
+
+  std::unique_ptr<Xvfb> xvfb_;
+  TempDir dir_;
+  int shots_ = 0;
+  bool skipped_ = false;
+};
+
+/// Checks every point of a 0.25-unit lattice over the world whose class is unambiguous (at least
+/// `margin` pixels from every boundary drawn): inside the robot → robot colour; inside a beacon
+/// → beacon colour; inside another obstacle → obstacle colour; elsewhere → background. Returns
+/// how many points of each class were checked.
+struct Counts {
+  int robot = 0, beacon = 0, obstacle = 0, background = 0;
+};
+Counts check_pixels(const Image& img, const Headless& h, bool robot_on) {
+  Counts n;
+  const double W = h.env->width(), H = h.env->height();
+  const WorldToPixel map(fit_aspect(img.width, img.height, W, H), W, H);
+  const double margin = 3.0 / map.scale();
+  const RobotParams& r = h.config.scenario.robot;
+  const auto body = footprint(h.sim->pose(), r.width, r.height);
+  const auto believed = footprint(h.sim->behaviour().belief(), r.width, r.height);
+  const std::size_t configured = h.env->configured_obstacles();
+  for (double y = 0.125; y < H; y += 0.25) {
+    for (double x = 0.125; x < W; x += 0.25) {
+      const Vec2 p{x, y};
+      // Robot overlay lines (front edge, believed outline) and obstacle edges are avoided.
+      bool ambiguous = boundary_distance(body, p) < margin ||
+                       (robot_on && boundary_distance(believed, p) < margin);
+      int inside = -1;
+      for (std::size_t k = 0; k < configured && !ambiguous; ++k) {
+        const auto& poly = h.env->obstacles()[k].vertices;
+        if (boundary_distance(poly, p) < margin)
+          ambiguous = true;
+        else if (strictly_inside(poly, p))
+          inside = static_cast<int>(k);
+      }
+      if (ambiguous) continue;
+      const Vec2 px = map.to_pixel(p);
+      const Rgba got =
+          img.at(static_cast<int>(std::floor(px.x)), static_cast<int>(std::floor(px.y)));
+      Rgba want = palette::kBackground;
+      int* counter = &n.background;
+      if (robot_on && strictly_inside(body, p)) {
+        want = palette::kRobot;
+        counter = &n.robot;
+      } else if (inside >= 0) {
+        const bool beacon = h.env->obstacles()[static_cast<std::size_t>(inside)].beacon;
+        want = beacon ? palette::kBeacon : palette::kObstacle;
+        counter = beacon ? &n.beacon : &n.obstacle;
+      }
+      EXPECT_TRUE(close_to(got, want))
+          << "world (" << x << ", " << y << ") pixel (" << px.x << ", " << px.y << "): got "
+          << int(got.r) << "," << int(got.g) << "," << int(got.b) << " want " << int(want.r) << ","
+          << int(want.g) << "," << int(want.b);
+      ++*counter;
+      if (::testing::Test::HasFailure()) return n;
+    }
+  }
+  return n;
+}
+
+TEST_F(ViewerE2E, ScreenshotShowsObstaclesAndRobotWhereTheSimulationSaysTheyAre) {
+  const std::string config = source_path("configs/example.xml");
+  const Image img = shoot(config, 7.5, "robot,obstacles,beacons");
+  if (skipped_) GTEST_SKIP() << "no OpenGL 3.3 context";
+  const Headless h(config, 7.5);
+  ASSERT_EQ(img.width, h.config.display.width);
+  ASSERT_EQ(img.height, h.config.display.height);
+  const Counts n = check_pixels(img, h, true);
+  EXPECT_GT(n.robot, 10);
+  EXPECT_GT(n.beacon, 100);
+  EXPECT_GT(n.obstacle, 500);
+  EXPECT_GT(n.background, 10000);
+}
+
+TEST_F(ViewerE2E, TogglingAnOverlayOffChangesTheImageOnlyWhereItWas) {
+  const std::string config = source_path("configs/example.xml");
+  const Image on = shoot(config, 4, "robot,obstacles,beacons");
+  if (skipped_) GTEST_SKIP() << "no OpenGL 3.3 context";
+  const Image off = shoot(config, 4, "obstacles,beacons");
+  ASSERT_EQ(on.width, off.width);
+  ASSERT_EQ(on.height, off.height);
+  const Headless h(config, 4);
+  const Counts n = check_pixels(off, h, false);
+  EXPECT_GT(n.background, 10000);
+  // The images differ, and only within the robot's bounding box (plus the line widths).
+  const double W = h.env->width(), Hh = h.env->height();
+  const WorldToPixel map(fit_aspect(on.width, on.height, W, Hh), W, Hh);
+  const RobotParams& r = h.config.scenario.robot;
+  Aabb box = bounds_of(footprint(h.sim->pose(), r.width, r.height));
+  const Aabb belief = bounds_of(footprint(h.sim->behaviour().belief(), r.width, r.height));
+  box = {{std::min(box.min.x, belief.min.x), std::min(box.min.y, belief.min.y)},
+         {std::max(box.max.x, belief.max.x), std::max(box.max.y, belief.max.y)}};
+  const Vec2 lo = map.to_pixel({box.min.x, box.max.y}), hi = map.to_pixel({box.max.x, box.min.y});
+  int differing = 0;
+  for (int y = 0; y < on.height; ++y) {
+    for (int x = 0; x < on.width; ++x) {
+      if (on.at(x, y) == off.at(x, y)) continue;
+      ++differing;
+      ASSERT_TRUE(x >= lo.x - 3 && x <= hi.x + 3 && y >= lo.y - 3 && y <= hi.y + 3)
+          << "pixel " << x << "," << y << " changed outside the robot";
+    }
+  }
+  const double robot_pixels = r.width * r.height * map.scale() * map.scale();
+  EXPECT_GT(differing, 0.8 * robot_pixels);
+}
+
+TEST_F(ViewerE2E, WindowOfAnotherShapeIsLetterboxed) {
+  TempDir tmp;
+  std::string text = testing::read_file(source_path("configs/example.xml"));
+  const std::string from = R"(<display width="800" height="800">)";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), R"(<display width="1000" height="600">)");
+  const std::string config = tmp.file("wide.xml");
+  testing::write_file(config, text);
+  const Image img = shoot(config, 2, "robot,obstacles,beacons");
+  if (skipped_) GTEST_SKIP() << "no OpenGL 3.3 context";
+  ASSERT_EQ(img.width, 1000);
+  ASSERT_EQ(img.height, 600);
+  // A 50 × 50 world in 1000 × 600: 600 × 600 in the middle, 200-pixel bars each side.
+  for (int y : {0, 300, 599}) {
+    for (int x : {0, 150, 198, 801, 999}) EXPECT_TRUE(close_to(img.at(x, y), palette::kLetterbox));
+  }
+  const Headless h(config, 2);
+  const Counts n = check_pixels(img, h, true);
+  EXPECT_GT(n.obstacle, 500);
+}
+
+TEST_F(ViewerE2E, HeadlessRunIsUnchangedWithADisplay) {
+  // DISPLAY names the Xvfb server here: --headless, --json and --trace still run headless, with
+  // the output they give without a display.
+  const std::string config = source_path("configs/example.xml");
+  const auto with = run_scout({"run", config, "--headless", "--runtime", "3", "--json"});
+  const auto json_only = run_scout({"run", config, "--runtime", "3", "--json"});
+  const std::string display = std::getenv("DISPLAY");
+  ::unsetenv("DISPLAY");
+  const auto without = run_scout({"run", config, "--runtime", "3", "--json"});
+  ::setenv("DISPLAY", display.c_str(), 1);
+  EXPECT_EQ(with.exit_code, 0) << with.err;
+  EXPECT_EQ(with.out, without.out);
+  EXPECT_EQ(json_only.out, without.out);
+  EXPECT_EQ(with.out.find("view:"), std::string::npos);
+}
+
+TEST(ViewerCli, BadInputIsOneLineAndExitTwoBeforeAnyWindow) {
+  const std::string config = source_path("configs/example.xml");
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  TempDir tmp;
+  const std::vector<Case> cases = {
+      {{"view", tmp.file("missing.xml")}, "missing.xml"},
+      {{"view", config, "--screenshot", tmp.file("a.png")}, "--screenshot needs --at"},
+      {{"view", config, "--at", "1", "--overlays", "robot,lasers"}, "unknown overlay \"lasers\""},
+      {{"view", config, "--speed", "3"}, "--speed must be"},
+      {{"view", config, "--at", "nan"}, "--at must be"},
+      {{"view", config, "--at", "-1"}, "--at must be"},
+      {{"view", config, "--runtime", "0"}, "--runtime must be"},
+      {{"view", config, "--test", "99"}, "out of range"},
+      {{"view", config, "--at", "1", "--screenshot", "/nonexistent-dir/a.png"}, "nonexistent"},
+  };
+  for (const Case& c : cases) {
+    const auto o = run_scout(c.args);
+    EXPECT_EQ(o.exit_code, 2) << c.args.back() << ": " << o.err;
+    EXPECT_EQ(o.err.rfind("scout: error: ", 0), 0u) << o.err;
+    EXPECT_NE(o.err.find(c.message), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(tmp.file("a.png")));
+  const auto help = run_scout({"view", "--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--screenshot"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace scout::viewer
