@@ -57,13 +57,28 @@ class ImGuiCanvas final : public Canvas {
   void polyline(std::span<const Vec2> pts, Rgba colour, float width_px, bool closed) override {
     if (pts.size() < 2) return;
     points(pts);
+    // Long paths hold several points per pixel: keep a point only once it is a pixel from the
+    // last kept one (and always the last), which looks the same and tessellates far less.
+    std::size_t kept = 1;
+    for (std::size_t i = 1; i < buffer_.size(); ++i) {
+      const ImVec2 d(buffer_[i].x - buffer_[kept - 1].x, buffer_[i].y - buffer_[kept - 1].y);
+      if (d.x * d.x + d.y * d.y >= 1.0f || i + 1 == buffer_.size()) buffer_[kept++] = buffer_[i];
+    }
+    buffer_.resize(kept);
+    if (buffer_.size() < 2) return;
     list_->AddPolyline(buffer_.data(), static_cast<int>(buffer_.size()), to_imgui(colour),
                        closed ? ImDrawFlags_Closed : ImDrawFlags_None, width_px);
   }
   void dot(Vec2 centre, float radius_px, Rgba colour) override {
     const Vec2 p = map_.to_pixel(centre);
-    list_->AddCircleFilled(ImVec2(static_cast<float>(p.x), static_cast<float>(p.y)), radius_px,
-                           to_imgui(colour), 8);
+    const ImVec2 c(static_cast<float>(p.x), static_cast<float>(p.y));
+    if (radius_px <= 2.0f) {
+      // Small dots (mapped points, thousands of them) are squares: four vertices, no fringe.
+      list_->AddRectFilled(ImVec2(c.x - radius_px, c.y - radius_px),
+                           ImVec2(c.x + radius_px, c.y + radius_px), to_imgui(colour));
+    } else {
+      list_->AddCircleFilled(c, radius_px, to_imgui(colour), 8);
+    }
   }
   void text(Vec2 at, std::string_view s, Rgba colour) override {
     const Vec2 p = map_.to_pixel(at);

@@ -165,6 +165,12 @@ class ViewerE2E : public ::testing::Test {
       if (gl_required()) FAIL() << "SCOUT_REQUIRE_GL is set but " << xvfb_->error();
       GTEST_SKIP() << "viewer tests skipped: " << xvfb_->error();
     }
+    // Under AddressSanitizer, GLX and Mesa's driver leak at exit from a library they unload
+    // (even a bare glfwInit/glfwCreateWindow/glfwTerminate does), so the leak report has no
+    // names a suppression could match. The scout children started here run without the leak
+    // check; address and undefined-behaviour checks stay on. This process keeps its own.
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    ::setenv("ASAN_OPTIONS", (std::string(asan ? asan : "") + ":detect_leaks=0").c_str(), 1);
   }
 
   /// Runs scout view to `seconds` with `overlays`, returning the screenshot (empty on failure,
