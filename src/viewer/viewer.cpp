@@ -22,6 +22,7 @@
 #include "io/atomic_file.h"
 #include "viewer/scene.h"
 #include "viewer/screenshot.h"
+#include "viewer/session.h"
 #include "viewer/view_math.h"
 
 namespace scout::viewer {
@@ -262,96 +263,36 @@ void draw_debug(const SimController& controller) {
   ImGui::End();
 }
 
-/// The viewer's state between frames.
-struct App {
-  const ViewerOptions& options;
-  SimController controller;
-  SceneCache cache;
-  OverlaySet overlays;
-  Camera camera;
-  bool quit = false;
-  bool screenshot_requested = false;
-  int screenshots = 0;
-
-  void apply(const KeyBinding& b, Vec2 world_centre, double world_span) {
-    const double pan_step = world_span * 0.1 / camera.zoom;
-    switch (b.action) {
-      case Action::toggle_pause:
-        controller.toggle_pause();
-        break;
-      case Action::single_step:
-        controller.single_step();
-        break;
-      case Action::restart:
-        controller.restart();
-        break;
-      case Action::next_test:
-        controller.next_test();
-        break;
-      case Action::set_speed:
-        controller.set_speed(b.speed);
-        break;
-      case Action::toggle_overlay:
-        overlays.toggle(b.overlay);
-        break;
-      case Action::screenshot:
-        screenshot_requested = true;
-        break;
-      case Action::zoom_in:
-        camera.zoom_about(1.25, world_centre + camera.pan, world_centre);
-        break;
-      case Action::zoom_out:
-        camera.zoom_about(0.8, world_centre + camera.pan, world_centre);
-        break;
-      case Action::pan_left:
-        camera.pan.x -= pan_step;
-        break;
-      case Action::pan_right:
-        camera.pan.x += pan_step;
-        break;
-      case Action::pan_up:
-        camera.pan.y += pan_step;
-        break;
-      case Action::pan_down:
-        camera.pan.y -= pan_step;
-        break;
-      case Action::reset_view:
-        camera = Camera{};
-        break;
-      case Action::quit:
-        quit = true;
-        break;
-    }
+/// The right-click menu: every control and overlay, each with its key.
+void context_menu(ViewerSession& session) {
+  if (!ImGui::BeginPopupContextVoid("menu")) return;
+  SimController& controller = session.controller();
+  auto item = [&](const char* text, Action a, bool selected = false, bool enabled = true,
+                  Speed s = Speed::x1) {
+    if (ImGui::MenuItem(text, std::string(shortcut_label(a, s)).c_str(), selected, enabled))
+      session.apply(KeyBinding{a, s});
+  };
+  item(controller.paused() ? "Resume" : "Pause", Action::toggle_pause);
+  item("Single step", Action::single_step, false, controller.paused());
+  item("Restart test", Action::restart);
+  item("Next test", Action::next_test);
+  if (ImGui::BeginMenu("Speed")) {
+    for (Speed s : {Speed::x1, Speed::x2, Speed::x5, Speed::x10, Speed::max})
+      item(std::string(label(s)).c_str(), Action::set_speed, controller.speed() == s, true, s);
+    ImGui::EndMenu();
   }
-
-  void context_menu(Vec2 world_centre, double world_span) {
-    if (!ImGui::BeginPopupContextVoid("menu")) return;
-    auto item = [&](const char* text, Action a, bool selected = false, Speed s = Speed::x1) {
-      if (ImGui::MenuItem(text, std::string(shortcut_label(a, s)).c_str(), selected))
-        apply(KeyBinding{a, s}, world_centre, world_span);
-    };
-    item(controller.paused() ? "Resume" : "Pause", Action::toggle_pause);
-    if (ImGui::MenuItem("Single step", "S", false, controller.paused())) controller.single_step();
-    item("Restart test", Action::restart);
-    item("Next test", Action::next_test);
-    if (ImGui::BeginMenu("Speed")) {
-      for (Speed s : {Speed::x1, Speed::x2, Speed::x5, Speed::x10, Speed::max})
-        item(std::string(label(s)).c_str(), Action::set_speed, controller.speed() == s, s);
-      ImGui::EndMenu();
-    }
-    ImGui::Separator();
-    for (const OverlayInfo& o : overlay_table()) {
-      const char key[2] = {o.key, 0};
-      if (ImGui::MenuItem(std::string(o.label).c_str(), key, overlays.on(o.overlay)))
-        overlays.toggle(o.overlay);
-    }
-    ImGui::Separator();
-    item("Screenshot", Action::screenshot);
-    item("Reset view", Action::reset_view);
-    item("Quit", Action::quit);
-    ImGui::EndPopup();
+  ImGui::Separator();
+  for (const OverlayInfo& o : overlay_table()) {
+    const char key[2] = {o.key, 0};
+    if (ImGui::MenuItem(std::string(o.label).c_str(), key, session.overlays().on(o.overlay)))
+      session.apply(KeyBinding{Action::toggle_overlay, Speed::x1, o.overlay});
   }
-};
+  ImGui::Separator();
+  item("Screenshot", Action::screenshot);
+  item("Reset view", Action::reset_view);
+  item("Quit", Action::quit);
+  ImGui::EndPopup();
+}
 
 }  // namespace
 
@@ -383,14 +324,15 @@ int run_viewer(const ViewerOptions& options) {
                 "Scout — " + config.path + " — " + spec->strategy, &keys);
   glfwSwapInterval(options.at ? 0 : 1);
 
-  App app{options,
-          SimController(spec, env, options.first_test),
-          SceneCache(*env),
-          options.overlays.value_or(OverlaySet::from_config(config.display.overlays)),
-          {}};
-  app.controller.set_speed(options.speed);
+  ViewerSession session(SimController(spec, env, options.first_test),
+                        options.overlays.value_or(OverlaySet::from_config(config.display.overlays)),
+                        world_w, world_h);
+  SimController& controller = session.controller();
+  const SceneCache cache(*env);
+  int screenshots = 0;
+  controller.set_speed(options.speed);
   if (options.at) {
-    app.controller.stop_at(static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate)));
+    controller.stop_at(static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate)));
   }
 
   const auto wall_start = std::chrono::steady_clock::now();
@@ -398,7 +340,7 @@ int run_viewer(const ViewerOptions& options) {
   int settled = 0;
   constexpr int kSettleFrames = 2;
   double last = glfwGetTime();
-  while (!glfwWindowShouldClose(window.get()) && !app.quit) {
+  while (!glfwWindowShouldClose(window.get()) && !session.quit_requested()) {
     glfwPollEvents();
     const double now = glfwGetTime();
     const double frame_seconds = frames == 0 ? 0.0 : now - last;
@@ -410,30 +352,29 @@ int run_viewer(const ViewerOptions& options) {
     ImGui::NewFrame();
     const ImGuiIO& io = ImGui::GetIO();
     const PixelRect viewport = fit_aspect(io.DisplaySize.x, io.DisplaySize.y, world_w, world_h);
-    const double span = std::max(world_w, world_h);
 
     for (int k : keys.keys) {
-      if (const auto b = binding_for_key(k)) app.apply(*b, world_centre, span);
+      session.press(k);
     }
     keys.keys.clear();
     if (!io.WantCaptureMouse) {
-      const WorldToPixel map(viewport, world_w, world_h, app.camera);
+      const WorldToPixel map(viewport, world_w, world_h, session.camera());
       if (io.MouseWheel != 0) {
         const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
-        app.camera.zoom_about(std::pow(1.15, io.MouseWheel), anchor, world_centre);
+        session.camera().zoom_about(std::pow(1.15, io.MouseWheel), anchor, world_centre);
       }
       if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-        app.camera.pan.x -= io.MouseDelta.x / map.scale();
-        app.camera.pan.y += io.MouseDelta.y / map.scale();
+        session.camera().pan.x -= io.MouseDelta.x / map.scale();
+        session.camera().pan.y += io.MouseDelta.y / map.scale();
       }
     }
-    app.context_menu(world_centre, span);
+    context_menu(session);
 
-    app.controller.frame(frame_seconds);
-    const Simulation& sim = app.controller.sim();
-    if (!options.at && sim.finished() && !app.controller.paused() &&
-        app.controller.test_index() + 1 < static_cast<std::uint64_t>(config.tests)) {
-      app.controller.next_test();  // the seed's automation: the config's tests in sequence
+    controller.frame(frame_seconds);
+    const Simulation& sim = controller.sim();
+    if (!options.at && sim.finished() && !controller.paused() &&
+        controller.test_index() + 1 < static_cast<std::uint64_t>(config.tests)) {
+      controller.next_test();  // the seed's automation: the config's tests in sequence
     }
 
     ImDrawList* bg = ImGui::GetBackgroundDrawList();
@@ -442,12 +383,12 @@ int run_viewer(const ViewerOptions& options) {
                     static_cast<float>(viewport.y + viewport.height));
     bg->PushClipRect(v0, v1, false);
     bg->AddRectFilled(v0, v1, to_imgui(palette::kBackground));
-    const WorldToPixel map(viewport, world_w, world_h, app.camera);
+    const WorldToPixel map(viewport, world_w, world_h, session.camera());
     ImGuiCanvas canvas(bg, map);
-    draw_world(app.controller, app.overlays, app.cache, canvas);
+    draw_world(controller, session.overlays(), cache, canvas);
     bg->PopClipRect();
-    if (app.overlays.on(Overlay::debug)) draw_debug(app.controller);
-    if (app.overlays.on(Overlay::graph)) draw_graph(app.controller.sim());
+    if (session.overlays().on(Overlay::debug)) draw_debug(controller);
+    if (session.overlays().on(Overlay::graph)) draw_graph(controller.sim());
 
     ImGui::Render();
     int fb_w = 0, fb_h = 0;
@@ -458,16 +399,15 @@ int run_viewer(const ViewerOptions& options) {
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
-    const Simulation& shown = app.controller.sim();
+    const Simulation& shown = controller.sim();
     // ImGui sizes a new window during its first frames: a run to a time renders a few frames
     // more (paused, so the simulation stays where it is) before it captures.
-    if (options.at && (app.controller.paused() || shown.finished())) ++settled;
+    if (options.at && (controller.paused() || shown.finished())) ++settled;
     const bool at_reached = settled > kSettleFrames;
-    if (app.screenshot_requested) {
-      app.screenshot_requested = false;
-      const std::string path = "scout-test" + std::to_string(app.controller.test_index()) +
-                               "-step" + std::to_string(shown.metrics().steps) + "-" +
-                               std::to_string(app.screenshots++) + ".png";
+    if (session.take_screenshot_request()) {
+      const std::string path = "scout-test" + std::to_string(controller.test_index()) + "-step" +
+                               std::to_string(shown.metrics().steps) + "-" +
+                               std::to_string(screenshots++) + ".png";
       write_png(path, capture_png(fb_w, fb_h));
       std::printf("screenshot: %s\n", path.c_str());
       std::fflush(stdout);
@@ -485,8 +425,8 @@ int run_viewer(const ViewerOptions& options) {
           "speed %s, %d × %d pixels\n",
           static_cast<unsigned long long>(frames), wall,
           wall > 0 ? static_cast<double>(frames) / wall : 0.0, simulated,
-          wall > 0 ? simulated / wall : 0.0, std::string(label(app.controller.speed())).c_str(),
-          fb_w, fb_h);
+          wall > 0 ? simulated / wall : 0.0, std::string(label(controller.speed())).c_str(), fb_w,
+          fb_h);
       std::fflush(stdout);
       break;
     }
