@@ -331,9 +331,11 @@ int run_viewer(const ViewerOptions& options) {
   const SceneCache cache(*env);
   int screenshots = 0;
   controller.set_speed(options.speed);
-  if (options.at) {
-    controller.stop_at(static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate)));
-  }
+  const std::optional<std::uint64_t> stop_step =
+      options.at
+          ? std::optional(static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate)))
+          : std::nullopt;
+  controller.stop_at(stop_step);
 
   const auto wall_start = std::chrono::steady_clock::now();
   std::uint64_t frames = 0;
@@ -353,11 +355,12 @@ int run_viewer(const ViewerOptions& options) {
     const ImGuiIO& io = ImGui::GetIO();
     const PixelRect viewport = fit_aspect(io.DisplaySize.x, io.DisplaySize.y, world_w, world_h);
 
-    for (int k : keys.keys) {
-      session.press(k);
+    // A run to a time (--at) is a batch job: it takes no input, so nothing can stop it early.
+    if (!options.at) {
+      for (int k : keys.keys) session.press(k);
     }
     keys.keys.clear();
-    if (!io.WantCaptureMouse) {
+    if (!options.at && !io.WantCaptureMouse) {
       const WorldToPixel map(viewport, world_w, world_h, session.camera());
       if (io.MouseWheel != 0) {
         const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
@@ -368,7 +371,7 @@ int run_viewer(const ViewerOptions& options) {
         session.camera().pan.y += io.MouseDelta.y / map.scale();
       }
     }
-    context_menu(session);
+    if (!options.at) context_menu(session);
 
     controller.frame(frame_seconds);
     const Simulation& sim = controller.sim();
@@ -402,7 +405,7 @@ int run_viewer(const ViewerOptions& options) {
     const Simulation& shown = controller.sim();
     // ImGui sizes a new window during its first frames: a run to a time renders a few frames
     // more (paused, so the simulation stays where it is) before it captures.
-    if (options.at && (controller.paused() || shown.finished())) ++settled;
+    if (stop_step && (shown.metrics().steps >= *stop_step || shown.finished())) ++settled;
     const bool at_reached = settled > kSettleFrames;
     if (session.take_screenshot_request()) {
       const std::string path = "scout-test" + std::to_string(controller.test_index()) + "-step" +
