@@ -320,8 +320,8 @@ int run_viewer(const ViewerOptions& options) {
   if (!options.screenshot.empty()) shot.emplace(options.screenshot);
 
   KeyQueue keys;
-  Window window(config.display.width, config.display.height,
-                "Scout — " + config.path + " — " + spec->strategy, &keys);
+  const std::string title = "Scout — " + config.path + " — " + spec->strategy;
+  Window window(config.display.width, config.display.height, title, &keys);
   glfwSwapInterval(options.at ? 0 : 1);
 
   ViewerSession session(SimController(spec, env, options.first_test),
@@ -374,6 +374,15 @@ int run_viewer(const ViewerOptions& options) {
     if (!options.at) context_menu(session);
 
     controller.frame(frame_seconds);
+    if (frames % 30 == 0) {
+      // The speed and the real-time factor achieved, visible whatever overlays are on.
+      char status[96];
+      std::snprintf(status, sizeof status, " — test %llu — %s%s, %.1f× real time",
+                    static_cast<unsigned long long>(controller.test_index()),
+                    std::string(label(controller.speed())).c_str(),
+                    controller.paused() ? " paused" : "", controller.rates().real_time_factor());
+      glfwSetWindowTitle(window.get(), (title + status).c_str());
+    }
     const Simulation& sim = controller.sim();
     if (!options.at && sim.finished() && !controller.paused() &&
         controller.test_index() + 1 < static_cast<std::uint64_t>(config.tests)) {
