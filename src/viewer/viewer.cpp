@@ -209,7 +209,7 @@ std::string capture_png(int width, int height) {
 void draw_graph(const Simulation& sim) {
   ImGui::SetNextWindowPos(ImVec2(10, ImGui::GetIO().DisplaySize.y - 210), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::SetNextWindowBgAlpha(0.6f);
   if (!ImGui::Begin("Graph: completeness and accuracy")) {
     ImGui::End();
     return;
@@ -256,7 +256,7 @@ void draw_graph(const Simulation& sim) {
 
 void draw_debug(const SimController& controller) {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowBgAlpha(0.8f);
+  ImGui::SetNextWindowBgAlpha(0.6f);
   if (ImGui::Begin("Debug", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     for (const std::string& line : debug_lines(controller)) ImGui::TextUnformatted(line.c_str());
   }
