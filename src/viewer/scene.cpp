@@ -1,5 +1,6 @@
 #include "viewer/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 

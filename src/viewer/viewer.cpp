@@ -360,7 +360,7 @@ int run_viewer(const ViewerOptions& options) {
       for (int k : keys.keys) session.press(k);
     }
     keys.keys.clear();
-    if (!options.at && !io.WantCaptureMouse) {
+    if (!options.at && !io.WantCaptureMouse && viewport.width > 0) {
       const WorldToPixel map(viewport, world_w, world_h, session.camera());
       if (io.MouseWheel != 0) {
         const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
