@@ -35,7 +35,14 @@ ImU32 to_imgui(Rgba c) {
 /// The Canvas on an ImGui draw list, through a world→pixel map.
 class ImGuiCanvas final : public Canvas {
  public:
-  ImGuiCanvas(ImDrawList* list, const WorldToPixel& map) : list_(list), map_(map) {}
+  /// Draws on `list` through `map` into a display of width × height pixels.
+  ImGuiCanvas(ImDrawList* list, const WorldToPixel& map, int width, int height)
+      : list_(list),
+        map_(map),
+        width_(width),
+        height_(height),
+        dotted_(static_cast<std::size_t>(std::max(width, 0)) *
+                static_cast<std::size_t>(std::max(height, 0))) {}
 
   void fill_convex(std::span<const Vec2> vertices, Rgba colour) override {
     points(vertices);
@@ -73,8 +80,15 @@ class ImGuiCanvas final : public Canvas {
   void dot(Vec2 centre, float radius_px, Rgba colour) override {
     const Vec2 p = map_.to_pixel(centre);
     const ImVec2 c(static_cast<float>(p.x), static_cast<float>(p.y));
+    const int px = static_cast<int>(std::floor(c.x)), py = static_cast<int>(std::floor(c.y));
+    if (px < 0 || py < 0 || px >= width_ || py >= height_) return;  // off screen
     if (radius_px <= 2.0f) {
-      // Small dots (mapped points, thousands of them) are squares: four vertices, no fringe.
+      // Small dots (mapped points, tens of thousands late in a run) are squares, four vertices
+      // and no fringe, and one per pixel: a second square on the same pixel would not show.
+      const std::size_t at = static_cast<std::size_t>(py) * static_cast<std::size_t>(width_) +
+                             static_cast<std::size_t>(px);
+      if (dotted_[at]) return;
+      dotted_[at] = true;
       list_->AddRectFilled(ImVec2(c.x - radius_px, c.y - radius_px),
                            ImVec2(c.x + radius_px, c.y + radius_px), to_imgui(colour));
     } else {
@@ -90,6 +104,8 @@ class ImGuiCanvas final : public Canvas {
  private:
   ImDrawList* list_;
   const WorldToPixel& map_;
+  int width_, height_;
+  std::vector<bool> dotted_;  ///< Pixels holding a small square already this frame.
   std::vector<ImVec2> buffer_;
 
   void points(std::span<const Vec2> pts) {
@@ -396,7 +412,8 @@ int run_viewer(const ViewerOptions& options) {
     bg->PushClipRect(v0, v1, false);
     bg->AddRectFilled(v0, v1, to_imgui(palette::kBackground));
     const WorldToPixel map(viewport, world_w, world_h, session.camera());
-    ImGuiCanvas canvas(bg, map);
+    ImGuiCanvas canvas(bg, map, static_cast<int>(io.DisplaySize.x),
+                       static_cast<int>(io.DisplaySize.y));
     draw_world(controller, session.overlays(), cache, canvas);
     bg->PopClipRect();
     if (session.overlays().on(Overlay::debug)) draw_debug(controller);
