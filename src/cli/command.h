@@ -25,5 +25,6 @@ Subcommand add_run(CLI::App& app);
 Subcommand add_validate(CLI::App& app);
 Subcommand add_report(CLI::App& app);
 Subcommand add_rank(CLI::App& app);
+Subcommand add_view(CLI::App& app);
 
 }  // namespace scout::cli
