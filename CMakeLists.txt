@@ -54,6 +54,7 @@ endfunction()
 
 add_subdirectory(src/core)
 add_subdirectory(src/io)
+add_subdirectory(src/eval)
 add_subdirectory(src/cli)
 if(SCOUT_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,6 +1,6 @@
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
-add_executable(scout main.cpp run.cpp validate.cpp)
+add_executable(scout main.cpp run.cpp validate.cpp batch.cpp merge.cpp slurm.cpp)
 target_include_directories(scout PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(scout SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(scout PRIVATE scout_io scout_flags)
+target_link_libraries(scout PRIVATE scout_io scout_eval scout_flags)
 target_compile_definitions(scout PRIVATE SCOUT_VERSION="${PROJECT_VERSION}")

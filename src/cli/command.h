@@ -23,5 +23,8 @@ struct Subcommand {
 
 Subcommand add_run(CLI::App& app);
 Subcommand add_validate(CLI::App& app);
+Subcommand add_batch(CLI::App& app);
+Subcommand add_merge(CLI::App& app);
+Subcommand add_slurm(CLI::App& app);
 
 }  // namespace scout::cli

@@ -21,6 +21,9 @@ int main_impl(int argc, char** argv) {
   const std::vector<Subcommand> commands = {
       add_run(app),
       add_validate(app),
+      add_batch(app),
+      add_merge(app),
+      add_slurm(app),
   };
 
   try {

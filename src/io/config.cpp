@@ -377,6 +377,11 @@ void read_grid(ScenarioSpec& scenario, const XmlElement& grid, const std::string
 
 }  // namespace
 
+EnvironmentSpec read_environment(const XmlElement& element, const std::string& file) {
+  EnvironmentReader reader(file);
+  return reader.read(element, file);
+}
+
 Config load_config(const std::string& path) {
   const XmlDocument doc = XmlDocument::parse(path, read_capped_file(path), "root");
   const XmlElement root = doc.root();

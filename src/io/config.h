@@ -9,6 +9,8 @@
 
 namespace scout::io {
 
+class XmlElement;
+
 /// What the viewer shows at start (the config's <display>).
 struct DisplayConfig {
   int width = 800;   ///< Window width, pixels.
@@ -32,6 +34,10 @@ struct Config {
 /// Loads, validates and converts the config at `path` (and any environment files it refers
 /// to). Throws InputError naming the file, the line and what was expected.
 Config load_config(const std::string& path);
+
+/// Reads an <environment> element of `file` (a config's or a suite's): inline, or following
+/// file= references as a config does. Throws InputError.
+EnvironmentSpec read_environment(const XmlElement& element, const std::string& file);
 
 /// Scout's configuration DTD (the seed's Listing 1 corrected, plus Scout's extensions), which
 /// every config and environment file is validated against.

@@ -1,0 +1,139 @@
+// `scout batch CONFIG_OR_SUITE --db FILE`: every test into the results database (SPEC 4, 5.3).
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/command.h"
+#include "eval/batch.h"
+#include "io/suite.h"
+#include "io/values.h"
+
+namespace scout::cli {
+namespace {
+
+struct BatchCliOptions {
+  std::string input;
+  std::string db;
+  std::optional<int> jobs;
+  std::string shard;
+  std::optional<int> tests;
+  std::optional<double> runtime;
+};
+
+/// The shard from --shard, else from a Slurm job array's environment, else the whole batch.
+eval::Shard resolve_shard(const std::string& flag) {
+  if (!flag.empty()) {
+    const std::optional<eval::Shard> s = eval::parse_shard(flag);
+    if (!s) usage_error("--shard must be K/N with 0 ≤ K < N ≤ 1000000, got \"" + flag + "\"");
+    return *s;
+  }
+  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+  const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
+  if (id == nullptr || count == nullptr) return {};
+  const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+  const std::optional<std::uint64_t> k = io::parse_uint64(id);
+  const std::optional<std::uint64_t> n = io::parse_uint64(count);
+  const std::optional<std::uint64_t> lo = min != nullptr ? io::parse_uint64(min) : 0;
+  if (!k || !n || !lo || *k < *lo || *k - *lo >= *n) {
+    usage_error(std::string("SLURM_ARRAY_TASK_ID=") + id + " and SLURM_ARRAY_TASK_COUNT=" + count +
+                " do not make a shard (task IDs must be consecutive)");
+  }
+  return {*k - *lo, *n};
+}
+
+/// Progress on stderr (SPEC 4): a refreshing line on a terminal, else a line per 5 %.
+class ProgressPrinter {
+ public:
+  ProgressPrinter() : terminal_(::isatty(STDERR_FILENO) == 1) {}
+
+  void operator()(const eval::BatchProgress& p) {
+    const double fraction = p.total > 0 ? double(p.done) / double(p.total) : 1.0;
+    const std::uint64_t ran = p.done - p.resumed;
+    const double rate = p.elapsed_seconds > 0 ? double(ran) / p.elapsed_seconds : 0.0;
+    char eta[32] = "?";
+    if (rate > 0) std::snprintf(eta, sizeof eta, "%.0f s", double(p.total - p.done) / rate);
+    char line[160];
+    std::snprintf(line, sizeof line, "batch: %llu/%llu tests (%.1f%%), %.1f tests/s, ETA %s",
+                  static_cast<unsigned long long>(p.done), static_cast<unsigned long long>(p.total),
+                  100.0 * fraction, rate, eta);
+    if (terminal_) {
+      std::fprintf(stderr, "\r%s\033[K", line);
+      if (p.done == p.total) std::fputc('\n', stderr);
+    } else {
+      const int step = static_cast<int>(std::floor(fraction * 20.0));
+      if (step <= last_step_) return;
+      last_step_ = step;
+      std::fprintf(stderr, "%s\n", line);
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  bool terminal_;
+  int last_step_ = -1;
+};
+
+int batch_command(const BatchCliOptions& opt) {
+  if (opt.jobs && (*opt.jobs < 1 || *opt.jobs > 1024)) usage_error("--jobs must be 1 to 1024");
+  if (opt.tests && (*opt.tests < 1 || *opt.tests > 1'000'000'000)) {
+    usage_error("--tests must be an integer from 1 to 1000000000");
+  }
+  if (opt.runtime && !(std::isfinite(*opt.runtime) && *opt.runtime > 0 && *opt.runtime <= 1e9)) {
+    usage_error("--runtime must be a finite number of seconds > 0 and ≤ 1e9");
+  }
+  const eval::Shard shard = resolve_shard(opt.shard);
+  io::Suite suite = io::load_suite_or_config(opt.input);
+  if (opt.tests) suite.tests = *opt.tests;
+  if (opt.runtime) suite.base.runtime = *opt.runtime;
+
+  eval::BatchOptions options;
+  options.jobs = opt.jobs.value_or(eval::available_cores());
+  options.shard = shard;
+  std::fprintf(stderr,
+               "batch: suite \"%s\": %zu environment%s × %zu strateg%s × %d tests × %g s, "
+               "shard %llu/%llu, %d job%s, into %s\n",
+               suite.name.c_str(), suite.environments.size(),
+               suite.environments.size() == 1 ? "" : "s", suite.strategies.size(),
+               suite.strategies.size() == 1 ? "y" : "ies", suite.tests, suite.base.runtime,
+               static_cast<unsigned long long>(shard.index),
+               static_cast<unsigned long long>(shard.count), options.jobs,
+               options.jobs == 1 ? "" : "s", opt.db.c_str());
+  ProgressPrinter printer;
+  const eval::BatchSummary s =
+      eval::run_batch(suite, opt.db, options, [&](const eval::BatchProgress& p) { printer(p); });
+  std::printf("%s: %llu tests in this shard: %llu already done, %llu run in %.2f s\n",
+              opt.db.c_str(), static_cast<unsigned long long>(s.total),
+              static_cast<unsigned long long>(s.resumed), static_cast<unsigned long long>(s.ran),
+              s.wall_seconds);
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_batch(CLI::App& app) {
+  auto opt = std::make_shared<BatchCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "batch",
+      "Run every test of a suite (or a config) in parallel into an SQLite results database. "
+      "Resumable: run again on the same database, it does only the tests that are missing.");
+  cmd->add_option("CONFIG_OR_SUITE", opt->input, "suite file (<suite>) or config file (<root>)")
+      ->required();
+  cmd->add_option("--db", opt->db, "results database (SQLite), created when missing")->required();
+  cmd->add_option("--jobs", opt->jobs, "worker threads (default: every available core)");
+  cmd->add_option("--shard", opt->shard,
+                  "K/N: only every N-th test from K (0-based); default: from "
+                  "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set, else all tests");
+  cmd->add_option("--tests", opt->tests, "tests per (environment, strategy), overriding the suite");
+  cmd->add_option("--runtime", opt->runtime, "simulated seconds per test, overriding the suite");
+  cmd->footer(
+      "Each test's seed comes from the base seed, environment, strategy and test index, so the "
+      "rows are the same whatever --jobs, --shard or interruptions. See docs/evaluation.md.");
+  return {cmd, [opt] { return batch_command(*opt); }};
+}
+
+}  // namespace scout::cli

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "eval/db.h"
+#include "io/suite.h"
+
+// Batch evaluation (SPEC 4 `batch`): every test of a suite, in parallel, into a results
+// database, resumable and independent of thread count, shard split and interruption.
+
+namespace scout::eval {
+
+/// Every `count`-th test from `index` (0-based) of a suite's tests enumerated as (environment,
+/// strategy, test) in suite order: test t of pair p has the global index p × tests + t.
+struct Shard {
+  std::uint64_t index = 0;
+  std::uint64_t count = 1;
+};
+
+/// Parses "K/N" (0 ≤ K < N), or nullopt when `text` is not of that form.
+std::optional<Shard> parse_shard(const std::string& text);
+
+struct BatchOptions {
+  int jobs = 1;  ///< Worker threads, ≥ 1.
+  Shard shard;
+};
+
+/// How far a batch is: tests of this shard done (including those found done at the start).
+struct BatchProgress {
+  std::uint64_t done = 0;
+  std::uint64_t total = 0;
+  std::uint64_t resumed = 0;   ///< Found already in the database at the start.
+  double elapsed_seconds = 0;  ///< Since the batch started.
+};
+
+struct BatchSummary {
+  std::uint64_t total = 0;    ///< Tests of this shard.
+  std::uint64_t resumed = 0;  ///< Already in the database, skipped.
+  std::uint64_t ran = 0;      ///< Run and committed now.
+  double wall_seconds = 0;
+};
+
+/// The canonical text of everything that determines a suite's rows except the number of tests
+/// (so a batch with more --tests extends a database): environments, strategies and their
+/// parameters, robot, detector, grid, stepping, stuck detection, runtime, base seed.
+std::string configuration_text(const io::Suite& suite);
+
+/// The meta entries of a suite's results (kIdentityKeys and the configuration text).
+Meta suite_meta(const io::Suite& suite);
+
+/// Runs every test of `suite` in `options.shard` that `db_path` does not hold yet, on
+/// `options.jobs` threads, committing finished tests in batched transactions from one writer
+/// thread. Creates the database when missing; refuses (DbError) one whose meta names another
+/// configuration. Calls `progress` from the calling thread a few times a second and at the end.
+BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
+                       const BatchOptions& options,
+                       const std::function<void(const BatchProgress&)>& progress = {});
+
+/// Cores this process may run on (its CPU affinity), at least 1.
+int available_cores();
+
+}  // namespace scout::eval
