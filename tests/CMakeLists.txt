@@ -4,3 +4,4 @@ file(GLOB integration_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test
 scout_add_tests(scout_integration_tests SOURCES ${integration_tests} support.cpp oracle.cpp
                 LIBS scout_io nlohmann_json::nlohmann_json)
 add_dependencies(scout_integration_tests scout)
+add_subdirectory(slurm)

@@ -76,7 +76,7 @@ class WorkSource {
  public:
   WorkSource(const io::Suite& suite, const std::string& db_path, Shard shard)
       : suite_(suite),
-        db_(db_path, ResultsDb::Mode::read_only),
+        db_(db_path, ResultsDb::Mode::create),  // read-write: the last to close ends the WAL
         shard_(shard),
         pairs_(suite.environments.size() * suite.strategies.size()),
         done_query_(db_.handle(), db_path,

@@ -282,28 +282,32 @@ std::int64_t merge_databases(const std::string& output, const std::vector<std::s
       ResultsDb out(temp.string(), ResultsDb::Mode::create);
       out.exec("PRAGMA journal_mode=DELETE");
       out.set_meta(meta);
-      out.exec("BEGIN IMMEDIATE");
-      for (std::size_t k = 0; k < inputs.size(); ++k) {
-        Statement attach(out.handle(), output, "ATTACH DATABASE ?1 AS input");
-        attach.bind(1, inputs[k]);
-        attach.step();
+      // One input at a time (SQLite attaches at most 10 databases); the temporary file and
+      // the rename make the whole merge atomic.
+      for (const std::string& in : inputs) {
         {
-          Statement dup(out.handle(), inputs[k],
+          Statement attach(out.handle(), output, "ATTACH DATABASE ?1 AS input");
+          attach.bind(1, in);
+          attach.step();
+        }
+        out.exec("BEGIN IMMEDIATE");
+        {
+          Statement dup(out.handle(), in,
                         "SELECT i.environment, i.strategy, i.test FROM input.runs i JOIN "
                         "main.runs m USING (environment, strategy, test) LIMIT 1");
           if (dup.step()) {
-            throw DbError(inputs[k], "duplicate row (environment " + dup.text(0) + ", strategy " +
-                                         dup.text(1) + ", test " + std::to_string(dup.int64(2)) +
-                                         ") already in an earlier input");
+            throw DbError(in, "duplicate row (environment " + dup.text(0) + ", strategy " +
+                                  dup.text(1) + ", test " + std::to_string(dup.int64(2)) +
+                                  ") already in an earlier input");
           }
-          const std::string copy = std::string("INSERT INTO main.runs (") + kColumns + ") SELECT " +
-                                   kColumns + " FROM input.runs";
-          Statement insert(out.handle(), inputs[k], copy.c_str());
+          const std::string copy = std::string("INSERT INTO main.runs (") + kColumns +
+                                   ") SELECT " + kColumns + " FROM input.runs";
+          Statement insert(out.handle(), in, copy.c_str());
           insert.step();
         }
+        out.exec("COMMIT");
         out.exec("DETACH DATABASE input");
       }
-      out.exec("COMMIT");
       total = out.count();
     }
     // A write-ahead log left by an earlier database of that name must not replay onto this one.

@@ -30,7 +30,9 @@ constexpr double kMaxRuntime = 1e9;
 constexpr std::int64_t kMaxTests = 1'000'000'000;
 constexpr double kMaxGridCells = 1e7;
 
+/// A number as a message shows it: integers without a fraction, others in shortest form.
 std::string shortest(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
   char buf[32];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   return ec == std::errc() ? std::string(buf, end) : std::string("?");
