@@ -2,6 +2,6 @@
 find_package(nlohmann_json REQUIRED)
 file(GLOB integration_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 scout_add_tests(scout_integration_tests SOURCES ${integration_tests} support.cpp oracle.cpp
-                LIBS scout_io nlohmann_json::nlohmann_json)
+                LIBS scout_io scout_eval nlohmann_json::nlohmann_json)
 add_dependencies(scout_integration_tests scout)
 add_subdirectory(slurm)

@@ -94,6 +94,7 @@ int batch_command(const BatchCliOptions& opt) {
   eval::BatchOptions options;
   options.jobs = opt.jobs.value_or(eval::available_cores());
   options.shard = shard;
+  eval::prepare_database(suite, opt.db);
   std::fprintf(stderr,
                "batch: suite \"%s\": %zu environment%s × %zu strateg%s × %d tests × %g s, "
                "shard %llu/%llu, %d job%s, into %s\n",

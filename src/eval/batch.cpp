@@ -334,23 +334,24 @@ int available_cores() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+void prepare_database(const io::Suite& suite, const std::string& db_path) {
+  const Meta want = suite_meta(suite);
+  ResultsDb db(db_path, ResultsDb::Mode::create);
+  const Meta have = db.meta();
+  if (have.empty()) {
+    if (db.count() != 0) throw DbError(db_path, "the database has rows but no meta table entries");
+    db.set_meta(want);
+  } else if (const std::optional<std::string> why = meta_mismatch(have, want)) {
+    throw DbError(db_path, "the database holds results of another configuration (" + *why +
+                               "); use another --db");
+  }
+}
+
 BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
                        const BatchOptions& options,
                        const std::function<void(const BatchProgress&)>& progress) {
   const auto started = Clock::now();
-  const Meta want = suite_meta(suite);
-  {
-    ResultsDb db(db_path, ResultsDb::Mode::create);
-    const Meta have = db.meta();
-    if (have.empty()) {
-      if (db.count() != 0)
-        throw DbError(db_path, "the database has rows but no meta table entries");
-      db.set_meta(want);
-    } else if (const std::optional<std::string> why = meta_mismatch(have, want)) {
-      throw DbError(db_path, "the database holds results of another configuration (" + *why +
-                                 "); use another --db");
-    }
-  }
+  prepare_database(suite, db_path);
 
   // Immutable per-pair state, shared by every worker.
   std::vector<std::shared_ptr<const Environment>> environments;

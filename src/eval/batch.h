@@ -51,10 +51,15 @@ std::string configuration_text(const io::Suite& suite);
 /// The meta entries of a suite's results (kIdentityKeys and the configuration text).
 Meta suite_meta(const io::Suite& suite);
 
+/// Opens (creating when missing) the results database at `db_path` for `suite`: records the
+/// suite's meta in a new database, and throws DbError when the database holds results of
+/// another configuration or is not a results database.
+void prepare_database(const io::Suite& suite, const std::string& db_path);
+
 /// Runs every test of `suite` in `options.shard` that `db_path` does not hold yet, on
 /// `options.jobs` threads, committing finished tests in batched transactions from one writer
-/// thread. Creates the database when missing; refuses (DbError) one whose meta names another
-/// configuration. Calls `progress` from the calling thread a few times a second and at the end.
+/// thread, after prepare_database. Calls `progress` from the calling thread a few times a second
+/// and at the end.
 BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
                        const BatchOptions& options,
                        const std::function<void(const BatchProgress&)>& progress = {});

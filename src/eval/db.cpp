@@ -300,8 +300,8 @@ std::int64_t merge_databases(const std::string& output, const std::vector<std::s
                                   dup.text(1) + ", test " + std::to_string(dup.int64(2)) +
                                   ") already in an earlier input");
           }
-          const std::string copy = std::string("INSERT INTO main.runs (") + kColumns +
-                                   ") SELECT " + kColumns + " FROM input.runs";
+          const std::string copy = std::string("INSERT INTO main.runs (") + kColumns + ") SELECT " +
+                                   kColumns + " FROM input.runs";
           Statement insert(out.handle(), in, copy.c_str());
           insert.step();
         }

@@ -1,0 +1,178 @@
+#include "eval/batch.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/random/rng.h"
+#include "core/sim/simulation.h"
+
+namespace scout::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kConfigs = fs::path(SCOUT_SOURCE_DIR) / "configs";
+
+/// Everything of a row but wall_seconds, for comparing batches.
+std::string key(const RunRow& r) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s|%s|%s|%lld|%llu|%a|%a|%a|%a|%d|%a|%lld|%lld|%a",
+                r.suite.c_str(), r.environment.c_str(), r.strategy.c_str(),
+                static_cast<long long>(r.test), static_cast<unsigned long long>(r.seed), r.runtime,
+                r.sim_time, r.completeness, r.accuracy, r.early_exit ? 1 : 0,
+                r.exit_time.value_or(-1.0), static_cast<long long>(r.steps),
+                static_cast<long long>(r.collisions), r.path_length);
+  return buf;
+}
+
+std::vector<std::string> keys(const std::string& db_path) {
+  ResultsDb db(db_path, ResultsDb::Mode::read_only);
+  std::vector<std::string> out;
+  for (const RunRow& r : db.rows()) out.push_back(key(r));
+  return out;
+}
+
+class Batch : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("scout-batch-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const std::string path = (dir_ / "suite.xml").string();
+    std::ofstream(path) << "<suite name=\"unit\"><base file=\""
+                        << (kConfigs / "example.xml").string()
+                        << "\"/><tests>9</tests><runtime>8</runtime><environments>"
+                        << "<environment file=\""
+                        << (kConfigs / "environments/seed-one.xml").string()
+                        << "\"/><environment file=\""
+                        << (kConfigs / "environments/seed-two.xml").string()
+                        << "\"/></environments><strategies><strategy>random-walk</strategy>"
+                        << "</strategies></suite>";
+    suite_ = io::load_suite(path);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string db(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+  io::Suite suite_;
+};
+
+TEST(Shard, Parses) {
+  EXPECT_EQ(parse_shard("0/1")->count, 1u);
+  EXPECT_EQ(parse_shard("2/3")->index, 2u);
+  EXPECT_FALSE(parse_shard("3/3"));
+  EXPECT_FALSE(parse_shard("0/0"));
+  EXPECT_FALSE(parse_shard("1"));
+  EXPECT_FALSE(parse_shard("-1/2"));
+  EXPECT_FALSE(parse_shard("a/2"));
+}
+
+TEST_F(Batch, RowsAreEachTestsOwnRunWhateverTheJobs) {
+  const BatchSummary one = run_batch(suite_, db("one.db"), {1, {}});
+  EXPECT_EQ(one.total, 18u);
+  EXPECT_EQ(one.ran, 18u);
+  const BatchSummary four = run_batch(suite_, db("four.db"), {4, {}});
+  EXPECT_EQ(four.ran, 18u);
+  EXPECT_EQ(keys(db("one.db")), keys(db("four.db")));
+
+  // Independent oracle: each row is a Simulation of that test's seed run alone.
+  ResultsDb results(db("four.db"), ResultsDb::Mode::read_only);
+  const std::vector<RunRow> rows = results.rows();
+  ASSERT_EQ(rows.size(), 18u);
+  for (const RunRow& r : rows) {
+    const std::size_t e = r.environment == "seed-one" ? 0 : 1;
+    const auto spec = std::make_shared<const ScenarioSpec>(suite_.scenario(e, 0));
+    const std::uint64_t seed = test_seed(1, r.environment, "random-walk", std::uint64_t(r.test));
+    EXPECT_EQ(r.seed, seed);
+    Simulation sim(spec, build_environment(spec->environment), seed);
+    while (!sim.finished()) sim.step();
+    EXPECT_EQ(r.completeness, sim.metrics().completeness);
+    EXPECT_EQ(r.accuracy, sim.metrics().accuracy);
+    EXPECT_EQ(r.steps, std::int64_t(sim.metrics().steps));
+    EXPECT_EQ(r.early_exit, sim.metrics().early_exit);
+    EXPECT_EQ(r.exit_time.has_value(), sim.metrics().early_exit);
+    EXPECT_EQ(r.suite, "unit");
+    EXPECT_EQ(r.runtime, 8.0);
+  }
+}
+
+TEST_F(Batch, ShardsPartitionTheTestsAndMergeToTheWhole) {
+  run_batch(suite_, db("all.db"), {2, {}});
+  std::uint64_t shard_total = 0;
+  std::vector<std::string> parts;
+  for (std::uint64_t k = 0; k < 4; ++k) {
+    const std::string path = db("shard" + std::to_string(k) + ".db");
+    const BatchSummary s = run_batch(suite_, path, {2, {k, 4}});
+    EXPECT_EQ(s.total, k < 2 ? 5u : 4u);  // 18 tests: 5, 5, 4, 4
+    shard_total += s.ran;
+    parts.push_back(path);
+  }
+  EXPECT_EQ(shard_total, 18u);
+  EXPECT_EQ(merge_databases(db("merged.db"), parts), 18);
+  EXPECT_EQ(keys(db("merged.db")), keys(db("all.db")));
+}
+
+TEST_F(Batch, ResumesOnlyWhatIsMissing) {
+  run_batch(suite_, db("whole.db"), {1, {}});
+  // A shard's rows stand for an interrupted batch; the full run then adds the rest.
+  const BatchSummary first = run_batch(suite_, db("resumed.db"), {2, {1, 3}});
+  EXPECT_EQ(first.ran, 6u);
+  const BatchSummary rest = run_batch(suite_, db("resumed.db"), {3, {}});
+  EXPECT_EQ(rest.resumed, 6u);
+  EXPECT_EQ(rest.ran, 12u);
+  EXPECT_EQ(keys(db("resumed.db")), keys(db("whole.db")));
+  const BatchSummary again = run_batch(suite_, db("resumed.db"), {2, {}});
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(again.resumed, 18u);
+  // More tests extend the database; the first rows stay.
+  suite_.tests = 11;
+  const BatchSummary more = run_batch(suite_, db("resumed.db"), {2, {}});
+  EXPECT_EQ(more.ran, 4u);
+}
+
+TEST_F(Batch, RefusesAnotherConfiguration) {
+  run_batch(suite_, db("a.db"), {1, {}});
+  io::Suite other = suite_;
+  other.base.runtime = 9;
+  try {
+    run_batch(other, db("a.db"), {1, {}});
+    FAIL() << "a database of another runtime was accepted";
+  } catch (const DbError& e) {
+    EXPECT_NE(std::string(e.what()).find("runtime 8 instead of 9"), std::string::npos) << e.what();
+  }
+  other = suite_;
+  other.base.robot.noise = 0.2;
+  EXPECT_THROW(run_batch(other, db("a.db"), {1, {}}), DbError);
+  run_batch(other, db("b.db"), {1, {}});
+  EXPECT_THROW(merge_databases(db("m.db"), {db("a.db"), db("b.db")}), DbError);
+  EXPECT_FALSE(fs::exists(db("m.db")));
+  EXPECT_THROW(merge_databases(db("m.db"), {db("a.db"), db("a.db")}), DbError);
+  EXPECT_FALSE(fs::exists(db("m.db")));
+}
+
+TEST_F(Batch, ConfigurationTextCoversWhatChangesRows) {
+  const std::string base = configuration_text(suite_);
+  io::Suite s = suite_;
+  s.tests = 50;
+  EXPECT_EQ(configuration_text(s), base);  // more tests extend, they do not differ
+  for (int k = 0; k < 6; ++k) {
+    s = suite_;
+    if (k == 0) s.base.base_seed = 2;
+    if (k == 1) s.base.grid.split = 0.25;
+    if (k == 2) s.strategies[0].params["minTurn"] = 91;
+    if (k == 3) s.environments[0].obstacles[0].vertices[0].x += 1e-9;
+    if (k == 4) s.base.step_rate = 30;
+    if (k == 5) s.name = "renamed";
+    EXPECT_NE(configuration_text(s), base) << k;
+  }
+}
+
+}  // namespace
+}  // namespace scout::eval
