@@ -11,6 +11,7 @@ endif()
 
 option(SCOUT_WERROR "Treat warnings as errors" OFF)
 option(SCOUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SCOUT_TSAN "Build with ThreadSanitizer (for the batch runner's threads)" OFF)
 option(SCOUT_BUILD_TESTS "Build the tests" ON)
 option(SCOUT_BUILD_BENCH "Build the benchmarks" ON)
 
@@ -28,6 +29,14 @@ if(SCOUT_SANITIZE)
   target_compile_options(scout_flags INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(scout_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(SCOUT_TSAN)
+  if(SCOUT_SANITIZE)
+    message(FATAL_ERROR "SCOUT_TSAN and SCOUT_SANITIZE cannot be combined")
+  endif()
+  target_compile_options(scout_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(scout_flags INTERFACE -fsanitize=thread)
 endif()
 
 if(SCOUT_BUILD_TESTS)

@@ -1,0 +1,77 @@
+// The whole seed protocol (SPEC 7): 1,200 tests × 120 s through scout's batch runner into an
+// SQLite database, at 1 and 2 jobs. Until the four seed strategies are registered, random-walk
+// stands in for them: the three seed environments × 400 tests of random-walk (same test count).
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "eval/batch.h"
+#include "io/suite.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kConfigs = fs::path(SCOUT_SOURCE_DIR) / "configs";
+
+/// The seed suite, or its random-walk stand-in (label says which).
+scout::io::Suite protocol_suite(std::string& label) {
+  try {
+    label = "seed-suite.xml";
+    return scout::io::load_suite((kConfigs / "seed-suite.xml").string());
+  } catch (const scout::io::InputError&) {
+    label = "random-walk stand-in (3 environments x 400 tests)";
+    const fs::path path =
+        fs::temp_directory_path() / ("scout-protocol-" + std::to_string(::getpid()) + ".xml");
+    std::ofstream(path) << "<suite name=\"seed\"><base file=\""
+                        << (kConfigs / "example.xml").string()
+                        << "\"/><tests>400</tests><runtime>120</runtime><environments>"
+                        << "<environment file=\""
+                        << (kConfigs / "environments/seed-one.xml").string()
+                        << "\"/><environment file=\""
+                        << (kConfigs / "environments/seed-two.xml").string()
+                        << "\"/><environment file=\""
+                        << (kConfigs / "environments/seed-three.xml").string()
+                        << "\"/></environments><strategies><strategy>random-walk</strategy>"
+                        << "</strategies></suite>";
+    scout::io::Suite suite = scout::io::load_suite(path.string());
+    fs::remove(path);
+    return suite;
+  }
+}
+
+void BM_SeedProtocol(benchmark::State& state) {
+  std::string label;
+  const scout::io::Suite suite = protocol_suite(label);
+  const fs::path db =
+      fs::temp_directory_path() / ("scout-protocol-" + std::to_string(::getpid()) + ".db");
+  for (auto _ : state) {
+    state.PauseTiming();
+    fs::remove(db);
+    state.ResumeTiming();
+    const scout::eval::BatchSummary s =
+        scout::eval::run_batch(suite, db.string(), {static_cast<int>(state.range(0)), {}});
+    if (s.ran != suite.total_tests()) state.SkipWithError("not every test ran");
+  }
+  fs::remove(db);
+  state.SetLabel(label);
+  state.counters["tests"] = static_cast<double>(suite.total_tests());
+  state.counters["tests/s"] = benchmark::Counter(static_cast<double>(suite.total_tests()),
+                                                 benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_SeedProtocol)
+    ->ArgName("jobs")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(false);
+
+}  // namespace
+
+BENCHMARK_MAIN();
