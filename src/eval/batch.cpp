@@ -178,7 +178,8 @@ class Writer {
     space_.wait(lock, [&] { return queue_.size() < kQueueCapacity || stopped_; });
     if (stopped_) return false;
     queue_.push_back(std::move(row));
-    if (queue_.size() >= kCommitRows) rows_.notify_one();
+    // The writer waits for a first row (then at most kCommitDelay) or for a full transaction.
+    if (queue_.size() == 1 || queue_.size() >= kCommitRows) rows_.notify_one();
     return true;
   }
 
