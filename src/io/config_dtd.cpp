@@ -5,8 +5,7 @@ namespace scout::io {
 namespace {
 // The seed's Listing 1 with `<!ELEMENT`, real ATTLISTs and quadrantsV/seekV in default's
 // content model, plus Scout's optional extensions (see docs/config.md). Numbers are CDATA here
-// and checked by the loader, which also knows units, ranges and defaults. The declarations after
-// `runtime` are the suite file's (src/io/suite.h, docs/evaluation.md).
+// and checked by the loader, which also knows units, ranges and defaults.
 constexpr std::string_view kDtd =
     R"dtd(<!ELEMENT root (tests, seed?, stepRate?, stuckDistance?, stuckTime?, environment, robot,
   behaviour, display, results?)>
@@ -78,16 +77,6 @@ constexpr std::string_view kDtd =
 <!ELEMENT seekV EMPTY>
 <!ELEMENT debugV EMPTY>
 <!ELEMENT runtime (#PCDATA)>
-<!ELEMENT suite (base, tests?, runtime?, seed?, environments, strategies, set*)>
-<!ATTLIST suite name CDATA #IMPLIED>
-<!ELEMENT base EMPTY>
-<!ATTLIST base file CDATA #REQUIRED>
-<!ELEMENT environments (environment+)>
-<!ELEMENT strategies (strategy, param*)+>
-<!ELEMENT set EMPTY>
-<!ATTLIST set
-  name CDATA #REQUIRED
-  value CDATA #REQUIRED>
 )dtd";
 }  // namespace
 

@@ -252,6 +252,7 @@ TEST(ShippedConfigs, EveryConfigLoads) {
   int loaded = 0;
   for (const auto& entry : fs::directory_iterator(kConfigs)) {
     if (entry.path().extension() != ".xml") continue;
+    if (entry.path().stem().string().ends_with("-suite")) continue;  // suites: suite_test.cpp
     EXPECT_NO_THROW(load_config(entry.path().string())) << entry.path();
     ++loaded;
   }

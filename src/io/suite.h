@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/sim/scenario.h"
@@ -43,5 +44,9 @@ Suite load_suite(const std::string& path);
 /// What `scout batch` accepts: a suite file, or a config (document element <root>) read as a
 /// suite of its one environment and strategy, named after the config's stem.
 Suite load_suite_or_config(const std::string& path);
+
+/// The suite file's DTD declarations (docs/evaluation.md). Every Scout XML file is validated
+/// against config_dtd() followed by these.
+std::string_view suite_dtd();
 
 }  // namespace scout::io

@@ -16,6 +16,7 @@
 #include <libxml/xmlerror.h>
 
 #include "io/config.h"
+#include "io/suite.h"
 #include "io/values.h"
 
 namespace scout::io {
@@ -115,7 +116,7 @@ std::string take_string(xmlChar* text) {
 /// Scout's DTD, parsed from the built-in text. Parsed per document, because validation caches
 /// compiled content models inside the DTD, so one DTD must not be shared between threads.
 std::unique_ptr<xmlDtd, DtdFree> builtin_dtd() {
-  const std::string_view text = config_dtd();
+  const std::string text = std::string(config_dtd()) + std::string(suite_dtd());
   xmlParserInputBufferPtr input = xmlParserInputBufferCreateMem(
       text.data(), static_cast<int>(text.size()), XML_CHAR_ENCODING_UTF8);
   if (input == nullptr) throw std::bad_alloc();
