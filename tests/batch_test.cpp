@@ -143,8 +143,9 @@ TEST(BatchCli, RowsMatchScoutRunOfTheSameConfig) {
 
 TEST(BatchCli, KilledBatchResumesToExactlyTheUninterruptedRows) {
   TempDir dir;
-  const int tests = 600;
-  const std::string suite = write_suite(dir, tests, 10);
+  // Small enough for the sanitiser builds; the first commit comes after 64 rows or 0.2 s.
+  const int tests = 200;
+  const std::string suite = write_suite(dir, tests, 5);
   const std::string db = dir.file("killed.db");
 
   // Start a batch, SIGKILL it once some but not all rows are committed.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <tuple>
 
@@ -110,6 +111,15 @@ TEST(SeedEnvironments, MatchTheThesisDescriptions) {
     EXPECT_EQ(count, beacons) << name;
   }
   EXPECT_EQ(base.scenario.robot.width, 2.0);
+}
+
+TEST(SuiteDtd, TheDocsShowIt) {
+  std::ifstream in(fs::path(SCOUT_SOURCE_DIR) / "docs/evaluation.md");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t open = text.find("```dtd\n");
+  ASSERT_NE(open, std::string::npos);
+  const std::size_t body = open + std::string("```dtd\n").size();
+  EXPECT_EQ(text.substr(body, text.find("```", body) - body), suite_dtd());
 }
 
 TEST_F(SuiteFiles, ResolvesBaseDefaultsAndOverrides) {
