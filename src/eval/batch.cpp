@@ -1,5 +1,6 @@
 #include "eval/batch.h"
 
+#include <malloc.h>
 #include <sched.h>
 
 #include <algorithm>
@@ -353,6 +354,12 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
                        const std::function<void(const BatchProgress&)>& progress) {
   const auto started = Clock::now();
   prepare_database(suite, db_path);
+  // Every test allocates and frees the same few megabytes. glibc would hand them back to the
+  // kernel each time and fault them in again on the next test (about 13 faults a test, ~5 µs
+  // each on this VM: 16 % of a batch's CPU time). Keeping freed memory in the process costs
+  // nothing extra at the peak.
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
 
   // Immutable per-pair state, shared by every worker.
   std::vector<std::shared_ptr<const Environment>> environments;
