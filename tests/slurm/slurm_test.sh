@@ -21,8 +21,14 @@ fi
 state=${SCOUT_SLURM_STATE:-/tmp/scout-slurm-test}
 work=$(mktemp -d)
 cleanup() {
+  local rc=$?
+  if [ "$rc" -ne 0 ]; then
+    for log in "$state"/slurmctld.log "$state"/slurmd.log "$work"/dbs/slurm-*.out; do
+      [ -f "$log" ] && { echo "== $log" >&2; tail -n 20 "$log" >&2; }
+    done
+  fi
   "$here/cluster.sh" stop "$state" || true
-  rm -rf "$work"
+  rm -rf "$work" "$state"
 }
 trap cleanup EXIT
 
