@@ -1,14 +1,11 @@
-// The whole seed protocol (SPEC 7): 1,200 tests × 120 s through scout's batch runner into an
-// SQLite database, at 1 and 2 jobs. Until the four seed strategies are registered, random-walk
-// stands in for them: the three seed environments × 400 tests of random-walk (same test count).
+// The whole seed protocol (SPEC 7): configs/seed-suite.xml, 4 strategies × 3 environments × 100
+// tests × 120 s, through scout's batch runner into an SQLite database, at 1 and 2 jobs.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
-
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "eval/batch.h"
@@ -20,32 +17,6 @@ namespace fs = std::filesystem;
 
 const fs::path kConfigs = fs::path(SCOUT_SOURCE_DIR) / "configs";
 
-/// The seed suite, or its random-walk stand-in (label says which).
-scout::io::Suite protocol_suite(std::string& label) {
-  try {
-    label = "seed-suite.xml";
-    return scout::io::load_suite((kConfigs / "seed-suite.xml").string());
-  } catch (const scout::io::InputError&) {
-    label = "random-walk stand-in (3 environments x 400 tests)";
-    const fs::path path =
-        fs::temp_directory_path() / ("scout-protocol-" + std::to_string(::getpid()) + ".xml");
-    std::ofstream(path) << "<suite name=\"seed\"><base file=\""
-                        << (kConfigs / "example.xml").string()
-                        << "\"/><tests>400</tests><runtime>120</runtime><environments>"
-                        << "<environment file=\""
-                        << (kConfigs / "environments/seed-one.xml").string()
-                        << "\"/><environment file=\""
-                        << (kConfigs / "environments/seed-two.xml").string()
-                        << "\"/><environment file=\""
-                        << (kConfigs / "environments/seed-three.xml").string()
-                        << "\"/></environments><strategies><strategy>random-walk</strategy>"
-                        << "</strategies></suite>";
-    scout::io::Suite suite = scout::io::load_suite(path.string());
-    fs::remove(path);
-    return suite;
-  }
-}
-
 /// CPU seconds this process has used, all threads.
 double process_cpu_seconds() {
   rusage u{};
@@ -55,8 +26,7 @@ double process_cpu_seconds() {
 }
 
 void BM_SeedProtocol(benchmark::State& state) {
-  std::string label;
-  const scout::io::Suite suite = protocol_suite(label);
+  const scout::io::Suite suite = scout::io::load_suite((kConfigs / "seed-suite.xml").string());
   const fs::path db =
       fs::temp_directory_path() / ("scout-protocol-" + std::to_string(::getpid()) + ".db");
   double cpu = 0;
@@ -78,7 +48,6 @@ void BM_SeedProtocol(benchmark::State& state) {
   state.counters["cpu_s"] = benchmark::Counter(cpu, benchmark::Counter::kAvgIterations);
   state.counters["cores_busy"] = wall > 0 ? cpu / wall : 0;
   fs::remove(db);
-  state.SetLabel(label);
   state.counters["tests"] = static_cast<double>(suite.total_tests());
   state.counters["tests/s"] = benchmark::Counter(static_cast<double>(suite.total_tests()),
                                                  benchmark::Counter::kIsIterationInvariantRate);

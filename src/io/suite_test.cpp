@@ -63,22 +63,18 @@ const std::string kEnvs = "<environments><environment file=\"" +
                           "\"/></environments>\n";
 const std::string kRw = "<strategies><strategy>random-walk</strategy></strategies>\n";
 
-TEST(SeedSuite, LoadsTheSeedProtocolWhenItsStrategiesExist) {
-  const std::string path = (kConfigs / "seed-suite.xml").string();
-  try {
-    const Suite s = load_suite(path);
-    EXPECT_EQ(s.name, "seed");
-    EXPECT_EQ(s.tests, 100);
-    EXPECT_EQ(s.base.runtime, 120.0);
-    ASSERT_EQ(s.environments.size(), 3u);
-    EXPECT_EQ(s.environments[2].width, 70.0);
-    EXPECT_EQ(s.strategies.size(), 4u);
-    EXPECT_EQ(s.total_tests(), 1200u);
-  } catch (const InputError& e) {
-    // Until the four seed strategies are registered, the only acceptable problem is theirs.
-    EXPECT_NE(std::string(e.what()).find("unknown strategy \"wall-following\""), std::string::npos)
-        << e.located();
-  }
+TEST(SeedSuite, IsTheSeedProtocol) {
+  const Suite s = load_suite((kConfigs / "seed-suite.xml").string());
+  EXPECT_EQ(s.name, "seed");
+  EXPECT_EQ(s.tests, 100);
+  EXPECT_EQ(s.base.runtime, 120.0);
+  EXPECT_EQ(s.base.base_seed, 1u);
+  ASSERT_EQ(s.environments.size(), 3u);
+  EXPECT_EQ(s.environments[2].width, 70.0);
+  ASSERT_EQ(s.strategies.size(), 4u);
+  EXPECT_EQ(s.strategies[0].name, "wall-following");
+  EXPECT_EQ(s.strategies[3].name, "implied-quadrants");
+  EXPECT_EQ(s.total_tests(), 1200u);
 }
 
 TEST(SeedEnvironments, MatchTheThesisDescriptions) {
