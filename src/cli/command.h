@@ -23,6 +23,9 @@ struct Subcommand {
 
 Subcommand add_run(CLI::App& app);
 Subcommand add_validate(CLI::App& app);
+Subcommand add_batch(CLI::App& app);
+Subcommand add_merge(CLI::App& app);
+Subcommand add_slurm(CLI::App& app);
 Subcommand add_report(CLI::App& app);
 Subcommand add_rank(CLI::App& app);
 Subcommand add_view(CLI::App& app);

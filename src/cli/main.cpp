@@ -22,6 +22,9 @@ int main_impl(int argc, char** argv) {
       add_run(app),
       add_validate(app),
       add_view(app),
+      add_batch(app),
+      add_merge(app),
+      add_slurm(app),
       add_report(app),
       add_rank(app),
   };
