@@ -24,11 +24,11 @@ const char* const kStrategies[] = {"wall-following", "random-avoidance", "direct
 /// (environment, strategy) pairs whose mean completeness over 10 seeds is not above
 /// random-walk's; docs/strategies.md says why. The test checks this list both ways.
 const std::set<std::pair<std::string, std::string>> kWorseThanRandomWalk = {
-    {"example", "wall-following"},     {"example", "random-avoidance"},
-    {"example", "direct-quadrants"},   {"example", "implied-quadrants"},
-    {"open", "wall-following"},        {"open", "random-avoidance"},
-    {"cluttered", "wall-following"},   {"cluttered", "random-avoidance"},
-    {"cluttered", "direct-quadrants"}, {"cluttered", "implied-quadrants"},
+    {"example", "wall-following"},      {"example", "random-avoidance"},
+    {"example", "direct-quadrants"},    {"open", "wall-following"},
+    {"open", "random-avoidance"},       {"cluttered", "wall-following"},
+    {"cluttered", "random-avoidance"},  {"cluttered", "direct-quadrants"},
+    {"cluttered", "implied-quadrants"},
 };
 
 std::shared_ptr<ScenarioSpec> spec_for(const char* config, const std::string& strategy) {

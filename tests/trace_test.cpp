@@ -162,9 +162,9 @@ TEST(Trace, GoldenHashOfAFixedScenario) {
 TEST(Trace, GoldenHashOfEachStrategy) {
   const io::Config config = io::load_config(testing::source_path("configs/example.xml"));
   const std::map<std::string, std::uint64_t> golden = {
-      {"wall-following", 0xea94b757979da22fULL},
-      {"random-avoidance", 0x3b31629319f54579ULL},
-      {"direct-quadrants", 0x0d1c77c8b2133fc3ULL},
+      {"wall-following", 0x18bc7f173f6119f8ULL},
+      {"random-avoidance", 0x849cf88116ee81ffULL},
+      {"direct-quadrants", 0xd3a0eb9a5122991aULL},
       {"implied-quadrants", 0x181eb22f79bb0e59ULL},
   };
   for (const auto& [name, want] : golden) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <optional>
 
 namespace scout {
 
@@ -38,12 +37,9 @@ Command Avoidance::next(const StrategyView& view, Rng& random, Steer steer) {
   // The backwards flag: right after a backward move the robot does not drive forwards.
   const bool backwards = !view.bumped && last_.kind == CommandKind::backward;
 
-  // The query costs about 0.1 µs; ask it at most once a step.
-  std::optional<bool> blocked_ahead;
-  const auto blocked = [&] {
-    if (!blocked_ahead) blocked_ahead = view.blocked(Command::forward(params_.look_ahead));
-    return *blocked_ahead;
-  };
+  // The query costs about 0.1 µs; ask it once a step.
+  const double ahead = view.behaviour.collision(Command::forward(params_.look_ahead));
+  const auto blocked = [&] { return ahead > view.collision_threshold; };
   Command c;
   const bool steered = steered_;
   steered_ = false;
@@ -63,7 +59,7 @@ Command Avoidance::next(const StrategyView& view, Rng& random, Steer steer) {
       c = turn_step(view, left_, turn_remaining_);
       turn_remaining_ = c.amount == turn_remaining_ ? 0.0 : turn_remaining_ - c.amount;
       last_reason_ = "avoiding";
-    } else if (steer.turn && keep_ <= 0.0 &&
+    } else if (steer.turn && keep_ <= 0.0 && free_run_ <= 0.0 &&
                !(params_.alternate && steered && !view.bumped && !blocked())) {
       c = turn_step(view, steer.left, view.max_turn());
       steered_ = true;
@@ -80,9 +76,16 @@ Command Avoidance::next(const StrategyView& view, Rng& random, Steer steer) {
       last_reason_ = free_run_ > 0.0 ? "blocked all round: trusting the bump sensor" : "forward";
     }
   }
-  if (spin_.turned(view, c)) {
-    turn_remaining_ = 0.0;
-    free_run_ = view.robot.width;
+  if (spin_.turned(view, c, ahead)) {
+    // Turn to where the map looked clearest during the spin, then drive a robot width.
+    const Pose b = view.behaviour.belief();
+    const double after = b.heading + (c.kind == CommandKind::left    ? c.amount
+                                      : c.kind == CommandKind::right ? -c.amount
+                                                                     : 0.0);
+    const Command t = turn_towards(after, spin_.clearest_heading());
+    turn_remaining_ = t.amount;
+    left_ = t.kind == CommandKind::left;
+    free_run_ = kFreeRunWidths * view.robot.width;
   }
   last_ = c;
   return c;

@@ -272,9 +272,15 @@ struct AvoidanceDriver {
   RobotParams robot;
   Behaviour behaviour{robot, Pose{{10, 10}, 0}, GridParams{}};
   const StrategyInfo* info = find_strategy("random-avoidance");
-  std::unique_ptr<Strategy> s = info->make(default_params(*info));
+  std::unique_ptr<Strategy> s = info->make(params());
   Rng rng;
   explicit AvoidanceDriver(std::uint64_t seed) : rng(seed, Stream::strategy) {}
+  /// The belief never moves here, so the turns would add up to a spin: no spin detection.
+  StrategyParams params() const {
+    StrategyParams p = default_params(*info);
+    p["spinLimit"] = 1e6;
+    return p;
+  }
   Command next(bool bumped) {
     StrategyView view{robot, 1.0 / 60, 0, bumped, behaviour};
     return s->decide(view, rng);

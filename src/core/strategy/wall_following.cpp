@@ -65,6 +65,7 @@ class WallFollowing final : public Strategy {
     sense_wall(grid, belief, w, view.robot.height, corner + far_ * w + grid.cell_size(), visits_,
                wall_);
     const double d = wall_.distance.value_or(std::numeric_limits<double>::infinity());
+    const double ahead = view.behaviour.collision(Command::forward(look_ahead_));
 
     // The band of 4.1.1: away below near·w, towards above far·w (while the wall was lost only
     // recently: at most `searchTurn` of turning), otherwise forwards.
@@ -101,8 +102,12 @@ class WallFollowing final : public Strategy {
       escape_.reset();
       const bool bumped_ahead = view.bumped && last_.kind == CommandKind::forward;
       if (bumped_ahead) free_run_ = 0.0;
-      if (want == CommandKind::forward &&
-          (bumped_ahead || (free_run_ <= 0.0 && view.blocked(Command::forward(look_ahead_))))) {
+      if (spin_turn_.amount > 0.0) {
+        // After a spin: to the clearest heading the spin saw, then a free run.
+        want = spin_turn_.kind;
+        reason_ = "turning to the clearest heading";
+      } else if (want == CommandKind::forward &&
+                 (bumped_ahead || (free_run_ <= 0.0 && ahead > view.collision_threshold))) {
         // 4.1.2: forwards is skipped and the robot keeps turning (left by default, away from
         // the wall on its right).
         want = is_turn(moved_) ? moved_ : CommandKind::left;
@@ -116,10 +121,21 @@ class WallFollowing final : public Strategy {
       // Eq. 4.4 once more: forwards right after a backward escape would undo it; turn instead.
       if (want == inverse(moved_)) want = CommandKind::left;
       c = {want, is_turn(want) ? view.max_turn() : view.max_move()};
+      if (want == spin_turn_.kind && spin_turn_.amount > 0.0) {
+        c.amount = std::min(c.amount, spin_turn_.amount);
+        spin_turn_.amount = c.amount == spin_turn_.amount ? 0.0 : spin_turn_.amount - c.amount;
+      }
     }
     if (c.kind == CommandKind::right) searched_ += c.amount;
     if (c.kind == CommandKind::forward) free_run_ = std::max(0.0, free_run_ - c.amount);
-    if (spin_.turned(view, c)) free_run_ = w;
+    if (spin_.turned(view, c, ahead)) {
+      const double after = belief.heading + (c.kind == CommandKind::left    ? c.amount
+                                             : c.kind == CommandKind::right ? -c.amount
+                                                                            : 0.0);
+      // Round the way it was turning, if it was (eq. 4.4), else the short way.
+      spin_turn_ = turn_towards(after, spin_.clearest_heading(), is_turn(c.kind) ? c.kind : moved_);
+      free_run_ = kFreeRunWidths * w;
+    }
     tracker_cell_ = grid.cell_size();
     last_ = c;
     return c;
@@ -145,6 +161,7 @@ class WallFollowing final : public Strategy {
   double search_;      ///< radians
   SpinDetector spin_;
   double free_run_ = 0.0;  ///< units left to drive ignoring the band and the query
+  Command spin_turn_;      ///< the turn still to make to the clearest heading after a spin
   std::vector<CellVisit> visits_;
   WallSensor wall_;
   double tracker_cell_ = 0.0;
