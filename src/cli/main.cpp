@@ -19,14 +19,8 @@ int main_impl(int argc, char** argv) {
       "Run 'scout COMMAND --help' for a command's options.");
 
   const std::vector<Subcommand> commands = {
-      add_run(app),
-      add_validate(app),
-      add_view(app),
-      add_batch(app),
-      add_merge(app),
-      add_slurm(app),
-      add_report(app),
-      add_rank(app),
+      add_run(app),   add_validate(app), add_view(app),   add_batch(app),
+      add_merge(app), add_slurm(app),    add_report(app), add_rank(app),
   };
 
   try {
