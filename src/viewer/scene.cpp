@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "core/behaviour/behaviour.h"
 
@@ -25,6 +26,25 @@ void draw_polygon(Canvas& canvas, const std::vector<std::array<Vec2, 3>>& triang
   for (const auto& t : triangles) canvas.fill_convex(t, colour);
 }
 
+/// Quadrant k's rectangle over the display's frame.
+std::array<Vec2, 4> quadrant_rect(const StrategyDisplay& d, int k) {
+  const Aabb f = d.quadrant_frame;
+  const double w = (f.max.x - f.min.x) / d.quadrant_columns;
+  const double h = (f.max.y - f.min.y) / d.quadrant_rows;
+  const int c = k % d.quadrant_columns, row = k / d.quadrant_columns;
+  const Vec2 lo{f.min.x + c * w, f.min.y + row * h};
+  return {lo, Vec2{lo.x + w, lo.y}, Vec2{lo.x + w, lo.y + h}, Vec2{lo.x, lo.y + h}};
+}
+
+/// The chosen quadrant's centre, when the display has one.
+std::optional<Vec2> chosen_centre(const StrategyDisplay& d) {
+  if (d.quadrant_columns <= 0 || d.quadrant_rows <= 0 || d.quadrant_chosen < 0 ||
+      d.quadrant_chosen >= d.quadrant_columns * d.quadrant_rows)
+    return std::nullopt;
+  const auto r = quadrant_rect(d, d.quadrant_chosen);
+  return Vec2{(r[0].x + r[2].x) / 2, (r[0].y + r[2].y) / 2};
+}
+
 void draw_grid(const GridModel& grid, Canvas& canvas) {
   const double g = grid.cell_size();
   for (int r = 0; r < grid.rows(); ++r) {
@@ -39,22 +59,13 @@ void draw_grid(const GridModel& grid, Canvas& canvas) {
 
 void draw_quadrants(const StrategyDisplay& d, Canvas& canvas) {
   if (d.quadrant_columns <= 0 || d.quadrant_rows <= 0) return;
-  const Aabb f = d.quadrant_frame;
-  const double w = (f.max.x - f.min.x) / d.quadrant_columns;
-  const double h = (f.max.y - f.min.y) / d.quadrant_rows;
-  auto rect_of = [&](int k, std::array<Vec2, 4>& r) {
-    const int c = k % d.quadrant_columns, row = k / d.quadrant_columns;
-    const Vec2 lo{f.min.x + c * w, f.min.y + row * h};
-    r = {lo, Vec2{lo.x + w, lo.y}, Vec2{lo.x + w, lo.y + h}, Vec2{lo.x, lo.y + h}};
-  };
-  std::array<Vec2, 4> r;
   const int cells = d.quadrant_columns * d.quadrant_rows;
   if (d.quadrant_chosen >= 0 && d.quadrant_chosen < cells) {
-    rect_of(d.quadrant_chosen, r);
+    const auto r = quadrant_rect(d, d.quadrant_chosen);
     canvas.fill_rect(r[0], r[2], palette::kQuadrantChosen);
   }
   for (int k = 0; k < cells; ++k) {
-    rect_of(k, r);
+    const auto r = quadrant_rect(d, k);
     canvas.polyline(r, palette::kQuadrantLine, 1.0f, true);
     if (static_cast<std::size_t>(k) < d.quadrant_counts.size()) {
       canvas.text(r[3], std::to_string(d.quadrant_counts[static_cast<std::size_t>(k)]),
@@ -63,8 +74,7 @@ void draw_quadrants(const StrategyDisplay& d, Canvas& canvas) {
   }
   for (int k : d.quadrant_neighbours) {
     if (k < 0 || k >= cells) continue;
-    rect_of(k, r);
-    canvas.polyline(r, palette::kQuadrantNeighbour, 2.0f, true);
+    canvas.polyline(quadrant_rect(d, k), palette::kQuadrantNeighbour, 2.0f, true);
   }
 }
 
@@ -174,7 +184,10 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
     if (on.on(Overlay::detector)) canvas.dot(hit, 3.5f, palette::kDetector);
   }
   if (on.on(Overlay::seek) && display.seek) {
-    const Vec2 tip = belief.position + *display.seek;
+    // The strategy took its vector from the belief it decided from, a step before the one drawn
+    // here; where it names a quadrant, end at that quadrant's centre, so the arrow points at
+    // what the strategy seeks from where the robot now believes it is.
+    const Vec2 tip = chosen_centre(display).value_or(belief.position + *display.seek);
     const std::array<Vec2, 2> arrow = {belief.position, tip};
     canvas.polyline(arrow, palette::kSeek, 2.0f, false);
     canvas.dot(tip, 3.0f, palette::kSeek);

@@ -7,46 +7,10 @@
 
 #include "core/behaviour/behaviour.h"
 #include "io/config.h"
+#include "viewer/recording_canvas.h"
 
 namespace scout::viewer {
 namespace {
-
-/// A Canvas that records what it was asked to draw.
-class RecordingCanvas final : public Canvas {
- public:
-  struct Shape {
-    std::string kind;
-    std::vector<Vec2> points;
-    Rgba colour;
-  };
-  std::vector<Shape> shapes;
-
-  void fill_convex(std::span<const Vec2> v, Rgba c) override { add("convex", v, c); }
-  void fill_rect(Vec2 lo, Vec2 hi, Rgba c) override {
-    const Vec2 pts[] = {lo, hi};
-    add("rect", pts, c);
-  }
-  void polyline(std::span<const Vec2> v, Rgba c, float, bool closed) override {
-    add(closed ? "loop" : "line", v, c);
-  }
-  void dot(Vec2 p, float, Rgba c) override {
-    const Vec2 pts[] = {p};
-    add("dot", pts, c);
-  }
-  void text(Vec2 p, std::string_view, Rgba c) override {
-    const Vec2 pts[] = {p};
-    add("text", pts, c);
-  }
-  std::size_t count(Rgba c) const {
-    return static_cast<std::size_t>(
-        std::count_if(shapes.begin(), shapes.end(), [&](const Shape& s) { return s.colour == c; }));
-  }
-
- private:
-  void add(const char* kind, std::span<const Vec2> v, Rgba c) {
-    shapes.push_back({kind, {v.begin(), v.end()}, c});
-  }
-};
 
 class Scene : public ::testing::Test {
  protected:
