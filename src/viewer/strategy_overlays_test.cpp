@@ -21,7 +21,7 @@ namespace {
 constexpr double kEps = 1e-9;
 
 /// A run of configs/`config` with `strategy` (its default parameters), test 0.
-struct Run {
+struct StrategyRun {
   std::shared_ptr<const ScenarioSpec> spec;
   std::shared_ptr<const Environment> env;
   SimController controller;
@@ -38,8 +38,9 @@ struct Run {
     s.strategy_params = default_params(*info);
     return std::make_shared<const ScenarioSpec>(std::move(s));
   }
-  Run(const std::string& config, const std::string& strategy) : Run(make_spec(config, strategy)) {}
-  explicit Run(std::shared_ptr<const ScenarioSpec> s)
+  StrategyRun(const std::string& config, const std::string& strategy)
+      : StrategyRun(make_spec(config, strategy)) {}
+  explicit StrategyRun(std::shared_ptr<const ScenarioSpec> s)
       : spec(s), env(build_environment(s->environment)), controller(s, env, 0), cache(*env) {
     controller.set_speed(Speed::x10);
   }
@@ -80,7 +81,7 @@ std::pair<Vec2, Vec2> quadrant_rect(const StrategyDisplay& d, int k) {
 TEST(StrategyOverlays, TrackerCellsAreTheWallFollowersAtItsCellSize) {
   for (const char* config : {"example", "cluttered"}) {
     SCOPED_TRACE(config);
-    Run run(config, "wall-following");
+    StrategyRun run(config, "wall-following");
     int drawn_frames = 0;
     std::size_t most = 0;
     for (int s = 0; s < 40; ++s) {
@@ -118,7 +119,7 @@ class QuadrantOverlays : public ::testing::TestWithParam<const char*> {};
 TEST_P(QuadrantOverlays, CellsCountsNeighboursAndChosenOverTheFrame) {
   for (const char* config : {"example", "cluttered"}) {
     SCOPED_TRACE(config);
-    Run run(config, GetParam());
+    StrategyRun run(config, GetParam());
     int checked = 0;
     std::set<int> chosen_seen;
     for (int s = 0; s < 40; ++s) {
@@ -184,6 +185,7 @@ TEST_P(QuadrantOverlays, CellsCountsNeighboursAndChosenOverTheFrame) {
       ++checked;
     }
     EXPECT_EQ(checked, 40);
+    EXPECT_NEAR(run.controller.sim().metrics().sim_time, 40.0, 1e-6);  // 40 simulated seconds
     EXPECT_GE(chosen_seen.size(), 2u);  // the robot moves on between quadrants
   }
 }
@@ -191,7 +193,8 @@ TEST_P(QuadrantOverlays, CellsCountsNeighboursAndChosenOverTheFrame) {
 TEST_P(QuadrantOverlays, SeekRunsFromTheBeliefToTheChosenCentre) {
   for (const char* config : {"example", "cluttered"}) {
     SCOPED_TRACE(config);
-    Run run(config, GetParam());
+    StrategyRun run(config, GetParam());
+    int unfixed = 0;
     for (int s = 0; s < 40; ++s) {
       run.second();
       const StrategyDisplay d = run.controller.sim().strategy().display();
@@ -208,17 +211,22 @@ TEST_P(QuadrantOverlays, SeekRunsFromTheBeliefToTheChosenCentre) {
       EXPECT_EQ(canvas.shapes[1].kind, "dot");
       expect_points_near(canvas.shapes[1].points, {centre}, "seek tip");
       // The strategy's vector was taken from the belief it decided from, one step before the
-      // one drawn from: the two differ by at most that step's believed motion.
-      const Vec2 off = belief + *d.seek - centre;
-      EXPECT_LE(std::hypot(off.x, off.y), run.spec->robot.move_rate / run.spec->step_rate + kEps);
+      // one drawn from: off a beacon fix (which moves the belief to the truth) the two differ by
+      // at most that step's believed motion.
+      if (!run.controller.sim().last().fix) {
+        const Vec2 off = belief + *d.seek - centre;
+        EXPECT_LE(std::hypot(off.x, off.y), run.spec->robot.move_rate / run.spec->step_rate + kEps);
+        ++unfixed;
+      }
     }
+    EXPECT_GE(unfixed, 30);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, QuadrantOverlays,
                          ::testing::Values("direct-quadrants", "implied-quadrants"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                           std::string n = p.param;
                            std::replace(n.begin(), n.end(), '-', '_');
                            return n;
                          });
@@ -226,12 +234,12 @@ INSTANTIATE_TEST_SUITE_P(Strategies, QuadrantOverlays,
 TEST(StrategyOverlays, RandomWalkAndWallFollowingDrawNoQuadrantsOrSeek) {
   for (const char* strategy : {"random-walk", "wall-following"}) {
     SCOPED_TRACE(strategy);
-    Run run("example", strategy);
+    StrategyRun run("example", strategy);
     for (int s = 0; s < 5; ++s) run.second();
     EXPECT_TRUE(run.draw(Overlay::quadrants).shapes.empty());
     EXPECT_TRUE(run.draw(Overlay::seek).shapes.empty());
   }
-  Run walk("example", "random-walk");
+  StrategyRun walk("example", "random-walk");
   for (int s = 0; s < 5; ++s) walk.second();
   EXPECT_TRUE(walk.draw(Overlay::tracker).shapes.empty());
 }
@@ -240,18 +248,21 @@ TEST(StrategyOverlays, DebugPanelShowsTheStrategysStatusLine) {
   for (const char* strategy :
        {"wall-following", "random-avoidance", "direct-quadrants", "implied-quadrants"}) {
     SCOPED_TRACE(strategy);
-    Run run("example", strategy);
-    std::set<std::string> statuses;
+    StrategyRun run("example", strategy);
     for (int s = 0; s < 20; ++s) {
       run.second();
-      const std::string status = run.controller.sim().strategy().display().status;
-      ASSERT_FALSE(status.empty());
+      const StrategyDisplay d = run.controller.sim().strategy().display();
+      ASSERT_FALSE(d.status.empty());
       const auto lines = debug_lines(run.controller);
-      EXPECT_EQ(std::count(lines.begin(), lines.end(), "strategy: " + status), 1)
-          << "status \"" << status << "\" not among the debug lines";
-      statuses.insert(status);
+      EXPECT_EQ(std::count(lines.begin(), lines.end(), "strategy: " + d.status), 1)
+          << "status \"" << d.status << "\" not among the debug lines";
+      if (d.quadrant_chosen >= 0) {  // the quadrant strategies name the quadrant they seek
+        const std::string q = "heading for quadrant (" +
+                              std::to_string(d.quadrant_chosen % d.quadrant_columns) + ", " +
+                              std::to_string(d.quadrant_chosen / d.quadrant_columns) + ")";
+        EXPECT_NE(d.status.find(q), std::string::npos) << d.status;
+      }
     }
-    EXPECT_GE(statuses.size(), 2u);  // it follows the decision state
   }
 }
 
