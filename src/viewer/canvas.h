@@ -40,6 +40,7 @@ inline constexpr Rgba kQuadrantNeighbour{240, 140, 0, 230};
 inline constexpr Rgba kQuadrantChosen{40, 200, 80, 90};
 inline constexpr Rgba kSeek{20, 150, 40, 255};
 inline constexpr Rgba kText{20, 20, 60, 255};
+inline constexpr Rgba kLabelBox{255, 255, 255, 190};
 inline constexpr Rgba kCompleteness{40, 100, 230, 255};
 inline constexpr Rgba kAccuracy{230, 110, 20, 255};
 }  // namespace palette
@@ -65,6 +66,9 @@ class Canvas {
   virtual void dot(Vec2 centre, float radius_px, Rgba colour) = 0;
   /// Text with its top-left corner at `at`.
   virtual void text(Vec2 at, std::string_view text, Rgba colour) = 0;
+  /// A short tag that reads over anything: text centred horizontally on `at` with its bottom
+  /// edge there, on a pale translucent box.
+  virtual void label(Vec2 at, std::string_view text, Rgba colour) = 0;
 };
 
 /// Splits a simple polygon (either orientation, ≥ 3 vertices) into triangles by ear clipping,

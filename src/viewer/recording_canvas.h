@@ -16,10 +16,11 @@ namespace scout::viewer {
 class RecordingCanvas final : public Canvas {
  public:
   struct Shape {
-    std::string kind;  ///< "convex", "rect" (points lo, hi), "loop", "line", "dot" or "text"
+    std::string
+        kind;  ///< "convex", "rect" (points lo, hi), "loop", "line", "dot", "text" or "label"
     std::vector<Vec2> points;
     Rgba colour;
-    std::string text;  ///< For "text".
+    std::string text;  ///< For "text" and "label".
   };
   std::vector<Shape> shapes;
 
@@ -38,6 +39,11 @@ class RecordingCanvas final : public Canvas {
   void text(Vec2 p, std::string_view s, Rgba c) override {
     const Vec2 pts[] = {p};
     add("text", pts, c);
+    shapes.back().text = std::string(s);
+  }
+  void label(Vec2 p, std::string_view s, Rgba c) override {
+    const Vec2 pts[] = {p};
+    add("label", pts, c);
     shapes.back().text = std::string(s);
   }
   std::size_t count(Rgba c) const {

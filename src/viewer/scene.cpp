@@ -64,17 +64,23 @@ void draw_quadrants(const StrategyDisplay& d, Canvas& canvas) {
     const auto r = quadrant_rect(d, d.quadrant_chosen);
     canvas.fill_rect(r[0], r[2], palette::kQuadrantChosen);
   }
-  for (int k = 0; k < cells; ++k) {
-    const auto r = quadrant_rect(d, k);
-    canvas.polyline(r, palette::kQuadrantLine, 1.0f, true);
-    if (static_cast<std::size_t>(k) < d.quadrant_counts.size()) {
-      canvas.text(r[3], std::to_string(d.quadrant_counts[static_cast<std::size_t>(k)]),
-                  palette::kText);
-    }
-  }
+  for (int k = 0; k < cells; ++k)
+    canvas.polyline(quadrant_rect(d, k), palette::kQuadrantLine, 1.0f, true);
   for (int k : d.quadrant_neighbours) {
     if (k < 0 || k >= cells) continue;
     canvas.polyline(quadrant_rect(d, k), palette::kQuadrantNeighbour, 2.0f, true);
+  }
+}
+
+/// Each quadrant's count, on a tag just above its centre: the centre is on screen even where the
+/// frame (the grid's extent) overhangs the world, and a tag reads over obstacles and paths.
+void draw_quadrant_counts(const StrategyDisplay& d, Canvas& canvas) {
+  if (d.quadrant_columns <= 0 || d.quadrant_rows <= 0) return;
+  const int cells = d.quadrant_columns * d.quadrant_rows;
+  for (int k = 0; k < cells && static_cast<std::size_t>(k) < d.quadrant_counts.size(); ++k) {
+    const auto r = quadrant_rect(d, k);
+    canvas.label({(r[0].x + r[2].x) / 2, (r[0].y + r[2].y) / 2},
+                 std::to_string(d.quadrant_counts[static_cast<std::size_t>(k)]), palette::kText);
   }
 }
 
@@ -183,6 +189,7 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
     }
     if (on.on(Overlay::detector)) canvas.dot(hit, 3.5f, palette::kDetector);
   }
+  if (on.on(Overlay::quadrants)) draw_quadrant_counts(display, canvas);
   if (on.on(Overlay::seek) && display.seek) {
     // The strategy took its vector from the belief it decided from, a step before the one drawn
     // here; where it names a quadrant, end at that quadrant's centre, so the arrow points at
@@ -231,8 +238,14 @@ std::vector<std::string> debug_lines(const SimController& c) {
                     m.completeness, m.accuracy, static_cast<unsigned long long>(m.collisions)));
   add(std::snprintf(buf, sizeof buf, "cell %.4g  points %zu", sim.behaviour().grid().cell_size(),
                     sim.behaviour().grid().points().size()));
+  // The status line, one clause ("; "-separated) a line so the panel stays narrow.
   const std::string status = sim.strategy().display().status;
-  lines.push_back("strategy: " + (status.empty() ? std::string("-") : status));
+  if (status.empty()) lines.emplace_back("strategy: -");
+  for (std::size_t from = 0; from < status.size();) {
+    const std::size_t end = std::min(status.find("; ", from), status.size());
+    lines.push_back((from == 0 ? "strategy: " : "          ") + status.substr(from, end - from));
+    from = end == status.size() ? end : end + 2;
+  }
   add(std::snprintf(buf, sizeof buf, "speed %s  %.1f× real time  %.0f fps",
                     std::string(label(c.speed())).c_str(), c.rates().real_time_factor(),
                     c.rates().frame_rate()));

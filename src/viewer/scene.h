@@ -27,7 +27,8 @@ void draw_world(const SimController& controller, const OverlaySet& overlays,
 std::vector<CellIndex> collision_cells(const Simulation& sim);
 
 /// The debug panel's lines: test and seed, time and step, true pose, belief, variances,
-/// metrics, the strategy's status line, speed and rates.
+/// metrics, the strategy's status line ("strategy: …", one "; "-separated clause a line, the
+/// later ones indented under the first), speed and rates.
 std::vector<std::string> debug_lines(const SimController& controller);
 
 /// The graph window's x-axis (thesis 3.5): it rescales as samples arrive so the data spans the

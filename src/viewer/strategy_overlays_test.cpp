@@ -142,16 +142,17 @@ TEST_P(QuadrantOverlays, CellsCountsNeighboursAndChosenOverTheFrame) {
         expect_points_near(outlines[static_cast<std::size_t>(k)].points, corners(lo, hi),
                            "quadrant " + std::to_string(k));
       }
-      // Its count, written inside it at its top-left corner.
+      // Its count, on a tag standing on its centre.
       const auto texts = canvas.of(palette::kText);
       ASSERT_EQ(texts.size(), static_cast<std::size_t>(cells));
       std::uint64_t total = 0;
       for (int k = 0; k < cells; ++k) {
         const auto& t = texts[static_cast<std::size_t>(k)];
         const auto [lo, hi] = quadrant_rect(d, k);
-        EXPECT_EQ(t.kind, "text");
+        EXPECT_EQ(t.kind, "label");
         EXPECT_EQ(t.text, std::to_string(d.quadrant_counts[static_cast<std::size_t>(k)]));
-        expect_points_near(t.points, {Vec2{lo.x, hi.y}}, "count " + std::to_string(k));
+        expect_points_near(t.points, {Vec2{(lo.x + hi.x) / 2, (lo.y + hi.y) / 2}},
+                           "count " + std::to_string(k));
         total += d.quadrant_counts[static_cast<std::size_t>(k)];
       }
       // One count per decision on a non-empty grid: never more than the steps run.
@@ -253,9 +254,19 @@ TEST(StrategyOverlays, DebugPanelShowsTheStrategysStatusLine) {
       run.second();
       const StrategyDisplay d = run.controller.sim().strategy().display();
       ASSERT_FALSE(d.status.empty());
+      // The panel's "strategy: " line and the indented ones after it, rejoined, are the status.
       const auto lines = debug_lines(run.controller);
-      EXPECT_EQ(std::count(lines.begin(), lines.end(), "strategy: " + d.status), 1)
-          << "status \"" << d.status << "\" not among the debug lines";
+      const auto first = std::find_if(lines.begin(), lines.end(), [](const std::string& l) {
+        return l.starts_with("strategy: ");
+      });
+      ASSERT_NE(first, lines.end());
+      std::string shown = first->substr(10);
+      for (auto l = first + 1; l != lines.end() && l->starts_with("          "); ++l) {
+        EXPECT_LE(l->size(), 60u) << *l;
+        shown += "; " + l->substr(10);
+      }
+      EXPECT_EQ(shown, d.status);
+      EXPECT_LE(first->size(), 60u) << *first;  // one clause a line keeps the panel narrow
       if (d.quadrant_chosen >= 0) {  // the quadrant strategies name the quadrant they seek
         const std::string q = "heading for quadrant (" +
                               std::to_string(d.quadrant_chosen % d.quadrant_columns) + ", " +

@@ -28,6 +28,10 @@
 namespace scout::viewer {
 namespace {
 
+/// The debug and graph panels float over the world: translucent enough that the robot and the
+/// overlays beneath them still show.
+constexpr float kPanelAlpha = 0.4f;
+
 ImU32 to_imgui(Rgba c) {
   return IM_COL32(c.r, c.g, c.b, c.a);
 }
@@ -99,6 +103,14 @@ class ImGuiCanvas final : public Canvas {
     const Vec2 p = map_.to_pixel(at);
     list_->AddText(ImVec2(static_cast<float>(p.x) + 2, static_cast<float>(p.y) + 1),
                    to_imgui(colour), s.data(), s.data() + s.size());
+  }
+  void label(Vec2 at, std::string_view s, Rgba colour) override {
+    const Vec2 p = map_.to_pixel(at);
+    const ImVec2 size = ImGui::CalcTextSize(s.data(), s.data() + s.size());
+    const ImVec2 lo(static_cast<float>(p.x) - size.x / 2, static_cast<float>(p.y) - size.y - 2);
+    list_->AddRectFilled(ImVec2(lo.x - 3, lo.y - 1), ImVec2(lo.x + size.x + 3, lo.y + size.y + 1),
+                         to_imgui(palette::kLabelBox), 3.0f);
+    list_->AddText(lo, to_imgui(colour), s.data(), s.data() + s.size());
   }
 
  private:
@@ -225,7 +237,7 @@ std::string capture_png(int width, int height) {
 void draw_graph(const Simulation& sim) {
   ImGui::SetNextWindowPos(ImVec2(10, ImGui::GetIO().DisplaySize.y - 210), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowBgAlpha(0.6f);
+  ImGui::SetNextWindowBgAlpha(kPanelAlpha);
   if (!ImGui::Begin("Graph: completeness and accuracy")) {
     ImGui::End();
     return;
@@ -272,7 +284,7 @@ void draw_graph(const Simulation& sim) {
 
 void draw_debug(const SimController& controller) {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowBgAlpha(0.6f);
+  ImGui::SetNextWindowBgAlpha(kPanelAlpha);
   if (ImGui::Begin("Debug", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     for (const std::string& line : debug_lines(controller)) ImGui::TextUnformatted(line.c_str());
   }
