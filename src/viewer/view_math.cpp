@@ -4,6 +4,18 @@
 
 namespace scout::viewer {
 
+bool overlaps(const PixelRect& a, const PixelRect& b) {
+  if (!(a.width > 0 && a.height > 0 && b.width > 0 && b.height > 0)) return false;
+  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+}
+
+bool panel_on_right(bool on_right, const PixelRect& left, const PixelRect& right,
+                    const PixelRect& robot) {
+  const PixelRect& here = on_right ? right : left;
+  const PixelRect& there = on_right ? left : right;
+  return overlaps(here, robot) && !overlaps(there, robot) ? !on_right : on_right;
+}
+
 PixelRect fit_aspect(double window_width, double window_height, double world_width,
                      double world_height) {
   if (window_width <= 0 || window_height <= 0 || world_width <= 0 || world_height <= 0) return {};

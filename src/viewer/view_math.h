@@ -13,6 +13,17 @@ struct PixelRect {
   friend constexpr bool operator==(const PixelRect&, const PixelRect&) = default;
 };
 
+/// Whether the interiors of two pixel rectangles meet (touching edges do not; an empty rectangle
+/// meets nothing).
+bool overlaps(const PixelRect& a, const PixelRect& b);
+
+/// The side a floating panel (debug, graph) stands on so it does not hide the robot: given the
+/// panel's rectangle on the left and on the right of the window, the side it is on now and the
+/// robot's pixel box, true for the right. It stays where it is unless it covers the robot there
+/// and would not on the other side.
+bool panel_on_right(bool on_right, const PixelRect& left, const PixelRect& right,
+                    const PixelRect& robot);
+
 /// The largest rectangle of the world's aspect ratio (world_width : world_height) that fits in a
 /// window of window_width × window_height pixels, centred, the rest left as letterbox bars.
 /// An empty window (either side ≤ 0) gives an empty rectangle.

@@ -80,5 +80,42 @@ TEST(Camera, ZoomIsClamped) {
   EXPECT_EQ(cam.zoom, Camera::kMinZoom);
 }
 
+TEST(Panels, OverlapIsOfInteriors) {
+  const PixelRect a{10, 10, 100, 50};
+  EXPECT_TRUE(overlaps(a, {50, 30, 10, 10}));    // inside
+  EXPECT_TRUE(overlaps(a, {0, 0, 11, 11}));      // one pixel's corner
+  EXPECT_FALSE(overlaps(a, {110, 10, 10, 10}));  // touching the right edge
+  EXPECT_FALSE(overlaps(a, {10, 60, 10, 10}));   // touching the bottom edge
+  EXPECT_FALSE(overlaps(a, {50, 30, 0, 10}));    // empty
+  // Brute force over a lattice of boxes: overlap iff some pixel centre lies in both.
+  for (int x = 0; x < 130; x += 7) {
+    for (int y = 0; y < 70; y += 5) {
+      const PixelRect b{double(x), double(y), 9, 6};
+      bool shared = false;
+      for (int px = 0; px < 140 && !shared; ++px)
+        for (int py = 0; py < 80 && !shared; ++py) {
+          const double cx = px + 0.5, cy = py + 0.5;
+          shared = cx > a.x && cx < a.x + a.width && cy > a.y && cy < a.y + a.height && cx > b.x &&
+                   cx < b.x + b.width && cy > b.y && cy < b.y + b.height;
+        }
+      EXPECT_EQ(overlaps(a, b), shared) << x << "," << y;
+      EXPECT_EQ(overlaps(b, a), shared);
+    }
+  }
+}
+
+TEST(Panels, MoveAsideOnlyWhenTheyHideTheRobotAndTheOtherSideWouldNot) {
+  const PixelRect left{10, 10, 300, 200}, right{490, 10, 300, 200};
+  const PixelRect robot_left{40, 70, 30, 30}, robot_right{600, 70, 30, 30},
+      robot_middle{400, 400, 30, 30}, robot_both{300, 100, 200, 30};
+  EXPECT_FALSE(panel_on_right(false, left, right, robot_middle));
+  EXPECT_TRUE(panel_on_right(true, left, right, robot_middle));  // stays: no flicker back
+  EXPECT_TRUE(panel_on_right(false, left, right, robot_left));
+  EXPECT_TRUE(panel_on_right(true, left, right, robot_left));
+  EXPECT_FALSE(panel_on_right(true, left, right, robot_right));
+  EXPECT_FALSE(panel_on_right(false, left, right, robot_both));  // hidden either way: stays
+  EXPECT_TRUE(panel_on_right(true, left, right, robot_both));
+}
+
 }  // namespace
 }  // namespace scout::viewer

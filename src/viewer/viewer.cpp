@@ -9,6 +9,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/behaviour/behaviour.h"
 #include "core/sim/simulation.h"
 #include "io/atomic_file.h"
 #include "viewer/scene.h"
@@ -234,14 +236,79 @@ std::string capture_png(int width, int height) {
   return encode_png(pixels, width, height, true);
 }
 
-void draw_graph(const Simulation& sim) {
-  ImGui::SetNextWindowPos(ImVec2(10, ImGui::GetIO().DisplaySize.y - 210), ImGuiCond_FirstUseEver);
+/// Places a floating panel `margin` pixels from the window's top-left (or bottom-left) corner,
+/// and keeps it off the robot: while it would hide the robot there and the mirrored corner on
+/// the right would not, it moves there, and back likewise (panel_on_right). Once the user drags
+/// it elsewhere it stays where they put it.
+class PanelPlacer {
+ public:
+  PanelPlacer(float margin, bool bottom) : margin_(margin), bottom_(bottom) {}
+
+  /// Before the panel's Begin.
+  void place(const PixelRect& robot) {
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    if (!known_) {
+      ImGui::SetNextWindowPos(ImVec2(margin_, bottom_ ? display.y - 200 - margin_ : margin_),
+                              ImGuiCond_FirstUseEver);
+      return;
+    }
+    if (user_moved_) return;
+    const ImVec2 left = corner(display, false), right = corner(display, true);
+    const bool on_right = panel_on_right(right_, rect(left), rect(right), robot);
+    const ImVec2 want = on_right ? right : left;
+    if (on_right != right_ || want.x != placed_.x || want.y != placed_.y) {
+      ImGui::SetNextWindowPos(want, ImGuiCond_Always);
+      placed_ = want;
+      right_ = on_right;
+    }
+  }
+  /// Inside the panel, after its Begin: where and how large ImGui made it.
+  void record() {
+    const ImVec2 pos = ImGui::GetWindowPos();
+    if (known_ && (std::abs(pos.x - placed_.x) > 0.5f || std::abs(pos.y - placed_.y) > 0.5f))
+      user_moved_ = true;
+    if (!known_) placed_ = pos;
+    known_ = true;
+    size_ = ImGui::GetWindowSize();
+  }
+
+ private:
+  float margin_;
+  bool bottom_;
+  bool known_ = false, user_moved_ = false, right_ = false;
+  ImVec2 placed_, size_;
+
+  ImVec2 corner(const ImVec2& display, bool right) const {
+    return ImVec2(right ? display.x - size_.x - margin_ : margin_,
+                  bottom_ ? display.y - size_.y - margin_ : margin_);
+  }
+  PixelRect rect(const ImVec2& at) const { return {at.x, at.y, size_.x, size_.y}; }
+};
+
+/// The robot's box on screen, true and believed footprints, with a few pixels to spare.
+PixelRect robot_box(const Simulation& sim, const WorldToPixel& map) {
+  const RobotParams& robot = sim.spec().robot;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const Pose& p : {sim.pose(), sim.behaviour().belief()}) {
+    for (Vec2 v : footprint(p, robot.width, robot.height)) {
+      const Vec2 q = map.to_pixel(v);
+      x0 = std::min(x0, q.x), y0 = std::min(y0, q.y);
+      x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+    }
+  }
+  constexpr double kSpare = 6;
+  return {x0 - kSpare, y0 - kSpare, x1 - x0 + 2 * kSpare, y1 - y0 + 2 * kSpare};
+}
+
+void draw_graph(const Simulation& sim, PanelPlacer& placer, const PixelRect& robot) {
+  placer.place(robot);
   ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(kPanelAlpha);
   if (!ImGui::Begin("Graph: completeness and accuracy")) {
     ImGui::End();
     return;
   }
+  placer.record();
   const auto& samples = sim.samples();
   const GraphAxis x_axis = graph_x_axis(samples.empty() ? 0.0 : samples.back().time);
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -282,10 +349,11 @@ void draw_graph(const Simulation& sim) {
   ImGui::End();
 }
 
-void draw_debug(const SimController& controller) {
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+void draw_debug(const SimController& controller, PanelPlacer& placer, const PixelRect& robot) {
+  placer.place(robot);
   ImGui::SetNextWindowBgAlpha(kPanelAlpha);
   if (ImGui::Begin("Debug", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    placer.record();
     for (const std::string& line : debug_lines(controller)) ImGui::TextUnformatted(line.c_str());
   }
   ImGui::End();
@@ -357,6 +425,7 @@ int run_viewer(const ViewerOptions& options) {
                         world_w, world_h);
   SimController& controller = session.controller();
   const SceneCache cache(*env);
+  PanelPlacer debug_panel(10, false), graph_panel(10, true);
   int screenshots = 0;
   controller.set_speed(options.speed);
   const std::optional<std::uint64_t> stop_step =
@@ -428,8 +497,9 @@ int run_viewer(const ViewerOptions& options) {
                        static_cast<int>(io.DisplaySize.y));
     draw_world(controller, session.overlays(), cache, canvas);
     bg->PopClipRect();
-    if (session.overlays().on(Overlay::debug)) draw_debug(controller);
-    if (session.overlays().on(Overlay::graph)) draw_graph(controller.sim());
+    const PixelRect robot = robot_box(controller.sim(), map);
+    if (session.overlays().on(Overlay::debug)) draw_debug(controller, debug_panel, robot);
+    if (session.overlays().on(Overlay::graph)) draw_graph(controller.sim(), graph_panel, robot);
 
     ImGui::Render();
     int fb_w = 0, fb_h = 0;
