@@ -189,7 +189,6 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
     }
     if (on.on(Overlay::detector)) canvas.dot(hit, 3.5f, palette::kDetector);
   }
-  if (on.on(Overlay::quadrants)) draw_quadrant_counts(display, canvas);
   if (on.on(Overlay::seek) && display.seek) {
     // The strategy took its vector from the belief it decided from, a step before the one drawn
     // here; where it names a quadrant, end at that quadrant's centre, so the arrow points at
@@ -199,6 +198,8 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
     canvas.polyline(arrow, palette::kSeek, 2.0f, false);
     canvas.dot(tip, 3.0f, palette::kSeek);
   }
+  // The counts over the seek arrow, which ends just below the chosen one's tag.
+  if (on.on(Overlay::quadrants)) draw_quadrant_counts(display, canvas);
   if (on.on(Overlay::robot)) {
     const auto body = footprint(sim.pose(), robot.width, robot.height);
     canvas.fill_convex(body, palette::kRobot);

@@ -232,6 +232,29 @@ INSTANTIATE_TEST_SUITE_P(Strategies, QuadrantOverlays,
                            return n;
                          });
 
+TEST(StrategyOverlays, CountsReadOverObstaclesAndTheSeekArrowButUnderTheRobot) {
+  StrategyRun run("cluttered", "direct-quadrants");
+  for (int s = 0; s < 10; ++s) run.second();
+  RecordingCanvas canvas;
+  draw_world(run.controller, OverlaySet::all(), run.cache, canvas);
+  std::size_t first_label = canvas.shapes.size(), last_label = 0, last_under = 0, first_robot = 0;
+  for (std::size_t k = 0; k < canvas.shapes.size(); ++k) {
+    const auto& s = canvas.shapes[k];
+    if (s.kind == "label") {
+      first_label = std::min(first_label, k);
+      last_label = k;
+    }
+    if (s.colour == palette::kObstacle || s.colour == palette::kSeek ||
+        s.colour == palette::kQuadrantNeighbour || s.colour == palette::kTruePath)
+      last_under = k;
+    if (s.colour == palette::kRobot && first_robot == 0) first_robot = k;
+  }
+  ASSERT_LT(first_label, canvas.shapes.size());
+  EXPECT_EQ(last_label - first_label + 1, 25u);  // all 25 together
+  EXPECT_GT(first_label, last_under);
+  EXPECT_LT(last_label, first_robot);
+}
+
 TEST(StrategyOverlays, RandomWalkAndWallFollowingDrawNoQuadrantsOrSeek) {
   for (const char* strategy : {"random-walk", "wall-following"}) {
     SCOPED_TRACE(strategy);
