@@ -239,17 +239,21 @@ std::string capture_png(int width, int height) {
 /// Places a floating panel `margin` pixels from the window's top-left (or bottom-left) corner,
 /// and keeps it off the robot: while it would hide the robot there and the mirrored corner on
 /// the right would not, it moves there, and back likewise (panel_on_right). Once the user drags
-/// it elsewhere it stays where they put it.
+/// it elsewhere (or resizes a panel that does not size itself) it stays as they left it.
 class PanelPlacer {
  public:
-  PanelPlacer(float margin, bool bottom) : margin_(margin), bottom_(bottom) {}
+  /// `first_height`: the height the panel is first given (bottom panels start above it);
+  /// `auto_size`: the panel sizes itself to its contents, so a new size is not the user's.
+  PanelPlacer(float margin, bool bottom, float first_height, bool auto_size)
+      : margin_(margin), bottom_(bottom), first_height_(first_height), auto_size_(auto_size) {}
 
   /// Before the panel's Begin.
   void place(const PixelRect& robot) {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     if (!known_) {
-      ImGui::SetNextWindowPos(ImVec2(margin_, bottom_ ? display.y - 200 - margin_ : margin_),
-                              ImGuiCond_FirstUseEver);
+      ImGui::SetNextWindowPos(
+          ImVec2(margin_, bottom_ ? display.y - first_height_ - margin_ : margin_),
+          ImGuiCond_FirstUseEver);
       return;
     }
     if (user_moved_) return;
@@ -265,16 +269,22 @@ class PanelPlacer {
   /// Inside the panel, after its Begin: where and how large ImGui made it.
   void record() {
     const ImVec2 pos = ImGui::GetWindowPos();
+    const ImVec2 size = ImGui::GetWindowSize();
     if (known_ && (std::abs(pos.x - placed_.x) > 0.5f || std::abs(pos.y - placed_.y) > 0.5f))
+      user_moved_ = true;
+    if (known_ && !auto_size_ &&
+        (std::abs(size.x - size_.x) > 0.5f || std::abs(size.y - size_.y) > 0.5f))
       user_moved_ = true;
     if (!known_) placed_ = pos;
     known_ = true;
-    size_ = ImGui::GetWindowSize();
+    size_ = size;
   }
 
  private:
   float margin_;
   bool bottom_;
+  float first_height_;
+  bool auto_size_;
   bool known_ = false, user_moved_ = false, right_ = false;
   ImVec2 placed_, size_;
 
@@ -300,9 +310,11 @@ PixelRect robot_box(const Simulation& sim, const WorldToPixel& map) {
   return {x0 - kSpare, y0 - kSpare, x1 - x0 + 2 * kSpare, y1 - y0 + 2 * kSpare};
 }
 
+constexpr float kGraphWidth = 340, kGraphHeight = 200;
+
 void draw_graph(const Simulation& sim, PanelPlacer& placer, const PixelRect& robot) {
   placer.place(robot);
-  ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kGraphWidth, kGraphHeight), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(kPanelAlpha);
   if (!ImGui::Begin("Graph: completeness and accuracy")) {
     ImGui::End();
@@ -425,7 +437,7 @@ int run_viewer(const ViewerOptions& options) {
                         world_w, world_h);
   SimController& controller = session.controller();
   const SceneCache cache(*env);
-  PanelPlacer debug_panel(10, false), graph_panel(10, true);
+  PanelPlacer debug_panel(10, false, 0, true), graph_panel(10, true, kGraphHeight, false);
   int screenshots = 0;
   controller.set_speed(options.speed);
   const std::optional<std::uint64_t> stop_step =
