@@ -9,6 +9,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/behaviour/behaviour.h"
 #include "core/sim/simulation.h"
 #include "io/atomic_file.h"
 #include "viewer/scene.h"
@@ -27,6 +29,10 @@
 
 namespace scout::viewer {
 namespace {
+
+/// The debug and graph panels float over the world: translucent enough that the robot and the
+/// overlays beneath them still show.
+constexpr float kPanelAlpha = 0.4f;
 
 ImU32 to_imgui(Rgba c) {
   return IM_COL32(c.r, c.g, c.b, c.a);
@@ -99,6 +105,14 @@ class ImGuiCanvas final : public Canvas {
     const Vec2 p = map_.to_pixel(at);
     list_->AddText(ImVec2(static_cast<float>(p.x) + 2, static_cast<float>(p.y) + 1),
                    to_imgui(colour), s.data(), s.data() + s.size());
+  }
+  void label(Vec2 at, std::string_view s, Rgba colour) override {
+    const Vec2 p = map_.to_pixel(at);
+    const ImVec2 size = ImGui::CalcTextSize(s.data(), s.data() + s.size());
+    const ImVec2 lo(static_cast<float>(p.x) - size.x / 2, static_cast<float>(p.y) - size.y - 2);
+    list_->AddRectFilled(ImVec2(lo.x - 3, lo.y - 1), ImVec2(lo.x + size.x + 3, lo.y + size.y + 1),
+                         to_imgui(palette::kLabelBox), 3.0f);
+    list_->AddText(lo, to_imgui(colour), s.data(), s.data() + s.size());
   }
 
  private:
@@ -222,14 +236,91 @@ std::string capture_png(int width, int height) {
   return encode_png(pixels, width, height, true);
 }
 
-void draw_graph(const Simulation& sim) {
-  ImGui::SetNextWindowPos(ImVec2(10, ImGui::GetIO().DisplaySize.y - 210), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowBgAlpha(0.6f);
+/// Places a floating panel `margin` pixels from the window's top-left (or bottom-left) corner,
+/// and keeps it off the robot: while it would hide the robot there and the mirrored corner on
+/// the right would not, it moves there, and back likewise (panel_on_right). Once the user drags
+/// it elsewhere (or resizes a panel that does not size itself) it stays as they left it.
+class PanelPlacer {
+ public:
+  /// `first_height`: the height the panel is first given (bottom panels start above it);
+  /// `auto_size`: the panel sizes itself to its contents, so a new size is not the user's.
+  PanelPlacer(float margin, bool bottom, float first_height, bool auto_size)
+      : margin_(margin), bottom_(bottom), first_height_(first_height), auto_size_(auto_size) {}
+
+  /// Before the panel's Begin.
+  void place(const PixelRect& robot) {
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    if (!known_) {
+      ImGui::SetNextWindowPos(
+          ImVec2(margin_, bottom_ ? display.y - first_height_ - margin_ : margin_),
+          ImGuiCond_FirstUseEver);
+      return;
+    }
+    if (user_moved_) return;
+    const ImVec2 left = corner(display, false), right = corner(display, true);
+    const bool on_right = panel_on_right(right_, rect(left), rect(right), robot);
+    const ImVec2 want = on_right ? right : left;
+    if (on_right != right_ || want.x != placed_.x || want.y != placed_.y) {
+      ImGui::SetNextWindowPos(want, ImGuiCond_Always);
+      placed_ = want;
+      right_ = on_right;
+    }
+  }
+  /// Inside the panel, after its Begin: where and how large ImGui made it.
+  void record() {
+    const ImVec2 pos = ImGui::GetWindowPos();
+    const ImVec2 size = ImGui::GetWindowSize();
+    if (known_ && (std::abs(pos.x - placed_.x) > 0.5f || std::abs(pos.y - placed_.y) > 0.5f))
+      user_moved_ = true;
+    if (known_ && !auto_size_ &&
+        (std::abs(size.x - size_.x) > 0.5f || std::abs(size.y - size_.y) > 0.5f))
+      user_moved_ = true;
+    if (!known_) placed_ = pos;
+    known_ = true;
+    size_ = size;
+  }
+
+ private:
+  float margin_;
+  bool bottom_;
+  float first_height_;
+  bool auto_size_;
+  bool known_ = false, user_moved_ = false, right_ = false;
+  ImVec2 placed_, size_;
+
+  ImVec2 corner(const ImVec2& display, bool right) const {
+    return ImVec2(right ? display.x - size_.x - margin_ : margin_,
+                  bottom_ ? display.y - size_.y - margin_ : margin_);
+  }
+  PixelRect rect(const ImVec2& at) const { return {at.x, at.y, size_.x, size_.y}; }
+};
+
+/// The robot's box on screen, true and believed footprints, with a few pixels to spare.
+PixelRect robot_box(const Simulation& sim, const WorldToPixel& map) {
+  const RobotParams& robot = sim.spec().robot;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const Pose& p : {sim.pose(), sim.behaviour().belief()}) {
+    for (Vec2 v : footprint(p, robot.width, robot.height)) {
+      const Vec2 q = map.to_pixel(v);
+      x0 = std::min(x0, q.x), y0 = std::min(y0, q.y);
+      x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+    }
+  }
+  constexpr double kSpare = 6;
+  return {x0 - kSpare, y0 - kSpare, x1 - x0 + 2 * kSpare, y1 - y0 + 2 * kSpare};
+}
+
+constexpr float kGraphWidth = 340, kGraphHeight = 200;
+
+void draw_graph(const Simulation& sim, PanelPlacer& placer, const PixelRect& robot) {
+  placer.place(robot);
+  ImGui::SetNextWindowSize(ImVec2(kGraphWidth, kGraphHeight), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(kPanelAlpha);
   if (!ImGui::Begin("Graph: completeness and accuracy")) {
     ImGui::End();
     return;
   }
+  placer.record();
   const auto& samples = sim.samples();
   const GraphAxis x_axis = graph_x_axis(samples.empty() ? 0.0 : samples.back().time);
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -270,10 +361,11 @@ void draw_graph(const Simulation& sim) {
   ImGui::End();
 }
 
-void draw_debug(const SimController& controller) {
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowBgAlpha(0.6f);
+void draw_debug(const SimController& controller, PanelPlacer& placer, const PixelRect& robot) {
+  placer.place(robot);
+  ImGui::SetNextWindowBgAlpha(kPanelAlpha);
   if (ImGui::Begin("Debug", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    placer.record();
     for (const std::string& line : debug_lines(controller)) ImGui::TextUnformatted(line.c_str());
   }
   ImGui::End();
@@ -345,6 +437,7 @@ int run_viewer(const ViewerOptions& options) {
                         world_w, world_h);
   SimController& controller = session.controller();
   const SceneCache cache(*env);
+  PanelPlacer debug_panel(10, false, 0, true), graph_panel(10, true, kGraphHeight, false);
   int screenshots = 0;
   controller.set_speed(options.speed);
   const std::optional<std::uint64_t> stop_step =
@@ -416,8 +509,9 @@ int run_viewer(const ViewerOptions& options) {
                        static_cast<int>(io.DisplaySize.y));
     draw_world(controller, session.overlays(), cache, canvas);
     bg->PopClipRect();
-    if (session.overlays().on(Overlay::debug)) draw_debug(controller);
-    if (session.overlays().on(Overlay::graph)) draw_graph(controller.sim());
+    const PixelRect robot = robot_box(controller.sim(), map);
+    if (session.overlays().on(Overlay::debug)) draw_debug(controller, debug_panel, robot);
+    if (session.overlays().on(Overlay::graph)) draw_graph(controller.sim(), graph_panel, robot);
 
     ImGui::Render();
     int fb_w = 0, fb_h = 0;
