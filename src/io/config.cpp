@@ -249,17 +249,6 @@ class EnvironmentReader {
   std::size_t total_vertices_ = 0;
 };
 
-/// "random-walk, wall-following (1), …": the known strategies for an error message.
-std::string known_strategies() {
-  std::string out;
-  for (const StrategyInfo& s : strategies()) {
-    if (!out.empty()) out += ", ";
-    out += s.name;
-    if (s.number > 0) out += " (" + std::to_string(s.number) + ")";
-  }
-  return out;
-}
-
 /// The strategy and its tunables from <behaviour>.
 void read_strategy(ScenarioSpec& scenario, const XmlElement& behaviour, const std::string& file) {
   const XmlElement element = required_child(file, behaviour, "strategy");
@@ -267,9 +256,8 @@ void read_strategy(ScenarioSpec& scenario, const XmlElement& behaviour, const st
   const std::string_view key = trim_xml_space(text);
   const StrategyInfo* info = find_strategy(key);
   if (info == nullptr) {
-    throw InputError(
-        file, element.line(),
-        "unknown strategy " + quote(key) + "; known strategies: " + known_strategies());
+    throw InputError(file, element.line(),
+                     "unknown strategy " + quote(key) + "; known strategies: " + strategy_names());
   }
   StrategyParams params = default_params(*info);
   std::set<std::string, std::less<>> given;
@@ -281,8 +269,7 @@ void read_strategy(ScenarioSpec& scenario, const XmlElement& behaviour, const st
     const auto declared = std::find_if(info->params.begin(), info->params.end(),
                                        [&](const StrategyParam& d) { return d.name == name; });
     if (declared == info->params.end()) {
-      std::string list;
-      for (const StrategyParam& d : info->params) list += (list.empty() ? "" : ", ") + d.name;
+      const std::string list = parameter_names(*info);
       throw InputError(file, name_field.line,
                        "strategy " + info->name + " has no parameter " + quote(name) +
                            (list.empty() ? "; it has no parameters" : "; its parameters: " + list));

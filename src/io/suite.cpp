@@ -114,16 +114,6 @@ std::string override_names() {
   return out;
 }
 
-std::string known_strategies() {
-  std::string out;
-  for (const StrategyInfo& s : strategies()) {
-    if (!out.empty()) out += ", ";
-    out += s.name;
-    if (s.number > 0) out += " (" + std::to_string(s.number) + ")";
-  }
-  return out;
-}
-
 /// The strategies of <strategies>: each <strategy> followed by its <param>s.
 std::vector<SuiteStrategy> read_strategies(const XmlElement& list, const std::string& file) {
   std::vector<SuiteStrategy> out;
@@ -147,7 +137,7 @@ std::vector<SuiteStrategy> read_strategies(const XmlElement& list, const std::st
       if (info == nullptr) {
         throw InputError(
             file, e.line(),
-            "unknown strategy " + quote(key) + "; known strategies: " + known_strategies());
+            "unknown strategy " + quote(key) + "; known strategies: " + strategy_names());
       }
       for (const SuiteStrategy& s : out) {
         if (s.name == info->name) {
@@ -165,8 +155,7 @@ std::vector<SuiteStrategy> read_strategies(const XmlElement& list, const std::st
     const auto declared = std::find_if(info->params.begin(), info->params.end(),
                                        [&](const StrategyParam& d) { return d.name == name; });
     if (declared == info->params.end()) {
-      std::string names;
-      for (const StrategyParam& d : info->params) names += (names.empty() ? "" : ", ") + d.name;
+      const std::string names = parameter_names(*info);
       throw InputError(
           file, name_line,
           "strategy " + info->name + " has no parameter " + quote(name) +

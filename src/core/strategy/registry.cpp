@@ -1,4 +1,5 @@
 #include <charconv>
+#include <string>
 #include <vector>
 
 #include "core/strategy/quadrants.h"
@@ -38,6 +39,22 @@ StrategyParams default_params(const StrategyInfo& info) {
   StrategyParams p;
   for (const StrategyParam& d : info.params) p.emplace(d.name, d.default_value);
   return p;
+}
+
+std::string strategy_names() {
+  std::string out;
+  for (const StrategyInfo& s : registry()) {
+    if (!out.empty()) out += ", ";
+    out += s.name;
+    if (s.number > 0) out += " (" + std::to_string(s.number) + ")";
+  }
+  return out;
+}
+
+std::string parameter_names(const StrategyInfo& info) {
+  std::string out;
+  for (const StrategyParam& d : info.params) out += (out.empty() ? "" : ", ") + d.name;
+  return out;
 }
 
 }  // namespace scout

@@ -103,4 +103,9 @@ const StrategyInfo* find_strategy(std::string_view name_or_number);
 /// The declared defaults of a strategy's parameters.
 StrategyParams default_params(const StrategyInfo& info);
 
+/// "wall-following (1), …, random-walk": every registered strategy, for messages.
+std::string strategy_names();
+/// "minTurn, maxTurn": a strategy's parameter names, for messages (empty when it has none).
+std::string parameter_names(const StrategyInfo& info);
+
 }  // namespace scout
