@@ -62,7 +62,63 @@ function(scout_add_tests name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
+# The top-level folders of src/ whose headers are Scout's own, for the dependency rule below.
+set(SCOUT_INCLUDE_ROOTS core io eval report viewer cli stats results python)
+
+# scout_include_rule(TARGET FOLDER DEPS...): TARGET's sources (in src/FOLDER, tests excluded)
+# may include Scout headers only from FOLDER and from the folders its DEPS (Scout targets) may
+# use; a wrong include fails the build. Records what dependants of TARGET may then use.
+function(scout_include_rule target folder)
+  set(allowed ${folder})
+  foreach(dep IN LISTS ARGN)
+    get_target_property(more ${dep} SCOUT_ALLOWED)
+    list(APPEND allowed ${more})
+  endforeach()
+  list(REMOVE_DUPLICATES allowed)
+  set_target_properties(${target} PROPERTIES SCOUT_ALLOWED "${allowed}")
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    return()
+  endif()
+  file(GLOB files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${folder}/*.cpp
+       ${PROJECT_SOURCE_DIR}/src/${folder}/*.h)
+  list(FILTER files EXCLUDE REGEX "_test\\.cpp$")
+  set(stamp ${CMAKE_CURRENT_BINARY_DIR}/${target}.includes-ok)
+  add_custom_command(
+    OUTPUT ${stamp}
+    COMMAND ${CMAKE_COMMAND} -DLIBRARY=${target} "-DALLOWED=${allowed}"
+            "-DROOTS=${SCOUT_INCLUDE_ROOTS}" "-DFILES=${files}" -DSTAMP=${stamp}
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_includes.cmake
+    DEPENDS ${files} ${PROJECT_SOURCE_DIR}/cmake/check_includes.cmake
+    COMMENT "Checking the includes of ${target}" VERBATIM)
+  add_custom_target(${target}_includes DEPENDS ${stamp})
+  add_dependencies(${target} ${target}_includes)
+endfunction()
+
+# scout_library(NAME FOLDER [DEPS scout targets…] [LINKS libs…] [PRIVATE_LINKS libs…]): a static
+# library of src/FOLDER/*.cpp (tests excluded) that may depend on DEPS only (scout_include_rule).
+# Sets NAME_tests in the caller to the folder's *_test.cpp files.
+function(scout_library name folder)
+  cmake_parse_arguments(ARG "" "" "DEPS;LINKS;PRIVATE_LINKS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${folder}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "_test\\.cpp$")
+  file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${folder}/*_test.cpp)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${name} PUBLIC ${ARG_DEPS} ${ARG_LINKS}
+                          PRIVATE ${ARG_PRIVATE_LINKS} scout_flags)
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${name} INTERFACE ${ARG_DEPS} ${ARG_LINKS})
+  endif()
+  scout_include_rule(${name} ${folder} ${ARG_DEPS})
+  set(${name}_tests ${tests} PARENT_SCOPE)
+endfunction()
+
 add_subdirectory(src/core)
+add_subdirectory(src/stats)
 add_subdirectory(src/io)
 add_subdirectory(src/eval)
 add_subdirectory(src/report)

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "cli/command.h"
-#include "core/stats/ranking.h"
+#include "stats/ranking.h"
 #include "report/rank_output.h"
 #include "report/stats_csv.h"
 

@@ -1,16 +1,9 @@
-# The evaluation layer: reads the results database (SQLite), writes statistics CSVs, the
-# Markdown report and its figures (PLplot, cairo drivers). Depends on the core and io.
+# The report: reads the results database (SQLite), writes statistics CSVs, the Markdown report
+# and its figures (PLplot, cairo drivers). Depends on io, stats and the core.
 find_package(SQLite3 REQUIRED)
 find_path(PLPLOT_INCLUDE_DIR plplot.h PATH_SUFFIXES plplot REQUIRED)
 find_library(PLPLOT_LIBRARY plplot REQUIRED)
 
-file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER report_sources EXCLUDE REGEX "_test\\.cpp$")
-file(GLOB report_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-
-add_library(scout_report STATIC ${report_sources})
-target_link_libraries(scout_report PUBLIC scout_io PRIVATE SQLite::SQLite3 ${PLPLOT_LIBRARY}
-                      scout_flags)
+scout_library(scout_report report DEPS scout_io scout_stats
+              PRIVATE_LINKS SQLite::SQLite3 ${PLPLOT_LIBRARY})
 target_include_directories(scout_report SYSTEM PRIVATE ${PLPLOT_INCLUDE_DIR})
-
-scout_add_tests(scout_report_tests SOURCES ${report_tests} LIBS scout_report)

@@ -3,7 +3,7 @@
 #include <optional>
 #include <string>
 
-#include "core/stats/ranking.h"
+#include "stats/ranking.h"
 
 namespace scout::report {
 

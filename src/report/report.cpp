@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <set>
 
-#include "core/stats/ranking.h"
-#include "core/stats/significance.h"
+#include "stats/ranking.h"
+#include "stats/significance.h"
 #include "io/atomic_file.h"
 #include "io/error.h"
 #include "report/plots.h"

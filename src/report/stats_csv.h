@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "core/stats/summary.h"
+#include "stats/summary.h"
 
 namespace scout::report {
 

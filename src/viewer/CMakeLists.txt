@@ -11,6 +11,7 @@ find_package(OpenGL REQUIRED)
 add_library(scout_viewer_model STATIC canvas.cpp controls.cpp overlays.cpp scene.cpp session.cpp
                                       screenshot.cpp view_math.cpp)
 target_link_libraries(scout_viewer_model PUBLIC scout_io PRIVATE PkgConfig::STB scout_flags)
+scout_include_rule(scout_viewer_model viewer scout_io)
 
 add_library(scout_viewer STATIC viewer.cpp)
 pkg_get_variable(IMGUI_INCLUDEDIR imgui includedir)
@@ -18,6 +19,7 @@ target_include_directories(scout_viewer SYSTEM PRIVATE ${IMGUI_INCLUDEDIR}/backe
 target_link_libraries(scout_viewer PUBLIC scout_viewer_model
                       PRIVATE PkgConfig::IMGUI PkgConfig::GLFW3 OpenGL::GL ${CMAKE_DL_LIBS}
                               scout_flags)
+scout_include_rule(scout_viewer viewer scout_viewer_model)
 
 file(GLOB viewer_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 scout_add_tests(scout_viewer_tests SOURCES ${viewer_tests} LIBS scout_viewer_model)

@@ -8,7 +8,6 @@
 #include "core/detector/detector.h"
 #include "core/grid/grid.h"
 #include "core/robot/robot.h"
-#include "core/sim/scenario.h"
 
 namespace scout {
 

@@ -1,10 +1,10 @@
-#include "core/stats/summary.h"
+#include "stats/summary.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/check.h"
-#include "core/stats/distributions.h"
+#include "stats/distributions.h"
 
 namespace scout::stats {
 namespace {

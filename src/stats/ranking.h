@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/stats/summary.h"
+#include "stats/summary.h"
 
 namespace scout::stats {
 

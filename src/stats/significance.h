@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/stats/ranking.h"
-#include "core/stats/summary.h"
+#include "stats/ranking.h"
+#include "stats/summary.h"
 
 namespace scout::stats {
 

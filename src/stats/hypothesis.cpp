@@ -1,4 +1,4 @@
-#include "core/stats/hypothesis.h"
+#include "stats/hypothesis.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/check.h"
-#include "core/stats/distributions.h"
+#include "stats/distributions.h"
 
 namespace scout::stats {
 namespace {

@@ -1,10 +1,10 @@
-#include "core/stats/significance.h"
+#include "stats/significance.h"
 
 #include <algorithm>
 #include <numeric>
 
 #include "core/check.h"
-#include "core/stats/hypothesis.h"
+#include "stats/hypothesis.h"
 
 namespace scout::stats {
 namespace {

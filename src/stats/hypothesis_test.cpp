@@ -1,11 +1,11 @@
-#include "core/stats/hypothesis.h"
+#include "stats/hypothesis.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "core/stats/distributions.h"
+#include "stats/distributions.h"
 
 namespace scout::stats {
 namespace {

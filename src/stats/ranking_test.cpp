@@ -1,9 +1,9 @@
-#include "core/stats/ranking.h"
+#include "stats/ranking.h"
 
 #include <gtest/gtest.h>
 
 #include "core/check.h"
-#include "core/stats/significance.h"
+#include "stats/significance.h"
 
 namespace scout::stats {
 namespace {

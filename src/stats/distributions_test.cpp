@@ -1,4 +1,4 @@
-#include "core/stats/distributions.h"
+#include "stats/distributions.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/stats/ranking.h"
+#include "stats/ranking.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "core/stats/summary.h"
+#include "stats/summary.h"
 
 #include <gtest/gtest.h>
 
