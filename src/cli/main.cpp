@@ -1,10 +1,12 @@
-// The `scout` command line (SPEC 4). Exit codes: 0 success, 2 bad input or usage, 1 otherwise.
+// The `scout` command line (docs/cli.md). Exit codes: 0 success, 2 bad input or usage, 1 a
+// failure of the machine (disk full, lock held), 128 + n when stopped by signal n.
 #include <cstdio>
 #include <exception>
 #include <string>
 #include <vector>
 
 #include "cli/command.h"
+#include "io/atomic_file.h"
 #include "io/error.h"
 
 namespace scout::cli {
@@ -42,11 +44,15 @@ int main_impl(int argc, char** argv) {
 }  // namespace scout::cli
 
 int main(int argc, char** argv) {
+  scout::io::install_stop_handlers();
   try {
     return scout::cli::main_impl(argc, argv);
   } catch (const scout::io::InputError& e) {
     std::fprintf(stderr, "scout: error: %s\n", e.located().c_str());
     return 2;
+  } catch (const scout::io::SystemError& e) {
+    std::fprintf(stderr, "scout: error: %s\n", e.located().c_str());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "scout: error: %s\n", e.what());
     return 1;

@@ -12,8 +12,9 @@ namespace scout::io {
 std::string results_line(const RunMetrics& metrics);
 
 /// Appends `line` (ending in a newline) to the file at `path`, creating it if needed, with one
-/// write on a file opened for appending, so a line is never split or interleaved. Throws
-/// InputError naming `path` when it cannot be opened or written.
+/// write on a file opened for appending, so a line is never split or interleaved, then syncs it.
+/// Whole lines or nothing: a failed or short write is cut back off the file. Throws SystemError
+/// when the disk is full or failing, InputError when `path` cannot be opened.
 void append_line(const std::string& path, const std::string& line);
 
 }  // namespace scout::io

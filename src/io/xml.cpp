@@ -1,5 +1,9 @@
 #include "io/xml.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -133,6 +137,22 @@ void collect_elements(const xmlNode* node, std::vector<const xmlNode*>& out) {
   }
 }
 
+/// Why a file that is not a regular file is not read, naming what it is.
+std::string not_regular(mode_t mode) {
+  const char* what = S_ISFIFO(mode)   ? "a FIFO"
+                     : S_ISCHR(mode)  ? "a character device"
+                     : S_ISBLK(mode)  ? "a block device"
+                     : S_ISSOCK(mode) ? "a socket"
+                                      : "not a regular file";
+  return std::string("is ") + what + "; only regular files are read";
+}
+
+/// Closes a file descriptor when it goes out of scope.
+struct ClosingFd {
+  int fd;
+  ~ClosingFd() { ::close(fd); }
+};
+
 InputError too_large(const std::string& path) {
   return InputError(path, 0,
                     "the file is larger than " + std::to_string(kMaxXmlFileBytes >> 20) +
@@ -154,25 +174,36 @@ constexpr int kParseOptions = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NO
 }  // namespace
 
 std::string read_capped_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw UnreadableFile(path, "is a directory");
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) {
+  // Only regular files: a FIFO would block the read forever and a device never ends. Checked
+  // before opening (opening some devices has effects) and again on the open descriptor.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
     const int err = errno;
     throw UnreadableFile(path, "cannot open: " + std::generic_category().message(err));
   }
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> closer(file, &std::fclose);
+  if (S_ISDIR(st.st_mode)) throw UnreadableFile(path, "is a directory");
+  if (!S_ISREG(st.st_mode)) throw UnreadableFile(path, not_regular(st.st_mode));
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) {
+    const int err = errno;
+    throw UnreadableFile(path, "cannot open: " + std::generic_category().message(err));
+  }
+  const ClosingFd closer{fd};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    throw UnreadableFile(path, not_regular(st.st_mode));
+  }
   std::string text;
   char buffer[1 << 16];
   for (;;) {
-    const std::size_t n = std::fread(buffer, 1, sizeof buffer, file);
-    text.append(buffer, n);
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      throw UnreadableFile(path, "cannot read: " + std::generic_category().message(err));
+    }
+    if (n == 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
     if (text.size() > kMaxXmlFileBytes) throw too_large(path);
-    if (n < sizeof buffer) break;
-  }
-  if (std::ferror(file) != 0) {
-    const int err = errno;
-    throw UnreadableFile(path, "cannot read: " + std::generic_category().message(err));
   }
   return text;
 }

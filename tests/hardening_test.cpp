@@ -1,0 +1,127 @@
+// Output paths that are not regular files, inputs that are not regular files, and stop signals,
+// through the scout binary (docs/overview.md#reliability).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "support.h"
+
+namespace scout {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_scout;
+using testing::source_path;
+using testing::TempDir;
+
+std::size_t lines_of(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(Hardening, ATraceToACharacterDeviceWritesIntoItAndLeavesItADevice) {
+  if (::geteuid() != 0) GTEST_SKIP() << "mknod needs root";
+  TempDir dir;
+  const std::string device = dir.file("null");
+  ASSERT_EQ(::mknod(device.c_str(), S_IFCHR | 0666, makedev(1, 3)), 0);
+  const auto o = run_scout({"run", source_path("configs/example.xml"), "--headless", "--runtime",
+                            "2", "--trace", device, "--map-out", dir.file("map")});
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  struct stat st {};
+  ASSERT_EQ(::lstat(device.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  EXPECT_EQ(st.st_rdev, makedev(1, 3));
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path())) names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"map.json", "null"}));
+}
+
+TEST(Hardening, ATraceToDevStdoutStreamsAndDevStdoutStaysALink) {
+  const auto o = run_scout({"run", source_path("configs/example.xml"), "--json", "--runtime", "1",
+                            "--trace", "/dev/stdout"});
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find(R"({"format":"scout-trace")"), std::string::npos);
+  // A header, 60 steps and the --json line.
+  EXPECT_EQ(lines_of(o.out), 62u) << o.out.substr(0, 300);
+  EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+}
+
+TEST(Hardening, AConfigThatIsAFifoIsRefusedAtOnce) {
+  TempDir dir;
+  const std::string fifo = dir.file("config.xml");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto o = run_scout({"validate", fifo});
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.err, "scout: error: " + fifo + ": is a FIFO; only regular files are read\n");
+}
+
+TEST(Hardening, AnEnvironmentFileThatIsADeviceIsRefused) {
+  TempDir dir;
+  const std::string config = dir.file("config.xml");
+  std::string text = testing::read_file(source_path("configs/referenced.xml"));
+  const std::size_t at = text.find("environments/open.xml");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("environments/open.xml").size(), "/dev/zero");
+  testing::write_file(config, text);
+  const auto o = run_scout({"validate", config});
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("environment file /dev/zero: is a character device; only regular files "
+                       "are read"),
+            std::string::npos)
+      << o.err;
+  EXPECT_EQ(lines_of(o.err), 1u);
+}
+
+/// Runs scout with `args` in a child whose SIGINT/SIGTERM dispositions are the default, waits
+/// until `folder` holds a file, sends `signal` and returns the exit status.
+int stop_when_writing(const std::vector<std::string>& args, const fs::path& folder, int signal) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::signal(SIGINT, SIG_DFL);
+    ::signal(SIGTERM, SIG_DFL);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, STDOUT_FILENO);
+    std::vector<char*> argv;
+    std::string binary = SCOUT_BINARY;
+    argv.push_back(binary.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(SCOUT_BINARY, argv.data());
+    ::_exit(127);
+  }
+  // Wait (bounded) for the output's temporary to appear: the run is then mid-write.
+  for (int k = 0; k < 200'000 && fs::is_empty(folder); ++k) {
+    const timespec pause{0, 100'000};
+    ::nanosleep(&pause, nullptr);
+  }
+  ::kill(child, signal);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+TEST(Hardening, SigintAndSigtermDuringATraceLeaveNoTemporary) {
+  for (const int signal : {SIGINT, SIGTERM}) {
+    TempDir dir;
+    fs::create_directory(dir.path() / "out");
+    const int status =
+        stop_when_writing({"run", source_path("configs/example.xml"), "--headless", "--runtime",
+                           "100000", "--trace", dir.file("out/trace.jsonl")},
+                          dir.path() / "out", signal);
+    EXPECT_EQ(status, 128 + signal);
+    EXPECT_TRUE(fs::is_empty(dir.path() / "out")) << "signal " << signal;
+  }
+}
+
+}  // namespace
+}  // namespace scout
