@@ -123,5 +123,30 @@ TEST(Hardening, SigintAndSigtermDuringATraceLeaveNoTemporary) {
   }
 }
 
+/// A config whose document element carries `n` attributes a0="0" a1="1" …, on line 2.
+std::string config_with_attributes(int n) {
+  std::string text = "<?xml version=\"1.0\"?>\n<root";
+  for (int k = 0; k < n; ++k) text += " a" + std::to_string(k) + "=\"" + std::to_string(k) + "\"";
+  return text + ">\n<tests>1</tests>\n</root>\n";
+}
+
+TEST(Hardening, AnElementWithTooManyAttributesIsRefusedBeforeParsing) {
+  TempDir dir;
+  for (const int n : {65, 100'000, 150'000}) {
+    const std::string config = dir.file("many.xml");
+    testing::write_file(config, config_with_attributes(n));
+    const auto o = run_scout({"validate", config});
+    EXPECT_EQ(o.exit_code, 2);
+    EXPECT_EQ(o.err, "scout: error: " + config + ":2: an element has " + std::to_string(n) +
+                         " attributes; at most 64 are allowed\n");
+  }
+  // 64 pass the scan and reach the DTD, which names the first undeclared one.
+  const std::string config = dir.file("64.xml");
+  testing::write_file(config, config_with_attributes(64));
+  const auto o = run_scout({"validate", config});
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.err.find("attributes; at most"), std::string::npos) << o.err;
+}
+
 }  // namespace
 }  // namespace scout

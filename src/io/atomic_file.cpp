@@ -144,6 +144,24 @@ void write_all(int fd, std::string_view bytes, const std::string& path) {
 
 constexpr std::size_t kBufferBytes = 1 << 16;
 
+/// SIGINT and SIGTERM held back for this object's lifetime.
+class BlockedStopSignals {
+ public:
+  BlockedStopSignals() {
+    sigset_t stop;
+    sigemptyset(&stop);
+    sigaddset(&stop, SIGINT);
+    sigaddset(&stop, SIGTERM);
+    ::pthread_sigmask(SIG_BLOCK, &stop, &previous_);
+  }
+  ~BlockedStopSignals() { ::pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+  BlockedStopSignals(const BlockedStopSignals&) = delete;
+  BlockedStopSignals& operator=(const BlockedStopSignals&) = delete;
+
+ private:
+  sigset_t previous_;
+};
+
 }  // namespace
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
@@ -171,10 +189,14 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   std::string base(".");
   base.append(fs::path(target_).filename().string()).append(".XXXXXX");
   std::string name = (folder / base).string();
-  fd_ = ::mkostemp(name.data(), O_CLOEXEC);  // O_CREAT | O_EXCL: never an existing file or link
+  {
+    // A stop signal between creating the temporary and registering it would leave it behind.
+    const BlockedStopSignals blocked;
+    fd_ = ::mkostemp(name.data(), O_CLOEXEC);  // O_CREAT | O_EXCL: never an existing file or link
+    if (fd_ >= 0) slot_ = register_temp(name);
+  }
   if (fd_ < 0) fail(path_, "cannot write", errno);
   temp_ = std::move(name);
-  slot_ = register_temp(temp_);
   const mode_t mode = exists ? (st.st_mode & 07777) : (0666 & ~current_umask());
   if (::fchmod(fd_, mode) != 0) {
     const int err = errno;

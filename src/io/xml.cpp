@@ -22,6 +22,7 @@
 #include "io/config.h"
 #include "io/suite.h"
 #include "io/values.h"
+#include "io/xml_text.h"
 
 namespace scout::io {
 
@@ -238,6 +239,16 @@ XmlDocument XmlDocument::parse(const std::string& path, std::string text,
   if (text.size() > kMaxXmlFileBytes) throw too_large(path);
   check_xml_text(text, path);
   blank_doctype(text, path);
+  // libxml2 checks an element's attributes for duplicates pairwise: 100,000 attributes on one
+  // element took half a minute. A linear scan refuses such a file before libxml2 sees it.
+  for (const StartTag& tag : scan_start_tags(text)) {
+    if (tag.attributes.size() > kMaxAttributesPerElement) {
+      throw InputError(path, tag.line,
+                       "an element has " + std::to_string(tag.attributes.size()) +
+                           " attributes; at most " + std::to_string(kMaxAttributesPerElement) +
+                           " are allowed");
+    }
+  }
   init_libxml2();
   ErrorCollector errors;
 

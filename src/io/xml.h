@@ -20,6 +20,8 @@ namespace scout::io {
 
 /// The largest file the loader reads, bytes.
 inline constexpr std::size_t kMaxXmlFileBytes = std::size_t{16} << 20;
+/// The most attributes one element of a Scout XML file may have (its DTDs declare at most 5).
+inline constexpr std::size_t kMaxAttributesPerElement = 64;
 
 /// A file that could not be opened or read (missing, a directory, no permission). Its line is
 /// 0; a referring file rethrows it at the line that names the file.
