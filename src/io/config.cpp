@@ -5,12 +5,14 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <system_error>
 #include <utility>
 
 #include "core/geometry/polygon.h"
+#include "core/sim/parameters.h"
 #include "core/sim/simulation.h"
 #include "io/values.h"
 #include "io/xml.h"
@@ -21,26 +23,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Limits beyond the model's own rules. They keep every later computation finite and bounded
-// (no overflow to infinity, no O(n²) polygon check on a million vertices, no grid that cannot
-// be allocated); docs/config.md lists them.
-constexpr double kMaxMagnitude = 1e6;  ///< Any length, rate, noise or coordinate.
-constexpr double kMaxStepRate = 1e5;   ///< Hz.
-constexpr double kMaxRuntime = 1e9;    ///< Seconds.
-constexpr std::int64_t kMaxTests = 1'000'000'000;
+// Limits beyond the model's own rules (the scenario parameters' are in core/sim/parameters.cpp).
+// They keep every later computation bounded (no O(n²) polygon check on a million vertices);
+// docs/config.md lists them.
 constexpr std::int64_t kMaxPixels = 100'000;
 constexpr std::size_t kMaxPolygonVertices = 10'000;
 constexpr std::size_t kMaxTotalVertices = 100'000;
-constexpr double kMaxGridCells = 1e7;  ///< Cells of size minGran over the environment.
 constexpr std::size_t kMaxEnvironmentDepth = 16;
-
-/// A number as a message shows it: integers without a fraction, others in shortest form.
-std::string format_number(double v) {
-  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, end) : std::string("?");
-}
 
 /// One value as written: where it is, how messages call it, and its raw text.
 struct Field {
@@ -83,25 +72,15 @@ XmlElement required_child(const std::string& file, const XmlElement& e, std::str
   return *c;
 }
 
-enum class Sign { any, non_negative, positive };
+/// A finite number in [lo, kMaxMagnitude] (`lo_open`: > lo), or in ±kMaxMagnitude (`any`).
+enum class Sign { any, positive };
 
-/// A finite number of the given sign, at most `max` in magnitude.
-double number(const Field& f, Sign sign, double max = kMaxMagnitude) {
+double number(const Field& f, Sign sign) {
+  const double lo = sign == Sign::any ? -kMaxMagnitude : 0.0;
+  const bool lo_open = sign == Sign::positive;
   const std::optional<double> v = parse_finite(f.text);
-  switch (sign) {
-    case Sign::any:
-      if (!v) f.fail("a finite number");
-      break;
-    case Sign::non_negative:
-      if (!v || !(*v >= 0.0)) f.fail("a finite number ≥ 0");
-      break;
-    case Sign::positive:
-      if (!v || !(*v > 0.0)) f.fail("a finite number > 0");
-      break;
-  }
-  if (std::abs(*v) > max) {
-    f.fail(sign == Sign::any ? "between -" + format_number(max) + " and " + format_number(max)
-                             : "at most " + format_number(max));
+  if (!v || (lo_open ? !(*v > lo) : !(*v >= lo)) || *v > kMaxMagnitude) {
+    f.fail(range_expectation(lo, lo_open, kMaxMagnitude));
   }
   return *v;
 }
@@ -113,11 +92,6 @@ std::int64_t integer(const Field& f, std::int64_t lo, std::int64_t hi) {
     f.fail("an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
   }
   return *v;
-}
-
-/// A path from a config, resolved against the folder of the file that names it.
-std::string resolve_beside(const std::string& referring_file, std::string_view target) {
-  return (fs::path(referring_file).parent_path() / fs::path(target)).lexically_normal().string();
 }
 
 /// The identity of a file for cycle detection: its canonical path where it can be found.
@@ -281,8 +255,7 @@ void read_strategy(ScenarioSpec& scenario, const XmlElement& behaviour, const st
     value.label = "parameter " + name;
     const std::optional<double> v = parse_finite(value.text);
     if (!v || *v < declared->min || *v > declared->max) {
-      value.fail("a finite number in [" + format_number(declared->min) + ", " +
-                 format_number(declared->max) + "]");
+      value.fail(range_expectation(declared->min, false, declared->max));
     }
     params[name] = *v;
     last_line = p.line();
@@ -296,70 +269,59 @@ void read_strategy(ScenarioSpec& scenario, const XmlElement& behaviour, const st
   scenario.strategy_params = std::move(params);
 }
 
-/// The robot, its start pose and its detector from <robot>.
-void read_robot(ScenarioSpec& scenario, const XmlElement& robot, const std::string& file) {
-  RobotParams& r = scenario.robot;
-  r.width = number(required_attribute(file, robot, "width"), Sign::positive);
-  r.height = number(required_attribute(file, robot, "height"), Sign::positive);
+/// Where each scenario parameter was read, for the messages of validate()'s defects.
+using Locations = std::map<const Parameter*, Field, std::less<>>;
 
-  const XmlElement start = required_child(file, required_child(file, robot, "start"), "vertex");
-  scenario.start.position = {number(required_attribute(file, start, "x"), Sign::any),
-                             number(required_attribute(file, start, "y"), Sign::any)};
-  if (const std::optional<Field> angle = attribute_field(file, start, "angle")) {
-    scenario.start.heading = wrap_two_pi(degrees_to_radians(number(*angle, Sign::any)));
-  } else {
-    scenario.start.heading = 0.0;
-  }
-
-  const auto child_number = [&](std::string_view name, Sign sign) {
-    return number(element_field(file, required_child(file, robot, name)), sign);
-  };
-  r.move_rate = child_number("moveRate", Sign::positive);
-  r.turn_rate = degrees_to_radians(child_number("turnRate", Sign::positive));
-  scenario.detector.lidar_rate = degrees_to_radians(child_number("lidarRate", Sign::positive));
-  r.noise = child_number("noise", Sign::non_negative);
-  r.turn_noise = robot.child("turnNoise") ? child_number("turnNoise", Sign::non_negative) : r.noise;
-
-  DetectorParams& d = scenario.detector;
-  d.max_range = std::numeric_limits<double>::infinity();
-  d.range_noise = 0.0;
-  if (const std::optional<XmlElement> detector = robot.child("detector")) {
-    if (const std::optional<Field> f = attribute_field(file, *detector, "maxRange")) {
-      d.max_range = number(*f, Sign::positive);
+/// The field at a parameter's config location ("robot/start/vertex@x"), or nullopt when the
+/// config does not give it. Throws when an element the parameter requires is missing.
+std::optional<Field> locate(const Parameter& p, const XmlElement& root, const std::string& file) {
+  const std::string_view location = p.location;
+  const std::size_t at = location.find('@');
+  const std::string_view path = location.substr(0, at);
+  const bool required = !p.default_value && p.unset.empty();
+  XmlElement e = root;
+  std::size_t from = 0;
+  while (from <= path.size()) {
+    const std::size_t slash = std::min(path.find('/', from), path.size());
+    const std::string_view name = path.substr(from, slash - from);
+    from = slash + 1;
+    std::optional<XmlElement> child = e.child(name);
+    if (!child) {
+      if (required) required_child(file, e, name);
+      return std::nullopt;
     }
-    if (const std::optional<Field> f = attribute_field(file, *detector, "rangeNoise")) {
-      d.range_noise = number(*f, Sign::non_negative);
-    }
+    e = *child;
   }
-
-  const auto env = build_environment(scenario.environment);
-  if (const std::optional<std::string> defect =
-          start_pose_defect(*env, scenario.robot, scenario.start)) {
-    throw InputError(file, start.line(), *defect);
-  }
+  if (at == std::string_view::npos) return element_field(file, e);
+  const std::string attribute(location.substr(at + 1));
+  if (required) return required_attribute(file, e, attribute.c_str());
+  return attribute_field(file, e, attribute.c_str());
 }
 
-/// The grid parameters from <grid>.
-void read_grid(ScenarioSpec& scenario, const XmlElement& grid, const std::string& file) {
-  GridParams& g = scenario.grid;
-  const Field start = element_field(file, required_child(file, grid, "startGran"));
-  const Field min = element_field(file, required_child(file, grid, "minGran"));
-  const Field split = element_field(file, required_child(file, grid, "split"));
-  g.start_gran = number(start, Sign::positive);
-  g.min_gran = number(min, Sign::positive);
-  if (g.min_gran > g.start_gran) {
-    min.fail("a finite number > 0 and ≤ <startGran> (" + format_number(g.start_gran) + ")");
+/// Every scenario parameter of the table from its config location, then the checks that tie
+/// them together (core/sim/parameters.h). Needs the environment already read.
+void read_parameters(ScenarioSpec& scenario, const XmlElement& root, const std::string& file) {
+  Locations where;
+  for (const Parameter& p : parameters()) {
+    const std::optional<Field> field = locate(p, root, file);
+    if (!field) {
+      if (p.default_value) p.set(scenario, *p.default_value);
+      continue;
+    }
+    const std::optional<double> v = parse_finite(field->text);
+    if (!v || !within_bounds(p, *v)) {
+      throw InputError(file, field->line,
+                       field->label + " " + bounds_message(p, trim_xml_space(field->text)));
+    }
+    apply(scenario, p, *v);
+    where.emplace(&p, *field);
   }
-  const EnvironmentSpec& env = scenario.environment;
-  const double cells = std::ceil(env.width / g.min_gran) * std::ceil(env.height / g.min_gran);
-  if (cells > kMaxGridCells) {
-    min.fail("large enough that the grid over the " + format_number(env.width) + " × " +
-             format_number(env.height) + " environment has at most " +
-             format_number(kMaxGridCells) + " cells");
-  }
-  const std::optional<double> s = parse_finite(split.text);
-  if (!s || !(*s > 0.0 && *s <= 1.0)) split.fail("a finite number in (0, 1]");
-  g.split = *s;
+  const std::vector<ParameterDefect> defects = validate(scenario);
+  if (defects.empty()) return;
+  const ParameterDefect& d = defects.front();
+  const auto it = where.find(d.parameter);
+  if (it == where.end()) throw InputError(file, root.line(), d.describe(d.parameter->name));
+  throw InputError(file, it->second.line, d.describe(it->second.label));
 }
 
 }  // namespace
@@ -388,31 +350,10 @@ Config load_config(const std::string& path) {
   } else {
     scenario.base_seed = 1;
   }
-  scenario.step_rate = 60.0;
-  if (const std::optional<XmlElement> rate = root.child("stepRate")) {
-    scenario.step_rate = number(element_field(path, *rate), Sign::positive, kMaxStepRate);
-  }
-  scenario.stuck_distance.reset();  // the robot's width
-  if (const std::optional<XmlElement> d = root.child("stuckDistance")) {
-    scenario.stuck_distance = number(element_field(path, *d), Sign::positive);
-  }
-  scenario.stuck_time = 10.0;
-  if (const std::optional<XmlElement> t = root.child("stuckTime")) {
-    scenario.stuck_time = number(element_field(path, *t), Sign::positive, kMaxRuntime);
-  }
-
   EnvironmentReader environments(path);
   scenario.environment = environments.read(required_child(path, root, "environment"), path);
-  read_robot(scenario, required_child(path, root, "robot"), path);
+  read_parameters(scenario, root, path);
   const XmlElement behaviour = required_child(path, root, "behaviour");
-  read_grid(scenario, required_child(path, behaviour, "grid"), path);
-  scenario.collision_threshold = 0.0;
-  if (const std::optional<XmlElement> t = behaviour.child("collisionThreshold")) {
-    const Field f = element_field(path, *t);
-    const std::optional<double> v = parse_finite(f.text);
-    if (!v || !(*v >= 0.0 && *v <= 1.0)) f.fail("a finite number in [0, 1]");
-    scenario.collision_threshold = *v;
-  }
   read_strategy(scenario, behaviour, path);
 
   const XmlElement display = required_child(path, root, "display");
@@ -423,8 +364,6 @@ Config load_config(const std::string& path) {
   for (const XmlElement& overlay : required_child(path, display, "default").children()) {
     config.display.overlays.emplace_back(overlay.name());
   }
-  scenario.runtime = number(element_field(path, required_child(path, display, "runtime")),
-                            Sign::positive, kMaxRuntime);
 
   if (const std::optional<XmlElement> results = root.child("results")) {
     const Field f = element_field(path, *results);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,6 +11,9 @@
 namespace scout::io {
 
 class XmlElement;
+
+/// The most tests a config, a suite or the CLI may ask for.
+inline constexpr std::int64_t kMaxTests = 1'000'000'000;
 
 /// What the viewer shows at start (the config's <display>).
 struct DisplayConfig {

@@ -1,16 +1,16 @@
 #include "io/suite.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <string_view>
 #include <utility>
 
+#include "core/sim/parameters.h"
 #include "core/sim/simulation.h"
 #include "io/config.h"
 #include "io/values.h"
@@ -23,95 +23,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The config loader's limits (docs/config.md), applied to the suite's own values.
-constexpr double kMaxMagnitude = 1e6;
-constexpr double kMaxStepRate = 1e5;
-constexpr double kMaxRuntime = 1e9;
-constexpr std::int64_t kMaxTests = 1'000'000'000;
-constexpr double kMaxGridCells = 1e7;
-
-/// A number as a message shows it: integers without a fraction, others in shortest form.
-std::string shortest(double v) {
-  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, end) : std::string("?");
-}
-
-/// `value` of an element or attribute, read as a finite number in [lo, hi] (`open_lo`: > lo).
+/// A strategy parameter's value: a finite number in [lo, hi].
 double number_in(const std::string& file, long line, const std::string& label,
-                 const std::string& text, double lo, double hi, bool open_lo) {
+                 const std::string& text, double lo, double hi) {
   const std::optional<double> v = parse_finite(text);
-  if (!v || (open_lo ? !(*v > lo) : !(*v >= lo)) || *v > hi) {
-    const std::string range =
-        lo == -kMaxMagnitude
-            ? "between " + shortest(lo) + " and " + shortest(hi)
-            : std::string(open_lo ? "> " : "≥ ") + shortest(lo) + " and ≤ " + shortest(hi);
-    throw InputError(
-        file, line,
-        label + " must be a finite number " + range + ", got " + quote(trim_xml_space(text)));
+  if (!v || !(*v >= lo) || *v > hi) {
+    throw InputError(file, line,
+                     label + " must be " + range_expectation(lo, false, hi) + ", got " +
+                         quote(trim_xml_space(text)));
   }
   return *v;
 }
 
-/// One overridable value (`<set name=… value=…/>`): where it lives in the scenario, its range
-/// and its unit conversion.
-struct Override {
-  std::string_view name;
-  double lo;
-  double hi;
-  bool open_lo;
-  std::function<void(ScenarioSpec&, double)> apply;
-};
-
-const std::vector<Override>& overrides() {
-  static const std::vector<Override> table = {
-      {"robot.width", 0, kMaxMagnitude, true, [](ScenarioSpec& s, double v) { s.robot.width = v; }},
-      {"robot.height", 0, kMaxMagnitude, true,
-       [](ScenarioSpec& s, double v) { s.robot.height = v; }},
-      {"robot.start.x", -kMaxMagnitude, kMaxMagnitude, false,
-       [](ScenarioSpec& s, double v) { s.start.position.x = v; }},
-      {"robot.start.y", -kMaxMagnitude, kMaxMagnitude, false,
-       [](ScenarioSpec& s, double v) { s.start.position.y = v; }},
-      {"robot.start.angle", -kMaxMagnitude, kMaxMagnitude, false,
-       [](ScenarioSpec& s, double v) { s.start.heading = wrap_two_pi(degrees_to_radians(v)); }},
-      {"robot.moveRate", 0, kMaxMagnitude, true,
-       [](ScenarioSpec& s, double v) { s.robot.move_rate = v; }},
-      {"robot.turnRate", 0, kMaxMagnitude, true,
-       [](ScenarioSpec& s, double v) { s.robot.turn_rate = degrees_to_radians(v); }},
-      {"robot.lidarRate", 0, kMaxMagnitude, true,
-       [](ScenarioSpec& s, double v) { s.detector.lidar_rate = degrees_to_radians(v); }},
-      {"robot.noise", 0, kMaxMagnitude, false,
-       [](ScenarioSpec& s, double v) {
-         // turnNoise defaults to noise: it follows unless the base set it apart.
-         if (s.robot.turn_noise == s.robot.noise) s.robot.turn_noise = v;
-         s.robot.noise = v;
-       }},
-      {"robot.turnNoise", 0, kMaxMagnitude, false,
-       [](ScenarioSpec& s, double v) { s.robot.turn_noise = v; }},
-      {"robot.detector.maxRange", 0, kMaxMagnitude, true,
-       [](ScenarioSpec& s, double v) { s.detector.max_range = v; }},
-      {"robot.detector.rangeNoise", 0, kMaxMagnitude, false,
-       [](ScenarioSpec& s, double v) { s.detector.range_noise = v; }},
-      {"behaviour.grid.startGran", 0, kMaxMagnitude, true,
-       [](ScenarioSpec& s, double v) { s.grid.start_gran = v; }},
-      {"behaviour.grid.minGran", 0, kMaxMagnitude, true,
-       [](ScenarioSpec& s, double v) { s.grid.min_gran = v; }},
-      {"behaviour.grid.split", 0, 1, true, [](ScenarioSpec& s, double v) { s.grid.split = v; }},
-      {"behaviour.collisionThreshold", 0, 1, false,
-       [](ScenarioSpec& s, double v) { s.collision_threshold = v; }},
-      {"stepRate", 0, kMaxStepRate, true, [](ScenarioSpec& s, double v) { s.step_rate = v; }},
-      {"stuckDistance", 0, kMaxMagnitude, true,
-       [](ScenarioSpec& s, double v) { s.stuck_distance = v; }},
-      {"stuckTime", 0, kMaxRuntime, true, [](ScenarioSpec& s, double v) { s.stuck_time = v; }},
-  };
-  return table;
-}
-
-std::string override_names() {
-  std::string out;
-  for (const Override& o : overrides()) out += (out.empty() ? "" : ", ") + std::string(o.name);
-  return out;
+/// A scenario parameter's value as written at `file`:`line`, checked against the table.
+double parameter_value(const std::string& file, long line, const std::string& label,
+                       const Parameter& p, const std::string& text) {
+  const std::optional<double> v = parse_finite(text);
+  if (!v || !within_bounds(p, *v)) {
+    throw InputError(file, line, label + " " + bounds_message(p, trim_xml_space(text)));
+  }
+  return *v;
 }
 
 /// The strategies of <strategies>: each <strategy> followed by its <param>s.
@@ -166,16 +97,11 @@ std::vector<SuiteStrategy> read_strategies(const XmlElement& list, const std::st
     }
     out.back().params[name] =
         number_in(file, e.attribute_line("value"), "parameter " + name,
-                  e.attribute("value").value_or(""), declared->min, declared->max, false);
+                  e.attribute("value").value_or(""), declared->min, declared->max);
     last_line = e.line();
   }
   finish();
   return out;
-}
-
-/// The base config's path, resolved against the suite's folder.
-std::string resolve_beside(const std::string& referring_file, std::string_view target) {
-  return (fs::path(referring_file).parent_path() / fs::path(target)).lexically_normal().string();
 }
 
 /// The name of the document element of an XML text, or "" when it cannot be seen cheaply (the
@@ -261,8 +187,8 @@ Suite load_suite(const std::string& path) {
     suite.tests = static_cast<int>(*v);
   }
   if (const std::optional<XmlElement> runtime = root.child("runtime")) {
-    suite.base.runtime =
-        number_in(path, runtime->line(), "<runtime>", runtime->text(), 0, kMaxRuntime, true);
+    const Parameter& p = *find_parameter("runtime");
+    apply(suite.base, p, parameter_value(path, runtime->line(), "<runtime>", p, runtime->text()));
   }
   if (const std::optional<XmlElement> seed = root.child("seed")) {
     const std::string text = seed->text();
@@ -290,45 +216,38 @@ Suite load_suite(const std::string& path) {
   suite.strategies = read_strategies(*root.child("strategies"), path);
 
   // Overrides, each once, then the checks that tie values together.
-  std::set<std::string, std::less<>> set_names;
+  std::map<const Parameter*, long, std::less<>> set_lines;
   long last_set_line = root.line();
   for (const XmlElement& e : root.children()) {
     if (e.name() != "set") continue;
     const std::string name(trim_xml_space(e.attribute("name").value_or("")));
-    const auto o = std::find_if(overrides().begin(), overrides().end(),
-                                [&](const Override& x) { return x.name == name; });
-    if (o == overrides().end()) {
+    const Parameter* p = find_parameter(name);
+    if (p == nullptr) {
       throw InputError(path, e.attribute_line("name"),
-                       "<set> cannot set " + quote(name) + "; it sets " + override_names());
+                       "<set> cannot set " + quote(name) + "; it sets " + parameter_list());
     }
-    if (!set_names.insert(name).second) {
+    if (!set_lines.emplace(p, e.attribute_line("value")).second) {
       throw InputError(path, e.attribute_line("name"), name + " is set twice");
     }
-    o->apply(suite.base, number_in(path, e.attribute_line("value"), name,
-                                   e.attribute("value").value_or(""), o->lo, o->hi, o->open_lo));
+    apply(suite.base, *p,
+          parameter_value(path, e.attribute_line("value"), name, *p,
+                          e.attribute("value").value_or("")));
     last_set_line = e.line();
-  }
-  const GridParams& g = suite.base.grid;
-  if (g.min_gran > g.start_gran) {
-    throw InputError(path, last_set_line,
-                     "minGran (" + shortest(g.min_gran) + ") must be ≤ startGran (" +
-                         shortest(g.start_gran) + ")");
   }
   const auto env_elements = root.child("environments")->children();
   for (std::size_t k = 0; k < suite.environments.size(); ++k) {
-    const EnvironmentSpec& env = suite.environments[k];
-    const long line = env_elements[k].line();
-    const double cells = std::ceil(env.width / g.min_gran) * std::ceil(env.height / g.min_gran);
-    if (cells > kMaxGridCells) {
-      throw InputError(path, line,
-                       "environment " + quote(env.name) + ": minGran " + shortest(g.min_gran) +
-                           " gives more than " + shortest(kMaxGridCells) + " grid cells");
+    ScenarioSpec scenario = suite.base;
+    scenario.environment = suite.environments[k];
+    const std::vector<ParameterDefect> defects = validate(scenario);
+    if (defects.empty()) continue;
+    const ParameterDefect& d = defects.front();
+    const std::string described = d.describe(d.parameter->name);
+    const auto set = set_lines.find(d.parameter);
+    if (d.environment) {
+      throw InputError(path, env_elements[k].line(),
+                       "environment " + quote(suite.environments[k].name) + ": " + described);
     }
-    const auto built = build_environment(env);
-    if (const std::optional<std::string> defect =
-            start_pose_defect(*built, suite.base.robot, suite.base.start)) {
-      throw InputError(path, line, "environment " + quote(env.name) + ": " + *defect);
-    }
+    throw InputError(path, set != set_lines.end() ? set->second : last_set_line, described);
   }
   return suite;
 }

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace scout::io {
 
@@ -75,6 +76,11 @@ std::string quote(std::string_view text) {
   if (shown.size() < text.size()) out += "…";
   out += '"';
   return out;
+}
+
+std::string resolve_beside(const std::string& referring_file, std::string_view target) {
+  namespace fs = std::filesystem;
+  return (fs::path(referring_file).parent_path() / fs::path(target)).lexically_normal().string();
 }
 
 std::string element_tag(std::string_view name) {

@@ -26,6 +26,10 @@ std::optional<std::uint64_t> parse_uint64(std::string_view text);
 /// escaped, so the message stays one short line.
 std::string quote(std::string_view text);
 
+/// A path named in `referring_file` (a config, suite or environment file), resolved against
+/// that file's folder.
+std::string resolve_beside(const std::string& referring_file, std::string_view target);
+
 /// "<name>", the way messages name an element.
 std::string element_tag(std::string_view name);
 

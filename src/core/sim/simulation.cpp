@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/sim/parameters.h"
 
 namespace scout {
 
@@ -36,11 +37,7 @@ namespace {
 /// The spec, after the checks every later member initialiser relies on.
 std::shared_ptr<const ScenarioSpec> checked(std::shared_ptr<const ScenarioSpec> spec) {
   SCOUT_CHECK(spec != nullptr);
-  SCOUT_CHECK(std::isfinite(spec->step_rate) && spec->step_rate > 0);
-  SCOUT_CHECK(std::isfinite(spec->runtime) && spec->runtime > 0);
-  SCOUT_CHECK(std::isfinite(spec->stuck_time) && spec->stuck_time > 0);
-  SCOUT_CHECK(!spec->stuck_distance ||
-              (std::isfinite(*spec->stuck_distance) && *spec->stuck_distance > 0));
+  SCOUT_CHECK(validate(*spec).empty());  // the io layer refused anything invalid before
   return spec;
 }
 
