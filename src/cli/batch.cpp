@@ -10,6 +10,7 @@
 
 #include "cli/command.h"
 #include "eval/batch.h"
+#include "io/config.h"
 #include "io/suite.h"
 #include "io/values.h"
 
@@ -22,7 +23,8 @@ struct BatchCliOptions {
   std::optional<int> jobs;
   std::string shard;
   std::optional<int> tests;
-  std::optional<double> runtime;
+  std::optional<std::string> runtime;
+  std::vector<std::string> sets;
 };
 
 /// The shard from --shard, else from a Slurm job array's environment, else the whole batch.
@@ -80,16 +82,14 @@ class ProgressPrinter {
 
 int batch_command(const BatchCliOptions& opt) {
   if (opt.jobs && (*opt.jobs < 1 || *opt.jobs > 1024)) usage_error("--jobs must be 1 to 1024");
-  if (opt.tests && (*opt.tests < 1 || *opt.tests > 1'000'000'000)) {
-    usage_error("--tests must be an integer from 1 to 1000000000");
+  if (opt.tests && (*opt.tests < 1 || *opt.tests > io::kMaxTests)) {
+    usage_error("--tests must be an integer from 1 to " + std::to_string(io::kMaxTests));
   }
-  if (opt.runtime && !(std::isfinite(*opt.runtime) && *opt.runtime > 0 && *opt.runtime <= 1e9)) {
-    usage_error("--runtime must be a finite number of seconds > 0 and ≤ 1e9");
-  }
+  const std::vector<io::Setting> settings = io::parse_settings(opt.sets, opt.runtime);
   const eval::Shard shard = resolve_shard(opt.shard);
   io::Suite suite = io::load_suite_or_config(opt.input);
   if (opt.tests) suite.tests = *opt.tests;
-  if (opt.runtime) suite.base.runtime = *opt.runtime;
+  io::apply_settings(suite, settings);
 
   eval::BatchOptions options;
   options.jobs = opt.jobs.value_or(eval::available_cores());
@@ -131,6 +131,11 @@ Subcommand add_batch(CLI::App& app) {
                   "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set, else all tests");
   cmd->add_option("--tests", opt->tests, "tests per (environment, strategy), overriding the suite");
   cmd->add_option("--runtime", opt->runtime, "simulated seconds per test, overriding the suite");
+  cmd->add_option("--set", opt->sets,
+                  "NAME=VALUE: set a scenario parameter after the suite's own <set>s "
+                  "(repeatable; docs/config.md)")
+      ->take_all()
+      ->allow_extra_args(false);
   cmd->footer(
       "Each test's seed comes from the base seed, environment, strategy and test index, so the "
       "rows are the same whatever --jobs, --shard or interruptions. See docs/evaluation.md.");

@@ -14,6 +14,7 @@
 #include "io/json.h"
 #include "io/map.h"
 #include "io/results_file.h"
+#include "io/suite.h"
 #include "io/trace.h"
 #ifdef SCOUT_HAVE_VIEWER
 #include "viewer/viewer.h"
@@ -27,7 +28,8 @@ struct RunOptions {
   bool headless = false;
   std::optional<std::uint64_t> seed;
   std::optional<int> test;
-  std::optional<double> runtime;
+  std::optional<std::string> runtime;
+  std::vector<std::string> sets;
   std::string trace;
   std::string map_out;
   bool json = false;
@@ -59,14 +61,11 @@ std::string result_json(const Simulation& sim) {
 }
 
 int run_command(const RunOptions& opt) {
+  const std::vector<io::Setting> settings = io::parse_settings(opt.sets, opt.runtime);
   io::Config config = io::load_config(opt.config);
   ScenarioSpec& spec = config.scenario;
   if (opt.seed) spec.base_seed = *opt.seed;
-  if (opt.runtime) {
-    if (!std::isfinite(*opt.runtime) || *opt.runtime <= 0)
-      usage_error("--runtime must be a finite number of seconds > 0");
-    spec.runtime = *opt.runtime;
-  }
+  io::apply_settings(spec, settings);
   if (opt.test && (*opt.test < 0 || *opt.test >= config.tests)) {
     usage_error("--test " + std::to_string(*opt.test) + " is out of range: " + opt.config +
                 " has tests 0.." + std::to_string(config.tests - 1));
@@ -157,6 +156,11 @@ Subcommand add_run(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "base seed (default: the config's, else 1)");
   cmd->add_option("--test", opt->test, "run only test I (0-based)");
   cmd->add_option("--runtime", opt->runtime, "simulated seconds per test (overrides the config)");
+  cmd->add_option("--set", opt->sets,
+                  "NAME=VALUE: set a scenario parameter, as a suite's <set> (repeatable; "
+                  "docs/config.md)")
+      ->take_all()
+      ->allow_extra_args(false);
   cmd->add_option("--trace", opt->trace, "write a JSON Lines trace of one test to FILE");
   cmd->add_option("--map-out", opt->map_out, "write the final grid map of one test to PREFIX.json");
   cmd->add_flag("--json", opt->json, "print one JSON object per test on stdout");

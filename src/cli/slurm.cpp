@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "cli/command.h"
+#include "io/config.h"
 #include "io/suite.h"
 
 namespace scout::cli {
@@ -21,7 +22,8 @@ struct SlurmOptions {
   std::string db_dir;
   std::optional<int> jobs;
   std::optional<int> tests;
-  std::optional<double> runtime;
+  std::optional<std::string> runtime;
+  std::vector<std::string> sets;
   std::string time;
   std::string partition;
 };
@@ -63,17 +65,16 @@ bool plain_word(const std::string& s) {
 int slurm_command(const SlurmOptions& opt) {
   if (opt.array < 1 || opt.array > 1'000'000) usage_error("--array must be 1 to 1000000");
   if (opt.jobs && (*opt.jobs < 1 || *opt.jobs > 1024)) usage_error("--jobs must be 1 to 1024");
-  if (opt.tests && (*opt.tests < 1 || *opt.tests > 1'000'000'000)) {
-    usage_error("--tests must be an integer from 1 to 1000000000");
+  if (opt.tests && (*opt.tests < 1 || *opt.tests > io::kMaxTests)) {
+    usage_error("--tests must be an integer from 1 to " + std::to_string(io::kMaxTests));
   }
-  if (opt.runtime && !(std::isfinite(*opt.runtime) && *opt.runtime > 0 && *opt.runtime <= 1e9)) {
-    usage_error("--runtime must be a finite number of seconds > 0 and ≤ 1e9");
-  }
+  const std::vector<io::Setting> settings = io::parse_settings(opt.sets, opt.runtime);
   if (!opt.time.empty() && !plain_word(opt.time)) usage_error("--time must be a Slurm time limit");
   if (!opt.partition.empty() && !plain_word(opt.partition)) {
     usage_error("--partition must be a partition name");
   }
-  const io::Suite suite = io::load_suite_or_config(opt.suite);  // refuse a bad suite now
+  io::Suite suite = io::load_suite_or_config(opt.suite);  // refuse a bad suite now
+  io::apply_settings(suite, settings);
   const std::string suite_path = script_path("suite", opt.suite);
   const std::string scout = self_path();
   const std::string dir = script_path("--db-dir", opt.db_dir);
@@ -84,11 +85,13 @@ int slurm_command(const SlurmOptions& opt) {
 
   std::string passed;
   if (opt.tests) passed += " --tests " + std::to_string(*opt.tests);
-  if (opt.runtime) {
+  for (const io::Setting& s : settings) {
+    if (s.label != "--runtime") continue;
     char buf[64];
-    std::snprintf(buf, sizeof buf, " --runtime %.17g", *opt.runtime);
+    std::snprintf(buf, sizeof buf, " --runtime %.17g", s.value);
     passed += buf;
   }
+  passed += io::settings_arguments(settings);
   std::string name;
   for (const char c : suite.name) name += plain_word(std::string(1, c)) ? c : '_';
 
@@ -129,6 +132,9 @@ Subcommand add_slurm(CLI::App& app) {
   cmd->add_option("--jobs", opt->jobs, "threads per task (its --cpus-per-task; default 1)");
   cmd->add_option("--tests", opt->tests, "passed on to scout batch");
   cmd->add_option("--runtime", opt->runtime, "passed on to scout batch");
+  cmd->add_option("--set", opt->sets, "NAME=VALUE, passed on to scout batch (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
   cmd->add_option("--time", opt->time, "the tasks' Slurm time limit (#SBATCH --time)");
   cmd->add_option("--partition", opt->partition, "Slurm partition (#SBATCH --partition)");
   return {cmd, [opt] { return slurm_command(*opt); }};

@@ -7,6 +7,7 @@
 
 #include "cli/command.h"
 #include "io/config.h"
+#include "io/suite.h"
 #ifdef SCOUT_HAVE_VIEWER
 #include "viewer/viewer.h"
 #endif
@@ -18,7 +19,8 @@ struct ViewOptions {
   std::string config;
   std::optional<std::uint64_t> seed;
   std::optional<int> test;
-  std::optional<double> runtime;
+  std::optional<std::string> runtime;
+  std::vector<std::string> sets;
   std::string overlays;
   std::string speed;
   std::optional<double> at;
@@ -27,15 +29,12 @@ struct ViewOptions {
 
 int view_command(const ViewOptions& opt) {
 #ifdef SCOUT_HAVE_VIEWER
+  const std::vector<io::Setting> settings = io::parse_settings(opt.sets, opt.runtime);
   viewer::ViewerOptions v;
   v.config = io::load_config(opt.config);
   ScenarioSpec& spec = v.config.scenario;
   if (opt.seed) spec.base_seed = *opt.seed;
-  if (opt.runtime) {
-    if (!std::isfinite(*opt.runtime) || *opt.runtime <= 0)
-      usage_error("--runtime must be a finite number of seconds > 0");
-    spec.runtime = *opt.runtime;
-  }
+  io::apply_settings(spec, settings);
   if (opt.test && (*opt.test < 0 || *opt.test >= v.config.tests)) {
     usage_error("--test " + std::to_string(*opt.test) + " is out of range: " + opt.config +
                 " has tests 0.." + std::to_string(v.config.tests - 1));
@@ -78,6 +77,11 @@ Subcommand add_view(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "base seed (default: the config's, else 1)");
   cmd->add_option("--test", opt->test, "start at test I (0-based)");
   cmd->add_option("--runtime", opt->runtime, "simulated seconds per test (overrides the config)");
+  cmd->add_option("--set", opt->sets,
+                  "NAME=VALUE: set a scenario parameter, as a suite's <set> (repeatable; "
+                  "docs/config.md)")
+      ->take_all()
+      ->allow_extra_args(false);
   cmd->add_option("--overlays", opt->overlays,
                   "overlays shown at start, comma-separated (robot,lidar,obstacles,beacons,"
                   "overlay,collision,detector,ellipses,path,grid,mappings,vertices,tracker,"

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/random/rng.h"
+#include "core/sim/parameters.h"
 #include "core/sim/simulation.h"
 #include "io/values.h"
 
@@ -267,32 +268,25 @@ std::optional<Shard> parse_shard(const std::string& text) {
 
 std::string configuration_text(const io::Suite& suite) {
   std::string out = "suite=" + suite.name + "\n";
+  // The parameters this identity listed from the start are always written, in the table's
+  // order; a parameter added since is written only when it differs from its default, so that an
+  // existing database's identity stays the same (docs/evaluation.md).
   const ScenarioSpec& b = suite.base;
-  field(out, "robot.width", b.robot.width);
-  field(out, "robot.height", b.robot.height);
-  field(out, "robot.move_rate", b.robot.move_rate);
-  field(out, "robot.turn_rate", b.robot.turn_rate);
-  field(out, "robot.noise", b.robot.noise);
-  field(out, "robot.turn_noise", b.robot.turn_noise);
-  field(out, "start.x", b.start.position.x);
-  field(out, "start.y", b.start.position.y);
-  field(out, "start.heading", b.start.heading);
-  field(out, "detector.lidar_rate", b.detector.lidar_rate);
-  field(out, "detector.max_range", b.detector.max_range);
-  field(out, "detector.range_noise", b.detector.range_noise);
-  field(out, "grid.start_gran", b.grid.start_gran);
-  field(out, "grid.min_gran", b.grid.min_gran);
-  field(out, "grid.split", b.grid.split);
-  field(out, "collision_threshold", b.collision_threshold);
-  field(out, "step_rate", b.step_rate);
-  field(out, "runtime", b.runtime);
-  if (b.stuck_distance) {
-    field(out, "stuck_distance", *b.stuck_distance);
-  } else {
-    out += "stuck_distance=robot.width\n";
+  const auto write = [&](const Parameter& p) {
+    const std::optional<double> v = p.get(b);
+    if (v) {
+      field(out, std::string(p.identity).c_str(), *v);
+    } else {
+      out += std::string(p.identity) + "=" + std::string(p.unset) + "\n";
+    }
+  };
+  for (const Parameter& p : parameters()) {
+    if (p.original_identity) write(p);
   }
-  field(out, "stuck_time", b.stuck_time);
   out += "base_seed=" + std::to_string(b.base_seed) + "\n";
+  for (const Parameter& p : parameters()) {
+    if (!p.original_identity && p.get(b) != p.default_value) write(p);
+  }
   for (const EnvironmentSpec& e : suite.environments) {
     out += "environment=" + e.name + "\n";
     field(out, " width", e.width);

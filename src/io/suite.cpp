@@ -267,3 +267,81 @@ Suite load_suite_or_config(const std::string& path) {
 }
 
 }  // namespace scout::io
+
+namespace scout::io {
+
+namespace {
+
+/// The first of `defects`' messages, labelled by the setting that gave the parameter (or by its
+/// name) and, for a defect of the environment, prefixed with the environment's name.
+[[noreturn]] void refuse(const ParameterDefect& d, const std::vector<Setting>& settings,
+                         const std::string& environment) {
+  std::string label(d.parameter->name);
+  for (const Setting& s : settings) {
+    if (s.parameter == d.parameter) label = s.label;
+  }
+  std::string message = d.describe(label);
+  if (d.environment && !environment.empty()) {
+    message = "environment " + quote(environment) + ": " + message;
+  }
+  throw InputError("", 0, message);
+}
+
+}  // namespace
+
+std::vector<Setting> parse_settings(const std::vector<std::string>& sets,
+                                    const std::optional<std::string>& runtime) {
+  std::vector<Setting> out;
+  const auto add = [&](const Parameter& p, std::string label, const std::string& text) {
+    for (const Setting& s : out) {
+      if (s.parameter == &p) throw InputError("", 0, std::string(p.name) + " is set twice");
+    }
+    const std::optional<double> v = parse_finite(text);
+    if (!v || !within_bounds(p, *v)) {
+      throw InputError("", 0, label + " " + bounds_message(p, trim_xml_space(text)));
+    }
+    out.push_back({&p, std::move(label), text, *v});
+  };
+  if (runtime) add(*find_parameter("runtime"), "--runtime", *runtime);
+  for (const std::string& set : sets) {
+    const std::size_t eq = set.find('=');
+    if (eq == std::string::npos) {
+      throw InputError("", 0, "--set must be NAME=VALUE, got " + quote(set));
+    }
+    const std::string name = set.substr(0, eq);
+    const Parameter* p = find_parameter(name);
+    if (p == nullptr) {
+      throw InputError("", 0,
+                       "--set cannot set " + quote(name) + "; it sets " + parameter_list());
+    }
+    add(*p, "--set " + name, set.substr(eq + 1));
+  }
+  return out;
+}
+
+void apply_settings(ScenarioSpec& scenario, const std::vector<Setting>& settings) {
+  for (const Setting& s : settings) apply(scenario, *s.parameter, s.value);
+  const std::vector<ParameterDefect> defects = validate(scenario);
+  if (!defects.empty()) refuse(defects.front(), settings, "");
+}
+
+void apply_settings(Suite& suite, const std::vector<Setting>& settings) {
+  for (const Setting& s : settings) apply(suite.base, *s.parameter, s.value);
+  for (const EnvironmentSpec& env : suite.environments) {
+    ScenarioSpec scenario = suite.base;
+    scenario.environment = env;
+    const std::vector<ParameterDefect> defects = validate(scenario);
+    if (!defects.empty()) refuse(defects.front(), settings, env.name);
+  }
+}
+
+std::string settings_arguments(const std::vector<Setting>& settings) {
+  std::string out;
+  for (const Setting& s : settings) {
+    if (s.label == "--runtime") continue;
+    out += " --set " + std::string(s.parameter->name) + "=" + format_number(s.value);
+  }
+  return out;
+}
+
+}  // namespace scout::io

@@ -1,10 +1,12 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/sim/parameters.h"
 #include "core/sim/scenario.h"
 #include "io/error.h"
 
@@ -44,6 +46,32 @@ Suite load_suite(const std::string& path);
 /// What `scout batch` accepts: a suite file, or a config (document element <root>) read as a
 /// suite of its one environment and strategy, named after the config's stem.
 Suite load_suite_or_config(const std::string& path);
+
+/// One scenario parameter set on the command line (`--set NAME=VALUE`, `--runtime SECONDS`),
+/// checked against the parameter table with the messages of a suite's <set>.
+struct Setting {
+  const Parameter* parameter = nullptr;
+  std::string label;  ///< How messages name it: "--set robot.noise", "--runtime".
+  std::string text;   ///< The value as written.
+  double value = 0.0;  ///< In the parameter's user units, within its bounds.
+};
+
+/// Parses `--set NAME=VALUE` arguments (and --runtime, when given) into settings, refusing an
+/// unknown name, a name given twice, or a value out of bounds. Throws InputError without a file.
+std::vector<Setting> parse_settings(const std::vector<std::string>& sets,
+                                    const std::optional<std::string>& runtime = std::nullopt);
+
+/// Applies settings to a config's scenario, then validates it; throws InputError naming the
+/// setting (or the parameter a relation failed on).
+void apply_settings(ScenarioSpec& scenario, const std::vector<Setting>& settings);
+
+/// Applies settings to a suite's base, then validates it with each of the suite's
+/// environments; throws InputError.
+void apply_settings(Suite& suite, const std::vector<Setting>& settings);
+
+/// The settings as `scout batch` arguments (" --set NAME=VALUE …"), each value in shortest
+/// round-trip form; --runtime is left to the caller.
+std::string settings_arguments(const std::vector<Setting>& settings);
 
 /// The suite file's DTD declarations (docs/evaluation.md). Every Scout XML file is validated
 /// against config_dtd() followed by these.

@@ -1,5 +1,6 @@
 #include "io/trace.h"
 
+#include "core/sim/parameters.h"
 #include "io/json.h"
 
 namespace scout::io {
@@ -7,16 +8,21 @@ namespace scout::io {
 std::string trace_header(const ScenarioSpec& spec, std::uint64_t seed) {
   std::string s = R"({"format":"scout-trace","version":1,"seed":)";
   append_number(s, seed);
-  s += R"(,"step_rate":)";
-  append_number(s, spec.step_rate);
-  s += R"(,"robot":{"width":)";
-  append_number(s, spec.robot.width);
-  s += R"(,"height":)";
-  append_number(s, spec.robot.height);
-  s += R"(,"noise":)";
-  append_number(s, spec.robot.noise);
-  s += R"(,"turn_noise":)";
-  append_number(s, spec.robot.turn_noise);
+  // The table's parameters with a trace key (internal units): top-level keys first, then the
+  // robot's, as the format lists them (docs/config.md).
+  const auto keys = [&](bool robot) {
+    for (const Parameter& p : parameters()) {
+      if (p.trace.empty() || p.trace.starts_with("robot.") != robot) continue;
+      const std::string_view key = robot ? p.trace.substr(6) : p.trace;
+      s += s.back() == '{' ? "\"" : ",\"";
+      s += key;
+      s += "\":";
+      append_number(s, p.get(spec));
+    }
+  };
+  keys(false);
+  s += R"(,"robot":{)";
+  keys(true);
   s += R"(},"environment":{"width":)";
   append_number(s, spec.environment.width);
   s += R"(,"height":)";
