@@ -176,3 +176,42 @@ TEST_F(Batch, ConfigurationTextCoversWhatChangesRows) {
 
 }  // namespace
 }  // namespace scout::eval
+
+namespace scout::eval {
+namespace {
+
+/// The configuration identity's hash as written into a database's meta.
+std::string configuration_hash(const io::Suite& suite) {
+  for (const auto& [key, value] : suite_meta(suite)) {
+    if (key == "configuration") return value;
+  }
+  return "";
+}
+
+TEST(ConfigurationIdentity, StaysWhatDatabasesBeforeTheParameterTableHold) {
+  // Computed by the code before the parameter table (main at 783c8cf), from the meta of
+  // databases made with `scout batch`: the identity must not move, or old databases would no
+  // longer resume.
+  io::Suite seed = io::load_suite((kConfigs / "seed-suite.xml").string());
+  EXPECT_EQ(configuration_hash(seed), "af7718c58058d311");
+  seed.base.runtime = 1;  // scout batch configs/seed-suite.xml --runtime 1
+  EXPECT_EQ(configuration_hash(seed), "b4a0bf39d23d560b");
+  io::Suite example = io::load_suite_or_config((kConfigs / "example.xml").string());
+  example.base.runtime = 1;  // scout batch configs/example.xml --runtime 1
+  EXPECT_EQ(configuration_hash(example), "f99fde9d3b0fc735");
+}
+
+TEST(ConfigurationIdentity, ListsEveryParameterByItsIdentityKey) {
+  const io::Suite seed = io::load_suite((kConfigs / "seed-suite.xml").string());
+  const std::string text = configuration_text(seed);
+  EXPECT_EQ(text.substr(0, text.find("environment=")),
+            "suite=seed\nrobot.width=2\nrobot.height=1.5\nrobot.move_rate=2\n"
+            "robot.turn_rate=1.5707963267948966\nrobot.noise=0.05\nrobot.turn_noise=0.05\n"
+            "start.x=5\nstart.y=5\nstart.heading=0\ndetector.lidar_rate=6.283185307179586\n"
+            "detector.max_range=inf\ndetector.range_noise=0\ngrid.start_gran=2\n"
+            "grid.min_gran=0.5\ngrid.split=0.5\ncollision_threshold=0\nstep_rate=60\n"
+            "runtime=120\nstuck_distance=robot.width\nstuck_time=10\nbase_seed=1\n");
+}
+
+}  // namespace
+}  // namespace scout::eval

@@ -456,13 +456,15 @@ TEST_F(ConfigTest, NumbersMustBeFinite) {
   for (const char* bad : {"nan", "NaN", "inf", "-inf", "infinity", "1e999", "0x10", "1,5", "2 m"}) {
     const std::string path = variant(13, std::string("    <noise>") + bad + "</noise>");
     EXPECT_TRUE(fails_with(
-        path, path, 13, "<noise> must be a finite number ≥ 0 and ≤ 1000000, got \"" + std::string(bad) + "\""));
+        path, path, 13,
+        "<noise> must be a finite number ≥ 0 and ≤ 1000000, got \"" + std::string(bad) + "\""));
   }
 }
 
 TEST_F(ConfigTest, NoiseMustNotBeNegative) {
   const std::string path = variant(13, "    <noise>-0.01</noise>");
-  EXPECT_TRUE(fails_with(path, path, 13, "<noise> must be a finite number ≥ 0 and ≤ 1000000, got \"-0.01\""));
+  EXPECT_TRUE(fails_with(path, path, 13,
+                         "<noise> must be a finite number ≥ 0 and ≤ 1000000, got \"-0.01\""));
   EXPECT_EQ(load_config(variant(13, "    <noise>0</noise>")).scenario.robot.noise, 0.0);
 }
 
@@ -481,8 +483,8 @@ TEST_F(ConfigTest, SplitMustBeInZeroOne) {
 
 TEST_F(ConfigTest, MinGranMustNotExceedStartGran) {
   const std::string path = variant(18, "      <minGran>3</minGran>");
-  EXPECT_TRUE(fails_with(path, path, 18,
-                         "<minGran> must be ≤ behaviour.grid.startGran (2), got \"3\""));
+  EXPECT_TRUE(
+      fails_with(path, path, 18, "<minGran> must be ≤ behaviour.grid.startGran (2), got \"3\""));
   const std::string zero = variant(18, "      <minGran>0</minGran>");
   EXPECT_TRUE(fails_with(zero, zero, 18, "<minGran> must be a finite number > 0"));
   EXPECT_EQ(load_config(variant(18, "      <minGran>2</minGran>")).scenario.grid.min_gran, 2.0);
@@ -495,7 +497,8 @@ TEST_F(ConfigTest, MinGranMustKeepTheGridAllocatable) {
 
 TEST_F(ConfigTest, RuntimeMustBePositive) {
   const std::string path = variant(25, "    <runtime>0</runtime>");
-  EXPECT_TRUE(fails_with(path, path, 25, "<runtime> must be a finite number > 0 and ≤ 1000000000, got \"0\""));
+  EXPECT_TRUE(fails_with(path, path, 25,
+                         "<runtime> must be a finite number > 0 and ≤ 1000000000, got \"0\""));
 }
 
 TEST_F(ConfigTest, RatesMustBePositive) {
@@ -541,9 +544,11 @@ TEST_F(ConfigTest, SizesMustBePositive) {
 
 TEST_F(ConfigTest, MagnitudesAreBounded) {
   const std::string path = variant(10, "    <moveRate>1e300</moveRate>");
-  EXPECT_TRUE(fails_with(path, path, 10, "<moveRate> must be a finite number > 0 and ≤ 1000000, got \"1e300\""));
+  EXPECT_TRUE(fails_with(path, path, 10,
+                         "<moveRate> must be a finite number > 0 and ≤ 1000000, got \"1e300\""));
   const std::string vertex = variant(9, "    <start><vertex x=\"-1e7\" y=\"5\"/></start>");
-  EXPECT_TRUE(fails_with(vertex, vertex, 9, "<vertex> x must be a finite number between -1000000 and 1000000"));
+  EXPECT_TRUE(fails_with(vertex, vertex, 9,
+                         "<vertex> x must be a finite number between -1000000 and 1000000"));
 }
 
 TEST_F(ConfigTest, AttributeErrorsNameTheAttributesLine) {
@@ -592,9 +597,9 @@ TEST_F(ConfigTest, ParameterOutOfRange) {
     const std::string path =
         variant(21, "<strategy>random-walk</strategy>\n<param name=\"minTurn\" value=\"" +
                         std::string(bad) + "\"/>");
-    EXPECT_TRUE(fails_with(
-        path, path, 22,
-        "parameter minTurn must be a finite number ≥ 0 and ≤ 360, got \"" + std::string(bad) + "\""));
+    EXPECT_TRUE(fails_with(path, path, 22,
+                           "parameter minTurn must be a finite number ≥ 0 and ≤ 360, got \"" +
+                               std::string(bad) + "\""));
   }
 }
 
@@ -646,7 +651,8 @@ TEST_F(ConfigTest, ExtensionValuesAreChecked) {
                 "<seed> must be an integer"},
            Case{2, "<tests>1</tests><stepRate>0</stepRate>",
                 "<stepRate> must be a finite number > 0"},
-           Case{2, "<tests>1</tests><stepRate>1e6</stepRate>", "<stepRate> must be a finite number > 0 and ≤ 100000"},
+           Case{2, "<tests>1</tests><stepRate>1e6</stepRate>",
+                "<stepRate> must be a finite number > 0 and ≤ 100000"},
            Case{13, "<noise>0</noise><detector maxRange=\"0\"/>",
                 "<detector> maxRange must be a finite number > 0"},
            Case{13, "<noise>0</noise><detector maxRange=\"inf\"/>",

@@ -311,8 +311,7 @@ std::vector<Setting> parse_settings(const std::vector<std::string>& sets,
     const std::string name = set.substr(0, eq);
     const Parameter* p = find_parameter(name);
     if (p == nullptr) {
-      throw InputError("", 0,
-                       "--set cannot set " + quote(name) + "; it sets " + parameter_list());
+      throw InputError("", 0, "--set cannot set " + quote(name) + "; it sets " + parameter_list());
     }
     add(*p, "--set " + name, set.substr(eq + 1));
   }

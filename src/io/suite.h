@@ -51,8 +51,8 @@ Suite load_suite_or_config(const std::string& path);
 /// checked against the parameter table with the messages of a suite's <set>.
 struct Setting {
   const Parameter* parameter = nullptr;
-  std::string label;  ///< How messages name it: "--set robot.noise", "--runtime".
-  std::string text;   ///< The value as written.
+  std::string label;   ///< How messages name it: "--set robot.noise", "--runtime".
+  std::string text;    ///< The value as written.
   double value = 0.0;  ///< In the parameter's user units, within its bounds.
 };
 

@@ -219,7 +219,8 @@ TEST_F(SuiteFiles, EachBadSuiteIsOneLocatedError) {
 
   const std::string grid =
       suite(kEnvs + kRw + "<set name=\"behaviour.grid.minGran\" value=\"3\"/>\n");
-  EXPECT_EQ(error_of(grid), grid + ":5: behaviour.grid.minGran must be ≤ behaviour.grid.startGran (2), got \"3\"");
+  EXPECT_EQ(error_of(grid),
+            grid + ":5: behaviour.grid.minGran must be ≤ behaviour.grid.startGran (2), got \"3\"");
 }
 
 }  // namespace

@@ -102,7 +102,7 @@ const std::array kParameters = {
               Conversion::none, 0, 1, false, 0.0, "", "collision_threshold", true, "",
               [](const Spec& s) -> std::optional<double> { return s.collision_threshold; },
               [](Spec& s, double v) { s.collision_threshold = v; },
-              "A move is blocked where the map's confidence exceeds this."},
+              "Strategies treat a move as blocked when the collision query exceeds this."},
     Parameter{"stepRate", "stepRate", "Hz", Conversion::none, 0, kMaxStepRate, true, 60.0, "",
               "step_rate", true, "step_rate",
               [](const Spec& s) -> std::optional<double> { return s.step_rate; },
