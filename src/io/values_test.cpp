@@ -45,5 +45,12 @@ TEST(Quote, ShortOneLineAndEscaped) {
   EXPECT_EQ(quote(std::string(39, 'x') + "éé"), "\"" + std::string(39, 'x') + "…\"");
 }
 
+TEST(ResolveBeside, RelativeToTheReferringFilesFolder) {
+  EXPECT_EQ(resolve_beside("configs/seed-suite.xml", "example.xml"), "configs/example.xml");
+  EXPECT_EQ(resolve_beside("configs/environments/a.xml", "../b.xml"), "configs/b.xml");
+  EXPECT_EQ(resolve_beside("suite.xml", "x/./y.xml"), "x/y.xml");
+  EXPECT_EQ(resolve_beside("configs/s.xml", "/abs/c.xml"), "/abs/c.xml");
+}
+
 }  // namespace
 }  // namespace scout::io
