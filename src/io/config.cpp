@@ -308,12 +308,7 @@ void read_parameters(ScenarioSpec& scenario, const XmlElement& root, const std::
       if (p.default_value) p.set(scenario, *p.default_value);
       continue;
     }
-    const std::optional<double> v = parse_finite(field->text);
-    if (!v || !within_bounds(p, *v)) {
-      throw InputError(file, field->line,
-                       field->label + " " + bounds_message(p, trim_xml_space(field->text)));
-    }
-    apply(scenario, p, *v);
+    apply(scenario, p, parameter_value(p, field->text, file, field->line, field->label));
     where.emplace(&p, *field);
   }
   const std::vector<ParameterDefect> defects = validate(scenario);

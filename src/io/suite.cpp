@@ -35,16 +35,6 @@ double number_in(const std::string& file, long line, const std::string& label,
   return *v;
 }
 
-/// A scenario parameter's value as written at `file`:`line`, checked against the table.
-double parameter_value(const std::string& file, long line, const std::string& label,
-                       const Parameter& p, const std::string& text) {
-  const std::optional<double> v = parse_finite(text);
-  if (!v || !within_bounds(p, *v)) {
-    throw InputError(file, line, label + " " + bounds_message(p, trim_xml_space(text)));
-  }
-  return *v;
-}
-
 /// The strategies of <strategies>: each <strategy> followed by its <param>s.
 std::vector<SuiteStrategy> read_strategies(const XmlElement& list, const std::string& file) {
   std::vector<SuiteStrategy> out;
@@ -188,7 +178,7 @@ Suite load_suite(const std::string& path) {
   }
   if (const std::optional<XmlElement> runtime = root.child("runtime")) {
     const Parameter& p = *find_parameter("runtime");
-    apply(suite.base, p, parameter_value(path, runtime->line(), "<runtime>", p, runtime->text()));
+    apply(suite.base, p, parameter_value(p, runtime->text(), path, runtime->line(), "<runtime>"));
   }
   if (const std::optional<XmlElement> seed = root.child("seed")) {
     const std::string text = seed->text();
@@ -230,8 +220,8 @@ Suite load_suite(const std::string& path) {
       throw InputError(path, e.attribute_line("name"), name + " is set twice");
     }
     apply(suite.base, *p,
-          parameter_value(path, e.attribute_line("value"), name, *p,
-                          e.attribute("value").value_or("")));
+          parameter_value(*p, e.attribute("value").value_or(""), path, e.attribute_line("value"),
+                          name));
     last_set_line = e.line();
   }
   const auto env_elements = root.child("environments")->children();
@@ -296,11 +286,8 @@ std::vector<Setting> parse_settings(const std::vector<std::string>& sets,
     for (const Setting& s : out) {
       if (s.parameter == &p) throw InputError("", 0, std::string(p.name) + " is set twice");
     }
-    const std::optional<double> v = parse_finite(text);
-    if (!v || !within_bounds(p, *v)) {
-      throw InputError("", 0, label + " " + bounds_message(p, trim_xml_space(text)));
-    }
-    out.push_back({&p, std::move(label), text, *v});
+    const double v = parameter_value(p, text, "", 0, label);
+    out.push_back({&p, std::move(label), text, v});
   };
   if (runtime) add(*find_parameter("runtime"), "--runtime", *runtime);
   for (const std::string& set : sets) {

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "io/error.h"
+
 namespace scout::io {
 
 namespace {
@@ -76,6 +78,18 @@ std::string quote(std::string_view text) {
   if (shown.size() < text.size()) out += "…";
   out += '"';
   return out;
+}
+
+double parameter_value(const Parameter& p, std::string_view text, const std::string& file,
+                       long line, std::string_view label) {
+  const std::optional<double> v = parse_finite(text);
+  if (!v || !within_bounds(p, *v)) {
+    std::string message(label);
+    message += ' ';
+    message += bounds_message(p, trim_xml_space(text));
+    throw InputError(file, line, message);
+  }
+  return *v;
 }
 
 std::string resolve_beside(const std::string& referring_file, std::string_view target) {

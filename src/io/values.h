@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/sim/parameters.h"
+
 namespace scout::io {
 
 /// `text` without leading and trailing XML white space (space, tab, CR, LF).
@@ -25,6 +27,12 @@ std::optional<std::uint64_t> parse_uint64(std::string_view text);
 /// `text` in double quotes for an error message: at most 40 bytes (then "…"), control characters
 /// escaped, so the message stays one short line.
 std::string quote(std::string_view text);
+
+/// The value (user units) of scenario parameter `p` as written in `text`; throws InputError at
+/// `file`:`line` ("" and 0 for the command line) with `label` and bounds_message() when it is not
+/// a finite number within `p`'s bounds. Every way a parameter enters goes through here.
+double parameter_value(const Parameter& p, std::string_view text, const std::string& file,
+                       long line, std::string_view label);
 
 /// A path named in `referring_file` (a config, suite or environment file), resolved against
 /// that file's folder.
