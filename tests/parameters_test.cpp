@@ -243,6 +243,11 @@ TEST(ParameterTable, SetRefusesUnknownNamesLikeTheSuite) {
   EXPECT_EQ(twice.err, "scout: error: runtime is set twice\n");
   const Outcome bare = run_scout({"run", dir.file("base.xml"), "--set", "robot.noise"});
   EXPECT_EQ(bare.err, "scout: error: --set must be NAME=VALUE, got \"robot.noise\"\n");
+  const Outcome start =
+      run_scout({"run", dir.file("base.xml"), "--set", "robot.start.x=0.5", "--runtime", "3"});
+  EXPECT_EQ(start.err,
+            "scout: error: the robot's footprint at the start pose leaves the environment (with "
+            "--runtime 3, --set robot.start.x=0.5)\n");
   const Outcome relation =
       run_scout({"run", dir.file("base.xml"), "--set", "behaviour.grid.minGran=3"});
   EXPECT_EQ(relation.err,

@@ -271,6 +271,14 @@ namespace {
     if (s.parameter == d.parameter) label = s.label;
   }
   std::string message = d.describe(label);
+  if (d.sentence && !settings.empty()) {
+    std::string given;
+    for (const Setting& s : settings) {
+      given += given.empty() ? " (with " : ", ";
+      given += s.label == "--runtime" ? s.label + " " + s.text : s.label + "=" + s.text;
+    }
+    message += given + ")";
+  }
   if (d.environment && !environment.empty()) {
     message = "environment " + quote(environment) + ": " + message;
   }
