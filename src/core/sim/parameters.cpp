@@ -231,7 +231,7 @@ std::string ParameterDefect::describe(std::string_view label) const {
   return out;
 }
 
-std::vector<ParameterDefect> validate(const ScenarioSpec& spec) {
+std::vector<ParameterDefect> validate(const ScenarioSpec& spec, const Environment* built) {
   std::vector<ParameterDefect> out;
   for (const Parameter& p : kParameters) {
     const std::optional<double> v = p.get(spec);
@@ -262,7 +262,11 @@ std::vector<ParameterDefect> validate(const ScenarioSpec& spec) {
                              format_number(g.min_gran) + "\"",
                          false, true));
   }
-  const auto built = build_environment(env);
+  std::shared_ptr<const Environment> fresh;
+  if (built == nullptr) {
+    fresh = build_environment(env);
+    built = fresh.get();
+  }
   if (const std::optional<std::string> why = start_pose_defect(*built, spec.robot, spec.start)) {
     out.push_back(defect("robot.start.x", *why, true, true));
   }

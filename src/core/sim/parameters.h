@@ -10,6 +10,8 @@
 
 namespace scout {
 
+class Environment;
+
 /// The largest magnitude of any length, rate, noise or coordinate a scenario may hold: it keeps
 /// every later computation finite (docs/config.md).
 inline constexpr double kMaxMagnitude = 1e6;
@@ -102,7 +104,8 @@ struct ParameterDefect {
 
 /// Everything wrong with `spec`'s parameters: each bound, then the relations between them
 /// (minGran ≤ startGran, the grid's cell cap over the environment, the start pose free). Empty
-/// when the scenario is valid. Relations are checked only when every bound holds.
-std::vector<ParameterDefect> validate(const ScenarioSpec& spec);
+/// when the scenario is valid. Relations are checked only when every bound holds. The start pose
+/// is checked in `built` when given (spec.environment already built), else in a fresh build.
+std::vector<ParameterDefect> validate(const ScenarioSpec& spec, const Environment* built = nullptr);
 
 }  // namespace scout

@@ -34,10 +34,12 @@ std::optional<std::string> start_pose_defect(const Environment& env, const Robot
 }
 
 namespace {
-/// The spec, after the checks every later member initialiser relies on.
-std::shared_ptr<const ScenarioSpec> checked(std::shared_ptr<const ScenarioSpec> spec) {
-  SCOUT_CHECK(spec != nullptr);
-  SCOUT_CHECK(validate(*spec).empty());  // the io layer refused anything invalid before
+/// The spec, after the checks every later member initialiser relies on. The environment is the
+/// one built from it, so the start pose is checked without building it again for every test.
+std::shared_ptr<const ScenarioSpec> checked(std::shared_ptr<const ScenarioSpec> spec,
+                                            const Environment* env) {
+  SCOUT_CHECK(spec != nullptr && env != nullptr);
+  SCOUT_CHECK(validate(*spec, env).empty());  // the io layer refused anything invalid before
   return spec;
 }
 
@@ -52,7 +54,7 @@ std::unique_ptr<Strategy> make_strategy(const ScenarioSpec& spec) {
 
 Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
                        std::shared_ptr<const Environment> env, std::uint64_t seed)
-    : spec_(checked(std::move(spec))),
+    : spec_(checked(std::move(spec), env.get())),
       env_(std::move(env)),
       seed_(seed),
       dt_(1.0 / spec_->step_rate),
