@@ -226,11 +226,11 @@ TEST(BatchCli, BadInputIsOneLineAndExitTwo) {
   expect_one_line_error(run_scout({"batch", suite, "--db", dir.file("x.db"), "--shard", "2/2"}),
                         "--shard must be K/N");
   expect_one_line_error(run_scout({"batch", suite, "--db", dir.file("x.db"), "--jobs", "0"}),
-                        "--jobs must be 1 to 1024");
+                        "--jobs: must be an integer from 1 to 1024, got \"0\"");
   expect_one_line_error(run_scout({"batch", suite, "--db", dir.file("x.db"), "--runtime", "nan"}),
                         "--runtime");
   expect_one_line_error(run_scout({"batch", suite, "--db", dir.file("x.db"), "--tests", "0"}),
-                        "--tests must be");
+                        "--tests: must be an integer from 1 to 1000000000, got \"0\"");
   expect_one_line_error(run_scout({"batch", suite}), "--db is required");
   write_file(dir.file("bad.xml"),
              "<suite>\n<base file=\"" + source_path("configs/example.xml") +

@@ -148,5 +148,32 @@ TEST(Hardening, AnElementWithTooManyAttributesIsRefusedBeforeParsing) {
   EXPECT_EQ(o.err.find("attributes; at most"), std::string::npos) << o.err;
 }
 
+TEST(Hardening, CommandLineIntegersAreDecimalWithExactRanges) {
+  const std::string config = source_path("configs/example.xml");
+  const auto refused = [&](const std::vector<std::string>& args, const std::string& message) {
+    const auto o = run_scout(args);
+    EXPECT_EQ(o.exit_code, 2) << args.back();
+    EXPECT_EQ(o.err, "scout: error: " + message + "\n");
+  };
+  refused({"run", config, "--json", "--seed", "-1"},
+          "--seed: must be an integer from 0 to 18446744073709551615, got \"-1\"");
+  refused({"run", config, "--json", "--seed", "18446744073709551616"},
+          "--seed: must be an integer from 0 to 18446744073709551615, got "
+          "\"18446744073709551616\"");
+  refused({"run", config, "--json", "--seed", "0x10"},
+          "--seed: must be an integer from 0 to 18446744073709551615, got \"0x10\"");
+  refused({"batch", config, "--db", "/nonexistent/x.db", "--tests", "-3"},
+          "--tests: must be an integer from 1 to 1000000000, got \"-3\"");
+  refused({"run", config, "--json", "--runtime", "1e10"},
+          "--runtime must be a finite number > 0 and ≤ 1000000000, got \"1e10\"");
+  // "010" is ten, as in a config, not octal eight.
+  const auto ten = run_scout({"run", config, "--json", "--runtime", "1", "--seed", "10"});
+  const auto padded = run_scout({"run", config, "--json", "--runtime", "1", "--seed", "010"});
+  const auto eight = run_scout({"run", config, "--json", "--runtime", "1", "--seed", "8"});
+  ASSERT_EQ(ten.exit_code, 0) << ten.err;
+  EXPECT_EQ(padded.out, ten.out);
+  EXPECT_NE(eight.out, ten.out);
+}
+
 }  // namespace
 }  // namespace scout

@@ -125,11 +125,13 @@ Subcommand add_batch(CLI::App& app) {
   cmd->add_option("CONFIG_OR_SUITE", opt->input, "suite file (<suite>) or config file (<root>)")
       ->required();
   cmd->add_option("--db", opt->db, "results database (SQLite), created when missing")->required();
-  cmd->add_option("--jobs", opt->jobs, "worker threads (default: every available core)");
+  cmd->add_option("--jobs", opt->jobs, "worker threads (default: every available core)")
+      ->transform(decimal(1, 1024));
   cmd->add_option("--shard", opt->shard,
                   "K/N: only every N-th test from K (0-based); default: from "
                   "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set, else all tests");
-  cmd->add_option("--tests", opt->tests, "tests per (environment, strategy), overriding the suite");
+  cmd->add_option("--tests", opt->tests, "tests per (environment, strategy), overriding the suite")
+      ->transform(decimal(1, io::kMaxTests));
   cmd->add_option("--runtime", opt->runtime, "simulated seconds per test, overriding the suite");
   cmd->add_option("--set", opt->sets,
                   "NAME=VALUE: set a scenario parameter after the suite's own <set>s "

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "io/error.h"
+#include "io/values.h"
 
 namespace scout::cli {
 
@@ -19,6 +20,22 @@ struct Subcommand {
 /// A usage error found after parsing: reported like a bad flag (exit 2).
 [[noreturn]] inline void usage_error(const std::string& message) {
   throw io::InputError("", 0, message);
+}
+
+/// A CLI11 transform that checks an option's value is a decimal integer in [lo, hi], the way the config
+/// loader reads integers (io::parse_int64): no sign tricks, octal or hex ("010" is ten, "0x10"
+/// and "-1" for a count are refused), exact range. It rewrites the value in canonical form so
+/// CLI11's own conversion cannot read it differently.
+inline CLI::Validator decimal(std::uint64_t lo, std::uint64_t hi) {
+  const std::string range = "an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const std::optional<std::uint64_t> v = io::parse_uint64(text);
+        if (!v || *v < lo || *v > hi) return "must be " + range + ", got " + io::quote(text);
+        text = std::to_string(*v);
+        return "";
+      },
+      "INT", "decimal");
 }
 
 Subcommand add_run(CLI::App& app);

@@ -7,9 +7,9 @@
 #include <optional>
 
 #include "cli/command.h"
-#include "stats/ranking.h"
 #include "report/rank_output.h"
 #include "report/stats_csv.h"
+#include "stats/ranking.h"
 
 namespace scout::cli {
 namespace {

@@ -153,8 +153,10 @@ Subcommand add_run(CLI::App& app) {
       "appends a line per test to the config's <results> file.");
   cmd->add_option("CONFIG", opt->config, "configuration file (XML)")->required();
   cmd->add_flag("--headless", opt->headless, "no viewer, even when a display is present");
-  cmd->add_option("--seed", opt->seed, "base seed (default: the config's, else 1)");
-  cmd->add_option("--test", opt->test, "run only test I (0-based)");
+  cmd->add_option("--seed", opt->seed, "base seed (default: the config's, else 1)")
+      ->transform(decimal(0, UINT64_MAX));
+  cmd->add_option("--test", opt->test, "run only test I (0-based)")
+      ->transform(decimal(0, io::kMaxTests - 1));
   cmd->add_option("--runtime", opt->runtime, "simulated seconds per test (overrides the config)");
   cmd->add_option("--set", opt->sets,
                   "NAME=VALUE: set a scenario parameter, as a suite's <set> (repeatable; "

@@ -127,10 +127,14 @@ Subcommand add_slurm(CLI::App& app) {
       "Print an sbatch script that runs a suite as a Slurm job array: task K runs shard K/N "
       "into DIR/task-K.db (DIR is created); merge them afterwards with scout merge.");
   cmd->add_option("SUITE", opt->suite, "suite file (or config file)")->required();
-  cmd->add_option("--array", opt->array, "number of array tasks (shards)")->required();
+  cmd->add_option("--array", opt->array, "number of array tasks (shards)")
+      ->transform(decimal(1, 1'000'000))
+      ->required();
   cmd->add_option("--db-dir", opt->db_dir, "folder for the tasks' databases and logs")->required();
-  cmd->add_option("--jobs", opt->jobs, "threads per task (its --cpus-per-task; default 1)");
-  cmd->add_option("--tests", opt->tests, "passed on to scout batch");
+  cmd->add_option("--jobs", opt->jobs, "threads per task (its --cpus-per-task; default 1)")
+      ->transform(decimal(1, 1024));
+  cmd->add_option("--tests", opt->tests, "passed on to scout batch")
+      ->transform(decimal(1, io::kMaxTests));
   cmd->add_option("--runtime", opt->runtime, "passed on to scout batch");
   cmd->add_option("--set", opt->sets, "NAME=VALUE, passed on to scout batch (repeatable)")
       ->take_all()

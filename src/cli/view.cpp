@@ -74,8 +74,10 @@ Subcommand add_view(CLI::App& app) {
       "the speed, F5 restarts, N goes to the next test, F12 saves a screenshot; right-click for "
       "the menu of overlays and their keys. See docs/viewer.md.");
   cmd->add_option("CONFIG", opt->config, "configuration file (XML)")->required();
-  cmd->add_option("--seed", opt->seed, "base seed (default: the config's, else 1)");
-  cmd->add_option("--test", opt->test, "start at test I (0-based)");
+  cmd->add_option("--seed", opt->seed, "base seed (default: the config's, else 1)")
+      ->transform(decimal(0, UINT64_MAX));
+  cmd->add_option("--test", opt->test, "start at test I (0-based)")
+      ->transform(decimal(0, io::kMaxTests - 1));
   cmd->add_option("--runtime", opt->runtime, "simulated seconds per test (overrides the config)");
   cmd->add_option("--set", opt->sets,
                   "NAME=VALUE: set a scenario parameter, as a suite's <set> (repeatable; "
