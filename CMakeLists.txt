@@ -64,6 +64,7 @@ endfunction()
 
 add_subdirectory(src/core)
 add_subdirectory(src/io)
+add_subdirectory(src/results)
 add_subdirectory(src/eval)
 add_subdirectory(src/report)
 if(SCOUT_BUILD_VIEWER)

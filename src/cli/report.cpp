@@ -41,9 +41,9 @@ Subcommand add_report(CLI::App& app) {
   return {cmd, [o] {
             report::ReportInput input;
             input.source = o->db;
-            input.rows = report::read_runs(o->db);
+            input.runs = report::read_runs(o->db);
             input.suites = report::read_suites(o->db);
-            std::fprintf(stderr, "scout report: %zu tests from %s\n", input.rows.size(),
+            std::fprintf(stderr, "scout report: %zu tests from %s\n", input.runs.rows.size(),
                          o->db.c_str());
             const auto files = report::write_report(input, o->out);
             std::printf("%s/report.md: %zu files written to %s\n", o->out.c_str(), files.size(),

@@ -11,10 +11,10 @@
 #include "core/sim/simulation.h"
 #include "io/atomic_file.h"
 #include "io/config.h"
-#include "io/json.h"
 #include "io/map.h"
 #include "io/results_file.h"
 #include "io/trace.h"
+#include "results/json.h"
 #ifdef SCOUT_HAVE_VIEWER
 #include "viewer/viewer.h"
 #endif
@@ -32,31 +32,6 @@ struct RunOptions {
   std::string map_out;
   bool json = false;
 };
-
-/// SPEC 4's one-line JSON summary of a finished test.
-std::string result_json(const Simulation& sim) {
-  const RunMetrics& m = sim.metrics();
-  std::string s = R"({"completeness":)";
-  io::append_number(s, m.completeness);
-  s += R"(,"accuracy":)";
-  io::append_number(s, m.accuracy);
-  s += R"(,"early_exit":)";
-  io::append_bool(s, m.early_exit);
-  s += R"(,"exit_time":)";
-  io::append_number(s, m.early_exit ? std::optional<double>(m.exit_time) : std::nullopt);
-  s += R"(,"sim_time":)";
-  io::append_number(s, m.sim_time);
-  s += R"(,"steps":)";
-  io::append_number(s, m.steps);
-  s += R"(,"collisions":)";
-  io::append_number(s, m.collisions);
-  s += R"(,"path_length":)";
-  io::append_number(s, m.path_length);
-  s += R"(,"seed":)";
-  io::append_number(s, sim.seed());
-  s += "}";
-  return s;
-}
 
 int run_command(const RunOptions& opt) {
   io::Config config = io::load_config(opt.config);
@@ -124,7 +99,9 @@ int run_command(const RunOptions& opt) {
     const RunMetrics& m = sim.metrics();
     if (!results.empty()) io::append_line(results, io::results_line(m));
     if (opt.json) {
-      std::printf("%s\n", result_json(sim).c_str());
+      RunRecord record = record_of(m);
+      record.seed = sim.seed();
+      std::printf("%s\n", results::run_json(record).c_str());
     } else {
       char exit[64] = "";
       if (m.early_exit) std::snprintf(exit, sizeof exit, ", stuck at %.3f s", m.exit_time);

@@ -400,22 +400,13 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
             Simulation sim(scenarios[item->pair],
                            environments[item->pair / suite.strategies.size()], seed);
             while (!sim.finished()) sim.step();
-            const RunMetrics& m = sim.metrics();
-            RunRow row;
+            RunRow row = record_of(sim.metrics());
             row.suite = suite.name;
             row.environment = spec.environment.name;
             row.strategy = spec.strategy;
             row.test = item->test;
             row.seed = seed;
             row.runtime = spec.runtime;
-            row.sim_time = m.sim_time;
-            row.completeness = m.completeness;
-            row.accuracy = m.accuracy;
-            row.early_exit = m.early_exit;
-            if (m.early_exit) row.exit_time = m.exit_time;
-            row.steps = static_cast<std::int64_t>(m.steps);
-            row.collisions = static_cast<std::int64_t>(m.collisions);
-            row.path_length = m.path_length;
             row.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
             if (!writer.push(std::move(row))) break;
             ++finished;

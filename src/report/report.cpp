@@ -86,12 +86,11 @@ std::string stats_table(const std::vector<stats::PairStats>& group) {
   return md;
 }
 
-std::string leads_table(const std::vector<stats::PairStats>& group,
-                        const std::vector<stats::RunRow>& rows) {
+std::string leads_table(const std::vector<stats::PairStats>& group, const stats::Runs& runs) {
   std::string md =
       "| criterion | best | runner-up | test | p | Mann–Whitney p | lead significant (α = 0.05) "
       "|\n|---|---|---|---|---:|---:|---|\n";
-  for (const stats::Lead& l : stats::leads(group, rows)) {
+  for (const stats::Lead& l : stats::leads(group, runs)) {
     std::string verdict;
     if (l.second.empty()) {
       verdict = "— (one strategy)";
@@ -134,8 +133,8 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
     throw io::InputError(out_dir, 0, "cannot create the output directory");
   }
   const fs::path dir(out_dir);
-  const std::vector<stats::PairStats> per_env = stats::summarise(input.rows);
-  const std::vector<stats::PairStats> combined = stats::summarise_combined(input.rows);
+  const std::vector<stats::PairStats> per_env = stats::summarise(input.runs);
+  const std::vector<stats::PairStats> combined = stats::summarise_combined(input.runs);
   std::vector<std::string> environments;
   for (const stats::PairStats& s : per_env) {
     if (std::find(environments.begin(), environments.end(), s.environment) == environments.end()) {
@@ -147,6 +146,8 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
 
   std::vector<std::string> written;
   std::set<std::string> stems;
+  const std::size_t completeness = input.runs.column("c").value();
+  const std::size_t accuracy = input.runs.column("a").value();
   // environment empty: every environment pooled.
   const auto scatter = [&](const std::string& title, const std::string& name,
                            const std::string& environment) {
@@ -154,10 +155,13 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
     for (const std::string& st : strategies) {
       ScatterSeries s{st, {}, {}};
       for (const stats::RunRow& r : environment.empty()
-                                        ? stats::select_strategy(input.rows, st)
-                                        : stats::select(input.rows, environment, st)) {
-        s.x.push_back(r.completeness);
-        s.y.push_back(r.accuracy);
+                                        ? stats::select_strategy(input.runs.rows, st)
+                                        : stats::select(input.runs.rows, environment, st)) {
+        const std::optional<double>& c = r.values.at(completeness);
+        const std::optional<double>& a = r.values.at(accuracy);
+        if (!c || !a) continue;
+        s.x.push_back(*c);
+        s.y.push_back(*a);
       }
       series.push_back(std::move(s));
     }
@@ -207,7 +211,7 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
   std::string suites;
   for (const std::string& s : input.suites) suites += (suites.empty() ? "" : ", ") + s;
   md += "Database `" + input.source + "`" + (suites.empty() ? "" : ", suite " + suites) + ": " +
-        std::to_string(input.rows.size()) + " tests, " + std::to_string(environments.size()) +
+        std::to_string(input.runs.rows.size()) + " tests, " + std::to_string(environments.size()) +
         " environment" + (environments.size() == 1 ? "" : "s") + ", " +
         std::to_string(strategies.size()) + " strateg" + (strategies.size() == 1 ? "y" : "ies") +
         ".\n\n";
@@ -222,11 +226,11 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
   for (std::size_t i = 0; i < environments.size(); ++i) {
     const std::vector<stats::PairStats> group = of_environment(per_env, environments[i]);
     md += "## Environment " + cell(environments[i]) + "\n\n" + stats_table(group) + "\n" +
-          leads_table(group, input.rows) + "\n![" + cell(environments[i]) +
+          leads_table(group, input.runs) + "\n![" + cell(environments[i]) +
           ": completeness vs accuracy](" + env_stems[i] + ".png)\n\n";
   }
   md += "## All environments combined\n\nEvery test of a strategy pooled (thesis Table 5.4).\n\n" +
-        stats_table(combined) + "\n" + leads_table(combined, input.rows) +
+        stats_table(combined) + "\n" + leads_table(combined, input.runs) +
         "\n![All environments: completeness vs accuracy](" + combined_stem + ".png)\n\n";
   md +=
       "## Early exits\n\n![Tests that exited early](early-exits.png)\n\n"

@@ -11,7 +11,7 @@ namespace scout::report {
 struct ReportInput {
   std::string source;               ///< the database path, named in the report
   std::vector<std::string> suites;  ///< suite names found in it
-  std::vector<stats::RunRow> rows;
+  stats::Runs runs;                 ///< the statistics' input, one row per test
 };
 
 /// Writes the report into `out_dir` (created if missing): the figures (scatter-*.svg/png per

@@ -3,16 +3,24 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/run_record.h"
 #include "core/stats/summary.h"
 
 namespace scout::report {
 
-/// Reads the `runs` table of a results database (SPEC 5.3), ordered by environment, strategy
-/// and test. Throws io::InputError(path, 0, …) when the file is missing or not a database, has
-/// no `runs` table or lacks a column, has no rows, or holds an invalid value (a completeness or
-/// accuracy outside [0, 1] or not a number, early_exit not 0/1, exit_time NULL for an early exit
-/// or set for a complete one, a negative or non-finite exit time).
-std::vector<stats::RunRow> read_runs(const std::string& path);
+/// The statistics' input from run records: one column per summarised field of `schema`, in
+/// schema order (key and summary as the schema says), numbers as doubles and NULL as missing.
+stats::Runs stats_input(const std::vector<RunRecord>& records,
+                        const RunSchema& schema = run_schema());
+
+/// Reads the `runs` table of a results database (docs/evaluation.md) as the statistics' input,
+/// ordered by environment, strategy and test: the summarised fields and the flags they depend
+/// on, checked by the results database's reader. Throws io::InputError(path, 0, …) when the
+/// file is missing or not a database, has no `runs` table or lacks a column, has no rows, or
+/// holds an invalid value (a completeness or accuracy outside [0, 1] or not a number,
+/// early_exit not 0/1, exit_time NULL for an early exit or set for a complete one, a negative
+/// or non-finite exit time).
+stats::Runs read_runs(const std::string& path, const RunSchema& schema = run_schema());
 
 /// The distinct suite names of the `runs` table, sorted.
 std::vector<std::string> read_suites(const std::string& path);

@@ -77,40 +77,105 @@ double parse_number(const std::string& text, const char* name, const std::string
   return v;
 }
 
-}  // namespace
-
-std::string format_stats_csv(const std::vector<stats::PairStats>& stats) {
-  std::string out = std::string(kStatsHeader) + "\n";
-  for (const stats::PairStats& s : stats) {
-    out += field(s.environment) + "," + field(s.strategy) + "," + std::to_string(s.n) + "," +
-           number(s.c_mean) + "," + number(s.c_var) + "," + number(s.a_mean) + "," +
-           number(s.a_var) + "," + (s.e_mean ? number(*s.e_mean) : "") + "," + number(s.e_frac) +
-           "\n";
+std::vector<const RunField*> summarised(const RunSchema& schema) {
+  std::vector<const RunField*> out;
+  for (const RunField& f : schema) {
+    if (f.summary != Summary::none) out.push_back(&f);
   }
   return out;
 }
 
-std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std::string& path) {
+/// The CSV columns of one summarised field.
+std::vector<std::string> columns_of(const RunField& f) {
+  switch (f.summary) {
+    case Summary::mean_ci:
+      return {f.key + "_mean", f.key + "_var"};
+    case Summary::fraction:
+      return {f.key + "_frac"};
+    case Summary::censored_time:
+      return {f.key + "_mean", f.key + "_frac"};
+    case Summary::none:
+      break;
+  }
+  return {};
+}
+
+std::string optional_number(const std::optional<double>& v) {
+  return v ? number(*v) : std::string();
+}
+
+}  // namespace
+
+std::string stats_header(const RunSchema& schema) {
+  std::string out = "environment,strategy,n";
+  for (const RunField* f : summarised(schema)) {
+    for (const std::string& c : columns_of(*f)) out += "," + c;
+  }
+  return out;
+}
+
+std::string format_stats_csv(const std::vector<stats::PairStats>& stats, const RunSchema& schema) {
+  const std::vector<const RunField*> fields = summarised(schema);
+  std::string out = stats_header(schema) + "\n";
+  for (const stats::PairStats& s : stats) {
+    out += field(s.environment) + "," + field(s.strategy) + "," + std::to_string(s.n);
+    for (const RunField* f : fields) {
+      const stats::FieldStats* fs = s.field(f->key);
+      const stats::FieldStats none;
+      const stats::FieldStats& v = fs != nullptr ? *fs : none;
+      const auto append = [&out](const std::string& text) {
+        out += ',';
+        out += text;
+      };
+      switch (f->summary) {
+        case Summary::mean_ci:
+          append(optional_number(v.mean));
+          append(number(v.var));
+          break;
+        case Summary::fraction:
+          append(number(v.frac));
+          break;
+        case Summary::censored_time:
+          append(optional_number(v.mean));
+          append(number(v.frac));
+          break;
+        case Summary::none:
+          break;
+      }
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std::string& path,
+                                              const RunSchema& schema) {
+  const std::vector<const RunField*> fields = summarised(schema);
+  const std::string header = stats_header(schema);
+  std::size_t width = 3;
+  for (const RunField* f : fields) width += columns_of(*f).size();
   std::istringstream in(text);
   std::string line;
   long n = 0;
-  bool header = false;
+  bool seen_header = false;
   std::vector<stats::PairStats> out;
   std::set<std::pair<std::string, std::string>> seen;
   while (std::getline(in, line)) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    if (!header) {
-      if (line != kStatsHeader) {
-        throw io::InputError(path, n, std::string("expected the header \"") + kStatsHeader + "\"");
+    if (!seen_header) {
+      if (line != header) {
+        throw io::InputError(path, n, "expected the header \"" + header + "\"");
       }
-      header = true;
+      seen_header = true;
       continue;
     }
     const std::vector<std::string> f = split(line, path, n);
-    if (f.size() != 9) {
-      throw io::InputError(path, n, "expected 9 fields, found " + std::to_string(f.size()));
+    if (f.size() != width) {
+      throw io::InputError(
+          path, n,
+          "expected " + std::to_string(width) + " fields, found " + std::to_string(f.size()));
     }
     stats::PairStats s;
     s.environment = f[0];
@@ -130,26 +195,59 @@ std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std
       }
       s.n = count;
     }
-    s.c_mean = parse_number(f[3], "c_mean", path, n);
-    s.c_var = parse_number(f[4], "c_var", path, n);
-    s.a_mean = parse_number(f[5], "a_mean", path, n);
-    s.a_var = parse_number(f[6], "a_var", path, n);
-    if (!f[7].empty()) s.e_mean = parse_number(f[7], "e_mean", path, n);
-    s.e_frac = parse_number(f[8], "e_frac", path, n);
-    if (s.c_var < 0 || s.a_var < 0) throw io::InputError(path, n, "a variance is negative");
-    if (s.e_frac < 0 || s.e_frac > 1) {
-      throw io::InputError(path, n, "e_frac must be a fraction in [0, 1], not " + f[8]);
+    std::size_t i = 3;
+    for (const RunField* field_of : fields) {
+      const std::vector<std::string> names = columns_of(*field_of);
+      stats::FieldStats v;
+      v.key = field_of->key;
+      const auto read = [&](std::size_t k) {
+        return parse_number(f[i + k], names[k].c_str(), path, n);
+      };
+      const auto fraction = [&](std::size_t k) {
+        const double x = read(k);
+        if (x < 0 || x > 1) {
+          throw io::InputError(path, n,
+                               names[k] + " must be a fraction in [0, 1], not " + f[i + k]);
+        }
+        return x;
+      };
+      switch (field_of->summary) {
+        case Summary::mean_ci:
+          v.summary = stats::Summary::mean_ci;
+          if (!f[i].empty() || !field_of->nullable) v.mean = read(0);
+          v.var = read(1);
+          if (v.var < 0) throw io::InputError(path, n, "a variance is negative");
+          v.count = v.mean ? s.n : 0;
+          break;
+        case Summary::fraction:
+          v.summary = stats::Summary::fraction;
+          v.frac = fraction(0);
+          v.count = s.n;
+          break;
+        case Summary::censored_time:
+          v.summary = stats::Summary::censored_time;
+          if (!f[i].empty()) v.mean = read(0);
+          v.frac = fraction(1);
+          if (v.mean && *v.mean < 0) throw io::InputError(path, n, names[0] + " is negative");
+          if (v.mean.has_value() != (v.frac > 0)) {
+            throw io::InputError(path, n,
+                                 v.mean ? names[0] + " is set but " + names[1] + " is 0"
+                                        : names[0] + " is empty but " + names[1] + " is not 0");
+          }
+          v.count = static_cast<int>(std::lround(v.frac * s.n));
+          break;
+        case Summary::none:
+          break;
+      }
+      i += names.size();
+      s.fields.push_back(std::move(v));
     }
-    if (s.e_mean && *s.e_mean < 0) throw io::InputError(path, n, "e_mean is negative");
-    if (s.e_mean.has_value() != (s.e_frac > 0)) {
-      throw io::InputError(
-          path, n,
-          s.e_mean ? "e_mean is set but e_frac is 0" : "e_mean is empty but e_frac is not 0");
-    }
-    s.early_exits = static_cast<int>(std::lround(s.e_frac * s.n));
+    stats::set_criteria(s);
     out.push_back(std::move(s));
   }
-  if (!header) throw io::InputError(path, 1, "empty file: expected the statistics header");
+  if (!seen_header) {
+    throw io::InputError(path, 1, "empty file: expected the statistics header");
+  }
   if (out.empty()) throw io::InputError(path, n, "no statistics rows after the header");
   // Complete: every environment has a row for every strategy.
   std::vector<std::string> environments;

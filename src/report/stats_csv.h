@@ -3,24 +3,29 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/run_record.h"
 #include "core/stats/summary.h"
 
 namespace scout::report {
 
-/// The header of the statistics table (SPEC 5.4).
-inline constexpr const char* kStatsHeader =
-    "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac";
+/// The header of the statistics table (docs/statistics.md): environment, strategy, n, then the
+/// columns of each summarised field of `schema` in schema order (KEY_mean and KEY_var for a
+/// mean, KEY_frac for a fraction, KEY_mean and KEY_frac for a censored time).
+std::string stats_header(const RunSchema& schema = run_schema());
 
 /// The statistics table as CSV text: the header, then one line per pair with numbers in their
-/// shortest round-trip form, e_mean empty when there was no early exit. Names holding a comma,
-/// quote or line break are quoted (RFC 4180).
-std::string format_stats_csv(const std::vector<stats::PairStats>& stats);
+/// shortest round-trip form, a mean empty when there was no value (e_mean with no early exit).
+/// Names holding a comma, quote or line break are quoted (RFC 4180).
+std::string format_stats_csv(const std::vector<stats::PairStats>& stats,
+                             const RunSchema& schema = run_schema());
 
-/// Parses a statistics table. Checks the header, nine fields per line, n a positive integer,
-/// finite numbers, variances ≥ 0, e_frac in [0, 1], e_mean ≥ 0 and empty exactly when e_frac is
-/// 0, no duplicate (environment, strategy), and a complete table (every environment has the same
-/// strategies). Blank lines are skipped. Throws io::InputError(path, line, …).
-std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std::string& path);
+/// Parses a statistics table. Checks the header, the number of fields per line, n a positive
+/// integer, finite numbers, variances ≥ 0, fractions in [0, 1], a censored time's mean ≥ 0 and
+/// empty exactly when its fraction is 0, no duplicate (environment, strategy), and a complete
+/// table (every environment has the same strategies). Blank lines are skipped. Throws
+/// io::InputError(path, line, …).
+std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std::string& path,
+                                              const RunSchema& schema = run_schema());
 
 /// Reads and parses the file at `path`.
 std::vector<stats::PairStats> read_stats_csv(const std::string& path);

@@ -8,6 +8,7 @@
 #include "core/behaviour/behaviour.h"
 #include "core/detector/detector.h"
 #include "core/robot/robot.h"
+#include "core/sim/run_record.h"
 #include "core/sim/scenario.h"
 #include "core/sim/stuck.h"
 #include "core/strategy/strategy.h"
@@ -36,19 +37,6 @@ struct StepRecord {
   bool fix = false;           ///< The beam hit a beacon: belief fixed and the path smoothed.
   double completeness = 0.0;  ///< The grid's feedback after the step (SPEC 2.6).
   double accuracy = 0.0;
-};
-
-/// The metrics of a run so far (SPEC 2.10).
-struct RunMetrics {
-  std::uint64_t steps = 0;
-  std::uint64_t collisions = 0;  ///< Moves undone.
-  double path_length = 0.0;      ///< True distance travelled, units.
-  double sim_time = 0.0;         ///< Seconds simulated.
-  double completeness = 0.0;     ///< The grid's, after the last step.
-  double accuracy = 0.0;
-  std::uint64_t fixes = 0;  ///< Beacon fixes.
-  bool early_exit = false;  ///< The robot was declared stuck (SPEC 2.9) and the test ended.
-  double exit_time = 0.0;   ///< When it was declared, seconds (meaningful when early_exit).
 };
 
 /// One test: the mutable state of a run (true pose, beam phase, random streams, strategy state,

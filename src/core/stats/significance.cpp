@@ -9,24 +9,20 @@
 namespace scout::stats {
 namespace {
 
-std::vector<double> column(const std::vector<RunRow>& rows, Criterion c) {
+/// The values a criterion is tested on: the present values of its column (c_…, a_…, e_mean),
+/// or whether each test's value is present (e_frac).
+std::vector<double> column(const Runs& runs, const std::vector<RunRow>& rows, Criterion c) {
+  const std::string_view name = criterion_name(c);
+  const std::string key(name.substr(0, name.find('_')));
+  const std::optional<std::size_t> index = runs.column(key);
+  SCOUT_CHECK(index.has_value());
   std::vector<double> out;
   for (const RunRow& r : rows) {
-    switch (c) {
-      case Criterion::c_mean:
-      case Criterion::c_var:
-        out.push_back(r.completeness);
-        break;
-      case Criterion::a_mean:
-      case Criterion::a_var:
-        out.push_back(r.accuracy);
-        break;
-      case Criterion::e_mean:
-        if (r.early_exit) out.push_back(r.exit_time);
-        break;
-      case Criterion::e_frac:
-        out.push_back(r.early_exit ? 1.0 : 0.0);
-        break;
+    const std::optional<double>& v = r.values.at(*index);
+    if (c == Criterion::e_frac) {
+      out.push_back(v ? 1.0 : 0.0);
+    } else if (v) {
+      out.push_back(*v);
     }
   }
   return out;
@@ -34,7 +30,7 @@ std::vector<double> column(const std::vector<RunRow>& rows, Criterion c) {
 
 }  // namespace
 
-std::vector<Lead> leads(const std::vector<PairStats>& stats, const std::vector<RunRow>& rows) {
+std::vector<Lead> leads(const std::vector<PairStats>& stats, const Runs& runs) {
   std::vector<Lead> out;
   for (const Criterion c : kCriteria) {
     Lead lead;
@@ -64,11 +60,11 @@ std::vector<Lead> leads(const std::vector<PairStats>& stats, const std::vector<R
       out.push_back(lead);
       continue;
     }
-    const std::vector<RunRow> rb = rows_of(rows, best);
-    const std::vector<RunRow> rs = rows_of(rows, second);
+    const std::vector<RunRow> rb = rows_of(runs.rows, best);
+    const std::vector<RunRow> rs = rows_of(runs.rows, second);
     SCOUT_CHECK(static_cast<int>(rb.size()) == best.n && static_cast<int>(rs.size()) == second.n);
-    const std::vector<double> xb = column(rb, c);
-    const std::vector<double> xs = column(rs, c);
+    const std::vector<double> xb = column(runs, rb, c);
+    const std::vector<double> xs = column(runs, rs, c);
     std::optional<TestResult> result;
     switch (c) {
       case Criterion::c_mean:

@@ -31,7 +31,7 @@ inline constexpr double kAlpha = 0.05;
 /// leader, the runner-up and the test of the difference between them on the raw rows. Means
 /// use Welch's t-test, variances the Brown–Forsythe test, e_mean Welch's t-test on the exit
 /// times (both need ≥ 2 early exits), e_frac Fisher's exact test. `stats` are the group's pairs
-/// (from summarise or summarise_combined) and `rows` all rows (rows_of() picks each pair's).
-std::vector<Lead> leads(const std::vector<PairStats>& stats, const std::vector<RunRow>& rows);
+/// (from summarise or summarise_combined) and `runs` all rows (rows_of() picks each pair's).
+std::vector<Lead> leads(const std::vector<PairStats>& stats, const Runs& runs);
 
 }  // namespace scout::stats

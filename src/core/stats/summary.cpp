@@ -23,37 +23,43 @@ Interval wilson_interval(int k, int n) {
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
-PairStats pair_stats(const std::string& environment, const std::string& strategy,
-                     const std::vector<RunRow>& rows) {
-  SCOUT_CHECK(!rows.empty());
-  std::vector<double> c;
-  std::vector<double> a;
-  std::vector<double> e;
+FieldStats field_stats(const Column& column, std::size_t index, const std::vector<RunRow>& rows) {
+  FieldStats f;
+  f.key = column.key;
+  f.summary = column.summary;
+  std::vector<double> present;
+  int nonzero = 0;
   for (const RunRow& r : rows) {
-    c.push_back(r.completeness);
-    a.push_back(r.accuracy);
-    if (r.early_exit) e.push_back(r.exit_time);
+    const std::optional<double>& v = r.values.at(index);
+    if (!v) continue;
+    present.push_back(*v);
+    if (*v != 0.0) ++nonzero;
   }
+  const int n = static_cast<int>(rows.size());
+  f.count = static_cast<int>(present.size());
+  if (column.summary != Summary::fraction && !present.empty()) {
+    const MeanVar mv = mean_var(present);
+    f.mean = mv.mean;
+    f.var = mv.var;
+    f.ci = mean_interval(mv, f.count);
+  }
+  const int k = column.summary == Summary::fraction ? nonzero : f.count;
+  f.frac = static_cast<double>(k) / n;
+  f.frac_ci = wilson_interval(k, n);
+  return f;
+}
+
+PairStats pair_stats(const std::string& environment, const std::string& strategy,
+                     const std::vector<Column>& columns, const std::vector<RunRow>& rows) {
+  SCOUT_CHECK(!rows.empty());
   PairStats s;
   s.environment = environment;
   s.strategy = strategy;
   s.n = static_cast<int>(rows.size());
-  const MeanVar cm = mean_var(c);
-  const MeanVar am = mean_var(a);
-  s.c_mean = cm.mean;
-  s.c_var = cm.var;
-  s.a_mean = am.mean;
-  s.a_var = am.var;
-  s.c_ci = mean_interval(cm, s.n);
-  s.a_ci = mean_interval(am, s.n);
-  s.early_exits = static_cast<int>(e.size());
-  s.e_frac = static_cast<double>(s.early_exits) / s.n;
-  s.e_frac_ci = wilson_interval(s.early_exits, s.n);
-  if (!e.empty()) {
-    const MeanVar em = mean_var(e);
-    s.e_mean = em.mean;
-    s.e_ci = mean_interval(em, s.early_exits);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i].summary != Summary::none) s.fields.push_back(field_stats(columns[i], i, rows));
   }
+  set_criteria(s);
   return s;
 }
 
@@ -103,32 +109,63 @@ std::vector<RunRow> rows_of(const std::vector<RunRow>& rows, const PairStats& s)
   return s.pooled ? select_strategy(rows, s.strategy) : select(rows, s.environment, s.strategy);
 }
 
-std::vector<PairStats> summarise(const std::vector<RunRow>& rows) {
+std::optional<std::size_t> Runs::column(const std::string& key) const {
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i].key == key) return i;
+  }
+  return std::nullopt;
+}
+
+const FieldStats* PairStats::field(const std::string& key) const {
+  for (const FieldStats& f : fields) {
+    if (f.key == key) return &f;
+  }
+  return nullptr;
+}
+
+void set_criteria(PairStats& s) {
+  if (const FieldStats* c = s.field("c")) {
+    s.c_mean = c->mean.value_or(0.0);
+    s.c_var = c->var;
+    s.c_ci = c->ci;
+  }
+  if (const FieldStats* a = s.field("a")) {
+    s.a_mean = a->mean.value_or(0.0);
+    s.a_var = a->var;
+    s.a_ci = a->ci;
+  }
+  if (const FieldStats* e = s.field("e")) {
+    s.e_mean = e->mean;
+    s.e_ci = e->ci;
+    s.e_frac = e->frac;
+    s.e_frac_ci = e->frac_ci;
+    s.early_exits = e->count;
+  }
+}
+
+std::vector<PairStats> summarise(const Runs& runs) {
   std::vector<std::string> environments;
   std::vector<std::string> strategies;
-  for (const RunRow& r : rows) {
+  for (const RunRow& r : runs.rows) {
     add_unique(environments, r.environment);
     add_unique(strategies, r.strategy);
   }
   std::vector<PairStats> out;
   for (const std::string& e : environments) {
     for (const std::string& s : strategies) {
-      std::vector<RunRow> pair;
-      for (const RunRow& r : rows) {
-        if (r.environment == e && r.strategy == s) pair.push_back(r);
-      }
-      if (!pair.empty()) out.push_back(pair_stats(e, s, pair));
+      std::vector<RunRow> pair = select(runs.rows, e, s);
+      if (!pair.empty()) out.push_back(pair_stats(e, s, runs.columns, pair));
     }
   }
   return out;
 }
 
-std::vector<PairStats> summarise_combined(const std::vector<RunRow>& rows) {
+std::vector<PairStats> summarise_combined(const Runs& runs) {
   std::vector<std::string> strategies;
-  for (const RunRow& r : rows) add_unique(strategies, r.strategy);
+  for (const RunRow& r : runs.rows) add_unique(strategies, r.strategy);
   std::vector<PairStats> out;
   for (const std::string& s : strategies) {
-    out.push_back(pair_stats(kCombined, s, select_strategy(rows, s)));
+    out.push_back(pair_stats(kCombined, s, runs.columns, select_strategy(runs.rows, s)));
     out.back().pooled = true;
   }
   return out;

@@ -6,15 +6,37 @@
 
 namespace scout::stats {
 
-/// One test's outcome as the statistics need it (a row of the results database, SPEC 5.3).
+/// How a column is summarised (docs/statistics.md).
+enum class Summary {
+  none,           ///< Not summarised.
+  mean_ci,        ///< Mean, sample variance, 95 % CI: CSV columns KEY_mean, KEY_var.
+  fraction,       ///< Fraction of tests with a non-zero value: KEY_frac.
+  censored_time,  ///< A time that may be missing (not reached): mean of the present values,
+                  ///< KEY_mean, and the fraction present, KEY_frac.
+};
+
+/// One column of the statistics' input.
+struct Column {
+  std::string name;  ///< e.g. "completeness"
+  std::string key;   ///< prefix of its statistics columns, e.g. "c"
+  Summary summary = Summary::none;
+};
+
+/// One test's outcome as the statistics need it: values[i] belongs to column i of its Runs
+/// (none for a missing value: a time not reached, a column the test's database lacked).
 struct RunRow {
   std::string environment;
   std::string strategy;
   int test = 0;
-  double completeness = 0.0;
-  double accuracy = 0.0;
-  bool early_exit = false;
-  double exit_time = 0.0;  ///< s; meaningful only when early_exit
+  std::vector<std::optional<double>> values;
+};
+
+/// The statistics' input: columns and one row per test.
+struct Runs {
+  std::vector<Column> columns;
+  std::vector<RunRow> rows;
+  /// The index of the column with `key`, if any.
+  std::optional<std::size_t> column(const std::string& key) const;
 };
 
 /// A closed interval [low, high].
@@ -23,7 +45,20 @@ struct Interval {
   double high = 0.0;
 };
 
-/// The statistics of one (environment, strategy) pair (SPEC 6, thesis Tables 5.1–5.4).
+/// The summary of one column over a pair's tests.
+struct FieldStats {
+  std::string key;
+  Summary summary = Summary::none;
+  int count = 0;               ///< values present
+  std::optional<double> mean;  ///< of the present values; none when there are none
+  double var = 0.0;            ///< sample variance (n − 1); 0 for fewer than two values
+  std::optional<Interval> ci;  ///< 95 % Student-t interval of the mean; none for count < 2
+  double frac = 0.0;           ///< fraction / fraction present, of the pair's n tests
+  Interval frac_ci;            ///< 95 % Wilson score interval of frac
+};
+
+/// The statistics of one (environment, strategy) pair (SPEC 6, thesis Tables 5.1–5.4). The
+/// thesis's criteria (c_…, a_…, e_…) are the summaries of the columns keyed "c", "a" and "e".
 struct PairStats {
   std::string environment;
   std::string strategy;
@@ -41,7 +76,15 @@ struct PairStats {
   std::optional<Interval> e_ci;
   Interval e_frac_ci;   ///< 95 % Wilson score interval of e_frac
   bool pooled = false;  ///< all environments pooled (summarise_combined)
+  /// Every summarised column's summary, in column order (the statistics CSV's columns).
+  std::vector<FieldStats> fields;
+  /// The summary of the column keyed `key`, or nullptr.
+  const FieldStats* field(const std::string& key) const;
 };
+
+/// Sets the thesis's criteria of `s` (c_mean … e_frac, the CIs, early_exits) from its fields
+/// keyed "c", "a" and "e"; those absent leave their members as they are.
+void set_criteria(PairStats& s);
 
 /// The environment name of pooled statistics (Table 5.4).
 inline constexpr const char* kCombined = "combined";
@@ -59,11 +102,11 @@ std::optional<Interval> mean_interval(const MeanVar& mv, int n);
 
 /// Statistics of `rows`, one entry per (environment, strategy) pair in order of first
 /// appearance of the environment, then of the strategy.
-std::vector<PairStats> summarise(const std::vector<RunRow>& rows);
+std::vector<PairStats> summarise(const Runs& runs);
 
 /// Statistics per strategy over all environments pooled, with environment kCombined; strategies
 /// in order of first appearance.
-std::vector<PairStats> summarise_combined(const std::vector<RunRow>& rows);
+std::vector<PairStats> summarise_combined(const Runs& runs);
 
 /// The rows of one (environment, strategy) pair.
 std::vector<RunRow> select(const std::vector<RunRow>& rows, const std::string& environment,

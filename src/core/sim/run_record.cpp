@@ -1,0 +1,120 @@
+#include "core/sim/run_record.h"
+
+#include <algorithm>
+
+namespace scout {
+namespace {
+
+/// A field stored in a member of RunRecord (or of its RunMetrics) of type T (bool, double,
+/// std::int64_t, std::uint64_t, std::string).
+template <typename T, typename Of>
+RunField member(std::string name, FieldType type, std::string unit, T Of::*m, std::string doc) {
+  RunField f;
+  f.name = std::move(name);
+  f.type = type;
+  f.unit = std::move(unit);
+  f.doc = std::move(doc);
+  f.get = [m](const RunRecord& r) { return FieldValue(r.*m); };
+  f.set = [m](RunRecord& r, const FieldValue& v) {
+    if (const T* x = std::get_if<T>(&v)) r.*m = *x;
+  };
+  return f;
+}
+
+RunField summarised(RunField f, Summary summary, std::string key) {
+  f.summary = summary;
+  f.key = std::move(key);
+  return f;
+}
+
+RunField bounded(RunField f, std::optional<double> min, std::optional<double> max) {
+  f.min = min;
+  f.max = max;
+  return f;
+}
+
+RunField no_json(RunField f) {
+  f.json = false;
+  return f;
+}
+
+RunSchema make_schema() {
+  using enum FieldType;
+  // NULL unless the robot was declared stuck: the record's own exit_time is meaningful only then.
+  const RunField exit_time{
+      .name = "exit_time",
+      .type = real,
+      .unit = "s",
+      .nullable = true,
+      .summary = Summary::censored_time,
+      .key = "e",
+      .json = true,
+      .since = 1,
+      .min = 0.0,
+      .max = std::nullopt,
+      .present_iff = "early_exit",
+      .present_doc = "an early exit",
+      .doc = "when the robot was declared stuck; NULL unless early_exit",
+      .get =
+          [](const RunRecord& r) { return r.early_exit ? FieldValue(r.exit_time) : FieldValue(); },
+      .set =
+          [](RunRecord& r, const FieldValue& v) {
+            if (const double* x = std::get_if<double>(&v)) r.exit_time = *x;
+          },
+  };
+
+  return {
+      no_json(member("suite", text, "", &RunRecord::suite, "the suite's name")),
+      no_json(member("environment", text, "", &RunRecord::environment, "the environment's name")),
+      no_json(member("strategy", text, "", &RunRecord::strategy, "the strategy's name")),
+      no_json(member("test", integer, "", &RunRecord::test, "the test's index, from 0")),
+      no_json(member("runtime", real, "s", &RunRecord::runtime, "configured simulated seconds")),
+      summarised(bounded(member("completeness", real, "", &RunRecord::completeness,
+                                "fraction of the map believed explored"),
+                         0.0, 1.0),
+                 Summary::mean_ci, "c"),
+      summarised(bounded(member("accuracy", real, "", &RunRecord::accuracy,
+                                "mean certainty of the explored cells"),
+                         0.0, 1.0),
+                 Summary::mean_ci, "a"),
+      member("early_exit", boolean, "", &RunRecord::early_exit,
+             "the robot was declared stuck and the test ended early"),
+      exit_time,
+      member("sim_time", real, "s", &RunRecord::sim_time, "seconds simulated"),
+      member("steps", unsigned_integer, "", &RunRecord::steps, "steps simulated"),
+      member("collisions", unsigned_integer, "", &RunRecord::collisions, "moves undone"),
+      member("path_length", real, "units", &RunRecord::path_length, "true distance travelled"),
+      member("seed", unsigned_integer, "", &RunRecord::seed,
+             "the test's seed (stored as the signed 64-bit integer with the same bits)"),
+      no_json(member("wall_seconds", real, "s", &RunRecord::wall_seconds,
+                     "wall-clock time of the test")),
+  };
+}
+
+}  // namespace
+
+const RunSchema& run_schema() {
+  static const RunSchema schema = make_schema();
+  return schema;
+}
+
+int schema_version(const RunSchema& schema) {
+  int version = 1;
+  for (const RunField& f : schema) version = std::max(version, f.since);
+  return version;
+}
+
+const RunField* find_field(const RunSchema& schema, std::string_view name) {
+  for (const RunField& f : schema) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+RunRecord record_of(const RunMetrics& metrics) {
+  RunRecord r;
+  static_cast<RunMetrics&>(r) = metrics;
+  return r;
+}
+
+}  // namespace scout

@@ -1,0 +1,91 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+// The run record: what one test produced, described once (docs/evaluation.md, "How to add a
+// metric"). `--json`, the results database's `runs` table, its readers, the statistics' input and
+// the statistics CSV are all derived from run_schema().
+
+namespace scout {
+
+/// The metrics of a run so far (docs/model.md, "Metrics"): what the simulation computes.
+struct RunMetrics {
+  std::uint64_t steps = 0;
+  std::uint64_t collisions = 0;  ///< Moves undone.
+  double path_length = 0.0;      ///< True distance travelled, units.
+  double sim_time = 0.0;         ///< Seconds simulated.
+  double completeness = 0.0;     ///< The grid's, after the last step.
+  double accuracy = 0.0;
+  std::uint64_t fixes = 0;  ///< Beacon fixes.
+  bool early_exit = false;  ///< The robot was declared stuck and the test ended.
+  double exit_time = 0.0;   ///< When it was declared, seconds (meaningful when early_exit).
+};
+
+/// One test's record: which test it was, its metrics, and how long it took.
+struct RunRecord : RunMetrics {
+  std::string suite;
+  std::string environment;
+  std::string strategy;
+  std::int64_t test = 0;
+  std::uint64_t seed = 0;
+  double runtime = 0.0;  ///< Configured seconds per test.
+  double wall_seconds = 0.0;
+};
+
+/// How a field is stored: SQLite INTEGER (integer, unsigned, boolean), REAL or TEXT.
+enum class FieldType { integer, unsigned_integer, real, boolean, text };
+
+/// How the statistics summarise a field (docs/statistics.md).
+enum class Summary {
+  none,           ///< Not summarised.
+  mean_ci,        ///< Mean, sample variance and 95 % CI: CSV columns KEY_mean, KEY_var.
+  fraction,       ///< Fraction of tests where it is true: CSV column KEY_frac.
+  censored_time,  ///< A time that may not be reached (NULL): mean of the reached ones, KEY_mean,
+                  ///< and fraction reached, KEY_frac.
+};
+
+/// One value of a field: nothing (NULL), or a value of the field's type.
+using FieldValue =
+    std::variant<std::monostate, std::int64_t, std::uint64_t, double, bool, std::string>;
+
+/// One field of the run record.
+struct RunField {
+  std::string name;  ///< JSON key and database column.
+  FieldType type = FieldType::real;
+  std::string unit;       ///< "s", "units", "" for a pure number.
+  bool nullable = false;  ///< May be NULL (JSON null).
+  Summary summary = Summary::none;
+  std::string key;   ///< Prefix of the statistics CSV columns (when summarised).
+  bool json = true;  ///< Part of `scout run --json`.
+  int since = 1;     ///< Schema version that added the column (docs/evaluation.md, "Versions").
+  std::optional<double> min;  ///< Bounds a reader checks (numbers).
+  std::optional<double> max;
+  std::string present_iff;  ///< A boolean field: this one is non-NULL exactly when that is true.
+  std::string present_doc;  ///< What that boolean means, for messages ("an early exit").
+  std::string doc;          ///< One line for docs/evaluation.md.
+  std::function<FieldValue(const RunRecord&)> get;
+  std::function<void(RunRecord&, const FieldValue&)> set;  ///< Ignores NULL.
+};
+
+/// An ordered list of fields: the order of `--json` keys and of a new database's columns.
+using RunSchema = std::vector<RunField>;
+
+/// Scout's run record.
+const RunSchema& run_schema();
+
+/// The highest `since` of `schema`: the database version it writes.
+int schema_version(const RunSchema& schema);
+
+/// The field called `name`, or nullptr.
+const RunField* find_field(const RunSchema& schema, std::string_view name);
+
+/// A record of a finished test's metrics (identity and wall time left empty).
+RunRecord record_of(const RunMetrics& metrics);
+
+}  // namespace scout
