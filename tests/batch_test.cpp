@@ -34,7 +34,7 @@ std::vector<std::string> rows_of(const std::string& db_path) {
                   r.suite.c_str(), r.environment.c_str(), r.strategy.c_str(),
                   static_cast<long long>(r.test), static_cast<unsigned long long>(r.seed),
                   r.runtime, r.sim_time, r.completeness, r.accuracy, r.early_exit ? 1 : 0,
-                  r.exit_time.value_or(-1.0), static_cast<long long>(r.steps),
+                  r.early_exit ? r.exit_time : -1.0, static_cast<long long>(r.steps),
                   static_cast<long long>(r.collisions), r.path_length);
     out.emplace_back(buf);
   }
@@ -133,11 +133,14 @@ TEST(BatchCli, RowsMatchScoutRunOfTheSameConfig) {
     EXPECT_EQ(j["seed"].get<std::uint64_t>(), r.seed);
     EXPECT_EQ(j["completeness"].get<double>(), r.completeness);
     EXPECT_EQ(j["accuracy"].get<double>(), r.accuracy);
-    EXPECT_EQ(j["steps"].get<std::int64_t>(), r.steps);
-    EXPECT_EQ(j["collisions"].get<std::int64_t>(), r.collisions);
+    EXPECT_EQ(j["steps"].get<std::uint64_t>(), r.steps);
+    EXPECT_EQ(j["collisions"].get<std::uint64_t>(), r.collisions);
     EXPECT_EQ(j["path_length"].get<double>(), r.path_length);
     EXPECT_EQ(j["early_exit"].get<bool>(), r.early_exit);
-    EXPECT_EQ(j["exit_time"].is_null(), !r.exit_time.has_value());
+    EXPECT_EQ(j["exit_time"].is_null(), !r.early_exit);
+    if (r.early_exit) {
+      EXPECT_EQ(j["exit_time"].get<double>(), r.exit_time);
+    }
   }
 }
 

@@ -25,7 +25,7 @@ std::string key(const RunRow& r) {
                 r.suite.c_str(), r.environment.c_str(), r.strategy.c_str(),
                 static_cast<long long>(r.test), static_cast<unsigned long long>(r.seed), r.runtime,
                 r.sim_time, r.completeness, r.accuracy, r.early_exit ? 1 : 0,
-                r.exit_time.value_or(-1.0), static_cast<long long>(r.steps),
+                r.early_exit ? r.exit_time : -1.0, static_cast<long long>(r.steps),
                 static_cast<long long>(r.collisions), r.path_length);
   return buf;
 }
@@ -95,9 +95,11 @@ TEST_F(Batch, RowsAreEachTestsOwnRunWhateverTheJobs) {
     while (!sim.finished()) sim.step();
     EXPECT_EQ(r.completeness, sim.metrics().completeness);
     EXPECT_EQ(r.accuracy, sim.metrics().accuracy);
-    EXPECT_EQ(r.steps, std::int64_t(sim.metrics().steps));
+    EXPECT_EQ(r.steps, sim.metrics().steps);
     EXPECT_EQ(r.early_exit, sim.metrics().early_exit);
-    EXPECT_EQ(r.exit_time.has_value(), sim.metrics().early_exit);
+    if (r.early_exit) {
+      EXPECT_EQ(r.exit_time, sim.metrics().exit_time);
+    }
     EXPECT_EQ(r.suite, "unit");
     EXPECT_EQ(r.runtime, 8.0);
   }

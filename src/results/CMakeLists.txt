@@ -11,7 +11,3 @@ add_library(scout_results STATIC ${results_sources})
 target_link_libraries(scout_results PUBLIC scout_io PRIVATE SQLite::SQLite3 scout_flags)
 
 scout_add_tests(scout_results_tests SOURCES ${results_tests} LIBS scout_results SQLite::SQLite3)
-if(TARGET scout_results_tests)
-  target_compile_definitions(scout_results_tests PRIVATE
-                             SCOUT_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
-endif()

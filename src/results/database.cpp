@@ -133,6 +133,33 @@ std::string runs_ddl(const RunSchema& schema) {
   return s + "  PRIMARY KEY (environment, strategy, test)\n);\n";
 }
 
+std::string schema_markdown(const RunSchema& schema) {
+  std::string s =
+      "| column | type | unit | NULL | statistics | since | meaning |\n"
+      "|---|---|---|---|---|---:|---|\n";
+  for (const RunField& f : schema) {
+    std::string summary = "—";
+    switch (f.summary) {
+      case Summary::mean_ci:
+        summary = "mean, variance, CI (`" + f.key + "_mean`, `" + f.key + "_var`)";
+        break;
+      case Summary::fraction:
+        summary = "fraction (`" + f.key + "_frac`)";
+        break;
+      case Summary::censored_time:
+        summary = "censored time (`" + f.key + "_mean`, `" + f.key + "_frac`)";
+        break;
+      case Summary::none:
+        break;
+    }
+    const char* type = f.type == FieldType::boolean ? "INTEGER 0/1" : sql_type(f.type);
+    s += "| `" + f.name + "` | " + type + " | " + (f.unit.empty() ? "—" : f.unit) + " | " +
+         (f.nullable ? "yes" : "no") + " | " + summary + " | " + std::to_string(f.since) + " | " +
+         f.doc + (f.json ? "" : " (not in `--json`)") + " |\n";
+  }
+  return s;
+}
+
 Statement::Statement(sqlite3* db, const std::string& file, const char* sql) : db_(db), file_(file) {
   if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
     fail(db, file, "cannot read the database");
@@ -188,7 +215,7 @@ int Statement::type(int column) const {
 }
 
 ResultsDb::ResultsDb(std::string path, Mode mode, const RunSchema& schema)
-    : path_(std::move(path)), schema_(&schema) {
+    : path_(std::move(path)), schema_(schema) {
   std::error_code ec;
   if (mode == Mode::read_only && !fs::is_regular_file(path_, ec)) {
     throw DbError(path_, "no such database file");
@@ -275,13 +302,13 @@ void ResultsDb::read_columns() {
 }
 
 void ResultsDb::migrate(int from) {
-  const int to = schema_version(*schema_);
+  const int to = schema_version(schema_);
   try {
     exec("BEGIN IMMEDIATE");
     try {
       // Each version adds the schema's fields of that version (docs/evaluation.md, "Versions").
       for (int v = from + 1; v <= to; ++v) {
-        for (const RunField& f : *schema_) {
+        for (const RunField& f : schema_) {
           if (f.since != v) continue;
           if (std::find(columns_.begin(), columns_.end(), f.name) != columns_.end()) continue;
           exec(("ALTER TABLE runs ADD COLUMN " + column_definition(f, true)).c_str());
@@ -342,7 +369,7 @@ void ResultsDb::set_meta(const Meta& meta) {
 void ResultsDb::insert(const std::vector<RunRecord>& rows) {
   std::vector<std::string> names;
   std::string params;
-  for (const RunField& f : *schema_) {
+  for (const RunField& f : schema_) {
     names.push_back(f.name);
     params += (params.empty() ? "?" : ", ?") + std::to_string(names.size());
   }
@@ -352,7 +379,7 @@ void ResultsDb::insert(const std::vector<RunRecord>& rows) {
     Statement s(db_, path_, sql.c_str());
     for (const RunRecord& r : rows) {
       int index = 1;
-      for (const RunField& f : *schema_) {
+      for (const RunField& f : schema_) {
         bind_value(s, index, f, f.get(r));
         ++index;
       }
@@ -367,7 +394,7 @@ void ResultsDb::insert(const std::vector<RunRecord>& rows) {
 }
 
 std::vector<RunRecord> ResultsDb::rows(const std::vector<std::string>& fields) {
-  const RunSchema& schema = *schema_;
+  const RunSchema& schema = schema_;
   // The fields to read: the identity first (for messages), then the others in schema order.
   std::vector<const RunField*> read;
   for (const char* name : {"environment", "strategy", "test"})

@@ -59,6 +59,10 @@ class Statement {
 /// The `CREATE TABLE runs` statement of `schema`.
 std::string runs_ddl(const RunSchema& schema = run_schema());
 
+/// The Markdown table of the `runs` columns of `schema` (docs/evaluation.md holds it; a test checks
+/// that it does).
+std::string schema_markdown(const RunSchema& schema = run_schema());
+
 /// One connection to a results database. Not thread-safe: each thread opens its own.
 class ResultsDb {
  public:
@@ -102,7 +106,7 @@ class ResultsDb {
   void read_columns();
 
   std::string path_;
-  const RunSchema* schema_;
+  RunSchema schema_;
   sqlite3* db_ = nullptr;
   int version_ = 0;
   std::vector<std::string> columns_;

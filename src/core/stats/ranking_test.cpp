@@ -8,6 +8,33 @@
 namespace scout::stats {
 namespace {
 
+/// One test's thesis outcome, as the tests write it.
+struct Outcome {
+  std::string environment;
+  std::string strategy;
+  int test = 0;
+  double completeness = 0.0;
+  double accuracy = 0.0;
+  bool early_exit = false;
+  double exit_time = 0.0;
+};
+
+/// The statistics' input of `outcomes`: completeness, accuracy and the censored exit time.
+Runs runs_of(const std::vector<Outcome>& outcomes) {
+  Runs runs;
+  runs.columns = {{"completeness", "c", Summary::mean_ci},
+                  {"accuracy", "a", Summary::mean_ci},
+                  {"exit_time", "e", Summary::censored_time}};
+  for (const Outcome& o : outcomes) {
+    runs.rows.push_back({o.environment,
+                         o.strategy,
+                         o.test,
+                         {o.completeness, o.accuracy,
+                          o.early_exit ? std::optional<double>(o.exit_time) : std::nullopt}});
+  }
+  return runs;
+}
+
 using Values = std::vector<std::optional<double>>;
 
 TEST(StatsRanking, TiesShareTheBestRankAndTheNextSkips) {
@@ -76,14 +103,14 @@ TEST(StatsRanking, IncompleteTableIsABug) {
 }
 
 TEST(StatsSignificance, ClearLeadIsSignificantTieIsNot) {
-  std::vector<RunRow> rows;
+  std::vector<Outcome> rows;
   for (int i = 0; i < 30; ++i) {
     const double d = (i % 5) * 0.01;
     rows.push_back({"e", "good", i, 0.50 + d, 0.8 + d, i < 3, 30.0 + i});
     rows.push_back({"e", "bad", i, 0.20 + 3 * d, 0.8 + d, i < 20, 60.0 + (i % 7)});
   }
-  const std::vector<PairStats> stats = summarise(rows);
-  const std::vector<Lead> l = leads(stats, rows);
+  const std::vector<PairStats> stats = summarise(runs_of(rows));
+  const std::vector<Lead> l = leads(stats, runs_of(rows));
   ASSERT_EQ(l.size(), 6u);
   EXPECT_EQ(l[0].best, "good");
   EXPECT_EQ(l[0].second, "bad");

@@ -9,10 +9,37 @@
 namespace scout::stats {
 namespace {
 
+/// One test's thesis outcome, as the tests write it.
+struct Outcome {
+  std::string environment;
+  std::string strategy;
+  int test = 0;
+  double completeness = 0.0;
+  double accuracy = 0.0;
+  bool early_exit = false;
+  double exit_time = 0.0;
+};
+
+/// The statistics' input of `outcomes`: completeness, accuracy and the censored exit time.
+Runs runs_of(const std::vector<Outcome>& outcomes) {
+  Runs runs;
+  runs.columns = {{"completeness", "c", Summary::mean_ci},
+                  {"accuracy", "a", Summary::mean_ci},
+                  {"exit_time", "e", Summary::censored_time}};
+  for (const Outcome& o : outcomes) {
+    runs.rows.push_back({o.environment,
+                         o.strategy,
+                         o.test,
+                         {o.completeness, o.accuracy,
+                          o.early_exit ? std::optional<double>(o.exit_time) : std::nullopt}});
+  }
+  return runs;
+}
+
 /// Generated rows: three environments × three strategies, with values on a coarse lattice so
 /// that ties are common; strategy "never" never exits early, pair (e3, solo) has one test.
-std::vector<RunRow> generated_rows() {
-  std::vector<RunRow> rows;
+std::vector<Outcome> generated_rows() {
+  std::vector<Outcome> rows;
   std::uint64_t state = 12345;
   const auto next = [&state] {  // a small LCG: the test's own numbers, not the product's RNG
     state = state * 6364136223846793005ull + 1442695040888963407ull;
@@ -22,8 +49,8 @@ std::vector<RunRow> generated_rows() {
     for (const char* strategy : {"alpha", "never", "solo"}) {
       const int n = std::string(env) == "e3" && std::string(strategy) == "solo" ? 1 : 25;
       for (int i = 0; i < n; ++i) {
-        RunRow r{env,   strategy, i, std::round(next() * 20) / 20, std::round(next() * 40) / 40,
-                 false, 0.0};
+        Outcome r{env,   strategy, i, std::round(next() * 20) / 20, std::round(next() * 40) / 40,
+                  false, 0.0};
         if (std::string(strategy) != "never" && next() < 0.4) {
           r.early_exit = true;
           r.exit_time = std::round(next() * 120);
@@ -38,7 +65,7 @@ std::vector<RunRow> generated_rows() {
 /// The second implementation: Σx and Σx² in long double, variance (Σx² − (Σx)²/n)/(n − 1).
 struct Naive {
   long double n = 0, c = 0, c2 = 0, a = 0, a2 = 0, e = 0, e2 = 0, k = 0;
-  void add(const RunRow& r) {
+  void add(const Outcome& r) {
     n += 1;
     c += r.completeness;
     c2 += static_cast<long double>(r.completeness) * r.completeness;
@@ -73,14 +100,14 @@ void expect_matches(const PairStats& s, const Naive& x) {
 }
 
 TEST(StatsSummary, MatchesNaiveSumsPerPairAndCombined) {
-  const std::vector<RunRow> rows = generated_rows();
+  const std::vector<Outcome> rows = generated_rows();
   std::map<std::pair<std::string, std::string>, Naive> naive;
   std::map<std::string, Naive> pooled;
-  for (const RunRow& r : rows) {
+  for (const Outcome& r : rows) {
     naive[{r.environment, r.strategy}].add(r);
     pooled[r.strategy].add(r);
   }
-  const std::vector<PairStats> stats = summarise(rows);
+  const std::vector<PairStats> stats = summarise(runs_of(rows));
   ASSERT_EQ(stats.size(), 9u);
   EXPECT_EQ(stats[0].environment, "e1");
   EXPECT_EQ(stats[0].strategy, "alpha");
@@ -90,7 +117,7 @@ TEST(StatsSummary, MatchesNaiveSumsPerPairAndCombined) {
     SCOPED_TRACE(s.environment + "/" + s.strategy);
     expect_matches(s, naive[{s.environment, s.strategy}]);
   }
-  const std::vector<PairStats> combined = summarise_combined(rows);
+  const std::vector<PairStats> combined = summarise_combined(runs_of(rows));
   ASSERT_EQ(combined.size(), 3u);
   for (const PairStats& s : combined) {
     SCOPED_TRACE(s.strategy);
@@ -101,8 +128,8 @@ TEST(StatsSummary, MatchesNaiveSumsPerPairAndCombined) {
 }
 
 TEST(StatsSummary, SingleTestHasZeroVarianceAndNoInterval) {
-  const std::vector<RunRow> rows = {{"e", "s", 0, 0.25, 0.75, true, 42.0}};
-  const PairStats s = summarise(rows).at(0);
+  const std::vector<Outcome> rows = {{"e", "s", 0, 0.25, 0.75, true, 42.0}};
+  const PairStats s = summarise(runs_of(rows)).at(0);
   EXPECT_EQ(s.n, 1);
   EXPECT_EQ(s.c_mean, 0.25);
   EXPECT_EQ(s.c_var, 0.0);
@@ -116,9 +143,9 @@ TEST(StatsSummary, SingleTestHasZeroVarianceAndNoInterval) {
 
 TEST(StatsSummary, ConfidenceIntervalUsesPublishedTQuantile) {
   // Eleven values 0, 0.1, …, 1.0: mean 0.5, s² = 0.11, df 10 with t_{0.975} = 2.228 (table).
-  std::vector<RunRow> rows;
+  std::vector<Outcome> rows;
   for (int i = 0; i <= 10; ++i) rows.push_back({"e", "s", i, i / 10.0, 0.5, i == 3, 7.0});
-  const PairStats s = summarise(rows).at(0);
+  const PairStats s = summarise(runs_of(rows)).at(0);
   EXPECT_NEAR(s.c_var, 0.11, 1e-15);
   ASSERT_TRUE(s.c_ci.has_value());
   const double half = 2.228 * std::sqrt(0.11 / 11);
