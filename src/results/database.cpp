@@ -243,10 +243,6 @@ ResultsDb::ResultsDb(std::string path, Mode mode, const RunSchema& schema)
     read_columns();
     // A database made before versions has user_version 0 and is version 1.
     version_ = columns_.empty() ? 0 : std::max(1, stamped);
-    if (mode == Mode::create) {
-      exec("PRAGMA journal_mode=WAL");
-      exec("PRAGMA synchronous=NORMAL");
-    }
   } catch (const DbError& e) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -276,6 +272,8 @@ ResultsDb::ResultsDb(std::string path, Mode mode, const RunSchema& schema)
       } else if (version_ < known || stamped == 0) {
         migrate(version_);
       }
+      exec("PRAGMA journal_mode=WAL");
+      exec("PRAGMA synchronous=NORMAL");
       Statement check(db_, path_,
                       "SELECT count(*) FROM sqlite_master WHERE type='table' AND name IN ('runs', "
                       "'meta')");
@@ -322,8 +320,11 @@ void ResultsDb::migrate(int from) {
       throw;
     }
   } catch (const DbError& e) {
-    throw DbError(path_, "cannot migrate the results database from schema version " +
-                             std::to_string(from) + " to " + std::to_string(to) + ": " + e.what());
+    throw DbError(path_, (from < to ? "cannot migrate the results database from schema version " +
+                                          std::to_string(from) + " to " + std::to_string(to)
+                                    : "cannot record schema version " + std::to_string(to) +
+                                          " in the results database") +
+                             ": " + e.what());
   }
   version_ = to;
   read_columns();

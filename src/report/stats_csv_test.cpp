@@ -1,0 +1,76 @@
+// The statistics CSV derived from the run schema: today's header, and a test-only field reaching
+// its own columns.
+#include "report/stats_csv.h"
+
+#include <gtest/gtest.h>
+
+#include "io/error.h"
+#include "report/runs_db.h"
+
+namespace scout::report {
+namespace {
+
+/// Scout's schema and a test-only metric, summarised as a mean under key "t": twice the path.
+RunSchema extended() {
+  RunSchema schema = run_schema();
+  RunField f;
+  f.name = std::string("test_metric");
+  f.type = FieldType::real;
+  f.nullable = true;
+  f.summary = Summary::mean_ci;
+  f.key = std::string("t");
+  f.since = 2;
+  f.get = [](const RunRecord& r) { return FieldValue(2.0 * r.path_length); };
+  f.set = [](RunRecord&, const FieldValue&) {};
+  schema.push_back(std::move(f));
+  return schema;
+}
+
+RunRecord record(std::int64_t test, double completeness, double path, bool early) {
+  RunRecord r;
+  r.environment = "e";
+  r.strategy = "x";
+  r.test = test;
+  r.completeness = completeness;
+  r.accuracy = 0.5;
+  r.early_exit = early;
+  r.exit_time = early ? 30.0 : 0.0;
+  r.path_length = path;
+  return r;
+}
+
+TEST(StatsCsv, TheHeaderOfTheThesisTables) {
+  EXPECT_EQ(stats_header(), "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac");
+}
+
+TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {
+  const RunSchema schema = extended();
+  EXPECT_EQ(stats_header(schema),
+            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,t_mean,t_var");
+  // Paths 1, 2, 6: test_metric 2, 4, 12, mean 6, variance ((−4)² + (−2)² + 6²) / 2 = 28.
+  const std::vector<RunRecord> records = {record(0, 0.25, 1.0, false), record(1, 0.5, 2.0, true),
+                                          record(2, 0.75, 6.0, false)};
+  const stats::Runs runs = stats_input(records, schema);
+  ASSERT_EQ(runs.columns.size(), 4u);
+  EXPECT_EQ(runs.columns.back().name, "test_metric");
+  const std::vector<stats::PairStats> s = stats::summarise(runs);
+  ASSERT_EQ(s.size(), 1u);
+  const std::string csv = format_stats_csv(s, schema);
+  EXPECT_EQ(csv,
+            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,t_mean,t_var\n"
+            "e,x,3,0.5,0.0625,0.5,0,30,0.3333333333333333,6,28\n");
+  // Read back: the field's summary and the thesis criteria.
+  const std::vector<stats::PairStats> back = parse_stats_csv(csv, "stats.csv", schema);
+  ASSERT_EQ(back.size(), 1u);
+  const stats::FieldStats* t = back[0].field("t");
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->mean, 6.0);
+  EXPECT_EQ(t->var, 28.0);
+  EXPECT_EQ(back[0].c_mean, 0.5);
+  EXPECT_EQ(back[0].early_exits, 1);
+  // Scout's own schema does not know the column.
+  EXPECT_THROW(parse_stats_csv(csv, "stats.csv"), io::InputError);
+}
+
+}  // namespace
+}  // namespace scout::report
