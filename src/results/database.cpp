@@ -71,8 +71,8 @@ std::string expectation(const RunField& f) {
   return "a finite number";
 }
 
-/// Binds `v` of field `f` at `index`.
-void bind_value(Statement& s, int index, const RunField& f, const FieldValue& v) {
+/// Binds `v` at `index` (an unsigned integer as the signed one with the same bits).
+void bind_value(Statement& s, int index, const FieldValue& v) {
   if (std::holds_alternative<std::monostate>(v)) {
     s.bind_null(index);
   } else if (const auto* i = std::get_if<std::int64_t>(&v)) {
@@ -86,7 +86,6 @@ void bind_value(Statement& s, int index, const RunField& f, const FieldValue& v)
   } else {
     s.bind(index, std::get<std::string>(v));
   }
-  (void)f;
 }
 
 /// Reads column `c` as a value of `f`, checking it; throws DbError(path, where + why).
@@ -383,7 +382,7 @@ void ResultsDb::insert(const std::vector<RunRecord>& rows) {
     for (const RunRecord& r : rows) {
       int index = 1;
       for (const RunField& f : schema_) {
-        bind_value(s, index, f, f.get(r));
+        bind_value(s, index, f.get(r));
         ++index;
       }
       s.step();
