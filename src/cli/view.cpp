@@ -79,10 +79,9 @@ Subcommand add_view(CLI::App& app) {
   cmd->add_option("--test", opt->test, "start at test I (0-based)");
   cmd->add_option("--runtime", opt->runtime, "simulated seconds per test (overrides the config)");
   cmd->add_option("--overlays", opt->overlays,
-                  "overlays shown at start, comma-separated (robot,lidar,obstacles,beacons,"
-                  "overlay,collision,detector,ellipses,path,grid,mappings,vertices,tracker,"
-                  "quadrants,seek,debug,graph), or all, or none (default: the config's <default> "
-                  "and the graph)");
+                  ("overlays shown at start, comma-separated (" + viewer::overlay_names() +
+                   "), or all, or none (default: the config's <default> "
+                   "and the graph)"));
   cmd->add_option("--speed", opt->speed, "1, 2, 5, 10 or max (default 1; max with --at)");
   cmd->add_option("--at", opt->at,
                   "run to this simulated time, print the frame rate and real-time factor, exit");

@@ -1,12 +1,19 @@
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "core/strategy/strategy.h"
 #include "io/config.h"
 
 namespace scout::io {
 
 namespace {
-// The seed's Listing 1 with `<!ELEMENT`, real ATTLISTs and quadrantsV/seekV in default's
+// The seed's Listing 1 with `<!ELEMENT`, real ATTLISTs and its quadrantsV/seekV in default's
 // content model, plus Scout's optional extensions (see docs/config.md). Numbers are CDATA here
-// and checked by the loader, which also knows units, ranges and defaults.
-constexpr std::string_view kDtd =
+// and checked by the loader, which also knows units, ranges and defaults. The strategies' overlays
+// (their declared layers: trackerV, quadrantsV, seekV, …) come from the registry, between the
+// viewer's world overlays and debugV.
+constexpr std::string_view kHead =
     R"dtd(<!ELEMENT root (tests, seed?, stepRate?, stuckDistance?, stuckTime?, environment, robot,
   behaviour, display, results?)>
 <!ELEMENT tests (#PCDATA)>
@@ -57,31 +64,45 @@ constexpr std::string_view kDtd =
 <!ATTLIST display
   width CDATA #REQUIRED
   height CDATA #REQUIRED>
-<!ELEMENT default (robotV?, lidarV?, obstaclesV?, beaconsV?, overlayV?, collisionV?,
-  detectorV?, ellipsesV?, pathV?, gridV?, mappingsV?, verticesV?, trackerV?, quadrantsV?,
-  seekV?, debugV?)>
-<!ELEMENT robotV EMPTY>
-<!ELEMENT lidarV EMPTY>
-<!ELEMENT obstaclesV EMPTY>
-<!ELEMENT beaconsV EMPTY>
-<!ELEMENT overlayV EMPTY>
-<!ELEMENT collisionV EMPTY>
-<!ELEMENT detectorV EMPTY>
-<!ELEMENT ellipsesV EMPTY>
-<!ELEMENT pathV EMPTY>
-<!ELEMENT gridV EMPTY>
-<!ELEMENT mappingsV EMPTY>
-<!ELEMENT verticesV EMPTY>
-<!ELEMENT trackerV EMPTY>
-<!ELEMENT quadrantsV EMPTY>
-<!ELEMENT seekV EMPTY>
-<!ELEMENT debugV EMPTY>
-<!ELEMENT runtime (#PCDATA)>
 )dtd";
+
+/// The viewer's overlays before the strategies' layers in <default>, and after them.
+constexpr std::string_view kViewerOverlays[] = {"robot",   "lidar",     "obstacles", "beacons",
+                                                "overlay", "collision", "detector",  "ellipses",
+                                                "path",    "grid",      "mappings",  "vertices"};
+constexpr std::string_view kLastOverlays[] = {"debug"};
+
+constexpr std::string_view kTail = R"dtd(<!ELEMENT runtime (#PCDATA)>
+)dtd";
+
+std::string make_dtd() {
+  std::vector<std::string> names(std::begin(kViewerOverlays), std::end(kViewerOverlays));
+  for (const DrawLayer& l : strategy_layers()) names.push_back(l.name);
+  names.insert(names.end(), std::begin(kLastOverlays), std::end(kLastOverlays));
+  std::string dtd(kHead);
+  // <default>'s content model, wrapped before a line would pass 92 characters.
+  std::string line = "<!ELEMENT default (";
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::string item = names[k] + "V?" + (k + 1 < names.size() ? "," : ")>");
+    if (k == 0) {
+      line += item;
+    } else if (line.size() + 1 + item.size() > 92) {
+      dtd += line + "\n";
+      line = "  " + item;
+    } else {
+      line += " " + item;
+    }
+  }
+  dtd += line + "\n";
+  for (const std::string& n : names) dtd += "<!ELEMENT " + n + "V EMPTY>\n";
+  dtd += kTail;
+  return dtd;
+}
 }  // namespace
 
 std::string_view config_dtd() {
-  return kDtd;
+  static const std::string dtd = make_dtd();
+  return dtd;
 }
 
 }  // namespace scout::io

@@ -1,56 +1,80 @@
 #include "viewer/overlays.h"
 
+#include "core/check.h"
+#include "core/strategy/strategy.h"
+
 namespace scout::viewer {
 namespace {
 
-constexpr std::array<OverlayInfo, kOverlayCount> kTable = {{
-    {Overlay::robot, "robot", "Robot", 'R'},
-    {Overlay::lidar, "lidar", "Lidar beam", 'L'},
-    {Overlay::obstacles, "obstacles", "Obstacles", 'O'},
-    {Overlay::beacons, "beacons", "Beacons", 'B'},
-    {Overlay::overlay, "overlay", "Cells under the robot", 'U'},
-    {Overlay::collision, "collision", "Collision query cells", 'C'},
-    {Overlay::detector, "detector", "Detector hit", 'D'},
-    {Overlay::ellipses, "ellipses", "Belief ellipses", 'E'},
-    {Overlay::path, "path", "Paths (true, believed)", 'P'},
-    {Overlay::grid, "grid", "Grid probabilities", 'G'},
-    {Overlay::mappings, "mappings", "Mapped points", 'M'},
-    {Overlay::vertices, "vertices", "Obstacle vertices", 'V'},
-    {Overlay::tracker, "tracker", "Wall tracker cells", 'T'},
-    {Overlay::quadrants, "quadrants", "Quadrants", 'Q'},
-    {Overlay::seek, "seek", "Seek vector", 'K'},
-    {Overlay::debug, "debug", "Debug panel", 'I'},
-    {Overlay::graph, "graph", "Graph window", 'H'},
-}};
+/// The table: the viewer's overlays around the registry's strategy layers.
+std::vector<OverlayInfo> make_table() {
+  std::vector<OverlayInfo> t = {
+      {Overlay::robot, "robot", "Robot", 'R'},
+      {Overlay::lidar, "lidar", "Lidar beam", 'L'},
+      {Overlay::obstacles, "obstacles", "Obstacles", 'O'},
+      {Overlay::beacons, "beacons", "Beacons", 'B'},
+      {Overlay::overlay, "overlay", "Cells under the robot", 'U'},
+      {Overlay::collision, "collision", "Collision query cells", 'C'},
+      {Overlay::detector, "detector", "Detector hit", 'D'},
+      {Overlay::ellipses, "ellipses", "Belief ellipses", 'E'},
+      {Overlay::path, "path", "Paths (true, believed)", 'P'},
+      {Overlay::grid, "grid", "Grid probabilities", 'G'},
+      {Overlay::mappings, "mappings", "Mapped points", 'M'},
+      {Overlay::vertices, "vertices", "Obstacle vertices", 'V'},
+  };
+  int id = kStrategyOverlays;
+  for (const DrawLayer& l : strategy_layers()) {
+    SCOUT_CHECK(id < kMaxOverlays);
+    t.push_back({static_cast<Overlay>(id++), l.name, l.label, l.key});
+  }
+  t.push_back({Overlay::debug, "debug", "Debug panel", 'I'});
+  t.push_back({Overlay::graph, "graph", "Graph window", 'H'});
+  return t;
+}
+
+const std::vector<OverlayInfo>& table() {
+  static const std::vector<OverlayInfo> t = make_table();
+  return t;
+}
 
 }  // namespace
 
 std::span<const OverlayInfo> overlay_table() {
-  return kTable;
+  return table();
 }
 
 const OverlayInfo& info(Overlay o) {
-  return kTable[static_cast<std::size_t>(o)];
+  for (const OverlayInfo& i : table()) {
+    if (i.overlay == o) return i;
+  }
+  SCOUT_CHECK(false);
+  return table().front();
 }
 
 std::optional<Overlay> find_overlay(std::string_view name) {
   if (name.size() > 1 && name.back() == 'V') name.remove_suffix(1);
-  for (const OverlayInfo& i : kTable) {
+  for (const OverlayInfo& i : table()) {
     if (i.name == name) return i.overlay;
   }
   return std::nullopt;
 }
 
 std::optional<Overlay> overlay_for_key(char key) {
-  for (const OverlayInfo& i : kTable) {
+  for (const OverlayInfo& i : table()) {
     if (i.key == key) return i.overlay;
   }
   return std::nullopt;
 }
 
+std::string overlay_names() {
+  std::string out;
+  for (const OverlayInfo& i : table()) out += (out.empty() ? "" : ",") + i.name;
+  return out;
+}
+
 OverlaySet OverlaySet::all() {
   OverlaySet s;
-  s.bits_.set();
+  for (const OverlayInfo& i : table()) s.set(i.overlay, true);
   return s;
 }
 

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <array>
 #include <bitset>
 #include <optional>
 #include <span>
@@ -10,10 +9,12 @@
 
 namespace scout::viewer {
 
-/// Everything the viewer can draw, each switched on and off by the user (SPEC 3's <default>
-/// names them with a trailing "V": robotV, lidarV, …). `graph` is the viewer's own addition: the
-/// graph window of thesis 3.5, which the seed's DTD cannot name.
-enum class Overlay {
+/// Everything the viewer can draw, each switched on and off by the user (the config's <default>
+/// names them with a trailing "V": robotV, lidarV, …). The named ones are the viewer's own; the
+/// strategies' layers (StrategyInfo::layers: tracker, quadrants, seek, …) follow as the values
+/// from kStrategyOverlays on, in strategy_layers() order. `graph` is the viewer's own addition:
+/// the graph window of thesis 3.5, which the seed's DTD cannot name.
+enum class Overlay : int {
   robot,
   lidar,
   obstacles,
@@ -26,29 +27,32 @@ enum class Overlay {
   grid,
   mappings,
   vertices,
-  tracker,
-  quadrants,
-  seek,
   debug,
   graph,
 };
-inline constexpr int kOverlayCount = 17;
+/// The first strategy layer's value.
+inline constexpr int kStrategyOverlays = 14;
+/// How many overlays a set can hold, the viewer's and the strategies' together.
+inline constexpr int kMaxOverlays = 64;
 
 /// How an overlay is named, described and toggled.
 struct OverlayInfo {
   Overlay overlay;
-  std::string_view name;   ///< e.g. "robot"; the config element is name + "V".
-  std::string_view label;  ///< For the context menu.
-  char key;                ///< Its keyboard shortcut (an upper-case letter or a digit).
+  std::string name;   ///< e.g. "robot"; the config element is name + "V".
+  std::string label;  ///< For the context menu.
+  char key;           ///< Its keyboard shortcut (an upper-case letter).
 };
 
-/// Every overlay in enum order.
+/// Every overlay in menu order: the viewer's world overlays (robot … vertices), the registered
+/// strategies' layers, then the debug panel and the graph window.
 std::span<const OverlayInfo> overlay_table();
 const OverlayInfo& info(Overlay o);
 /// The overlay named `name` ("robot" or "robotV"), or nullopt.
 std::optional<Overlay> find_overlay(std::string_view name);
 /// The overlay toggled by `key` (an upper-case letter), or nullopt.
 std::optional<Overlay> overlay_for_key(char key);
+/// "robot,lidar,…,graph": every overlay's name, in menu order, for help texts.
+std::string overlay_names();
 
 /// Which overlays are on.
 class OverlaySet {
@@ -56,6 +60,7 @@ class OverlaySet {
   bool on(Overlay o) const { return bits_[static_cast<std::size_t>(o)]; }
   void set(Overlay o, bool value) { bits_[static_cast<std::size_t>(o)] = value; }
   void toggle(Overlay o) { bits_.flip(static_cast<std::size_t>(o)); }
+  /// Every overlay in the table.
   static OverlaySet all();
   friend bool operator==(const OverlaySet&, const OverlaySet&) = default;
 
@@ -68,7 +73,7 @@ class OverlaySet {
   static std::optional<OverlaySet> parse(std::string_view list, std::string& bad);
 
  private:
-  std::bitset<kOverlayCount> bits_;
+  std::bitset<kMaxOverlays> bits_;
 };
 
 }  // namespace scout::viewer

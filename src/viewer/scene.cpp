@@ -26,25 +26,6 @@ void draw_polygon(Canvas& canvas, const std::vector<std::array<Vec2, 3>>& triang
   for (const auto& t : triangles) canvas.fill_convex(t, colour);
 }
 
-/// Quadrant k's rectangle over the display's frame.
-std::array<Vec2, 4> quadrant_rect(const StrategyDisplay& d, int k) {
-  const Aabb f = d.quadrant_frame;
-  const double w = (f.max.x - f.min.x) / d.quadrant_columns;
-  const double h = (f.max.y - f.min.y) / d.quadrant_rows;
-  const int c = k % d.quadrant_columns, row = k / d.quadrant_columns;
-  const Vec2 lo{f.min.x + c * w, f.min.y + row * h};
-  return {lo, Vec2{lo.x + w, lo.y}, Vec2{lo.x + w, lo.y + h}, Vec2{lo.x, lo.y + h}};
-}
-
-/// The chosen quadrant's centre, when the display has one.
-std::optional<Vec2> chosen_centre(const StrategyDisplay& d) {
-  if (d.quadrant_columns <= 0 || d.quadrant_rows <= 0 || d.quadrant_chosen < 0 ||
-      d.quadrant_chosen >= d.quadrant_columns * d.quadrant_rows)
-    return std::nullopt;
-  const auto r = quadrant_rect(d, d.quadrant_chosen);
-  return Vec2{(r[0].x + r[2].x) / 2, (r[0].y + r[2].y) / 2};
-}
-
 void draw_grid(const GridModel& grid, Canvas& canvas) {
   const double g = grid.cell_size();
   for (int r = 0; r < grid.rows(); ++r) {
@@ -57,31 +38,16 @@ void draw_grid(const GridModel& grid, Canvas& canvas) {
   }
 }
 
-void draw_quadrants(const StrategyDisplay& d, Canvas& canvas) {
-  if (d.quadrant_columns <= 0 || d.quadrant_rows <= 0) return;
-  const int cells = d.quadrant_columns * d.quadrant_rows;
-  if (d.quadrant_chosen >= 0 && d.quadrant_chosen < cells) {
-    const auto r = quadrant_rect(d, d.quadrant_chosen);
-    canvas.fill_rect(r[0], r[2], palette::kQuadrantChosen);
+/// Which of the running strategy's layers are on.
+LayerSet strategy_layers_on(const Simulation& sim, const OverlaySet& on) {
+  LayerSet layers;
+  const StrategyInfo* strategy = find_strategy(sim.spec().strategy);
+  if (strategy == nullptr) return layers;
+  for (std::size_t k = 0; k < strategy->layers.size(); ++k) {
+    const auto o = find_overlay(strategy->layers[k].name);
+    layers.set(k, o && on.on(*o));
   }
-  for (int k = 0; k < cells; ++k)
-    canvas.polyline(quadrant_rect(d, k), palette::kQuadrantLine, 1.0f, true);
-  for (int k : d.quadrant_neighbours) {
-    if (k < 0 || k >= cells) continue;
-    canvas.polyline(quadrant_rect(d, k), palette::kQuadrantNeighbour, 2.0f, true);
-  }
-}
-
-/// Each quadrant's count, on a tag just above its centre: the centre is on screen even where the
-/// frame (the grid's extent) overhangs the world, and a tag reads over obstacles and paths.
-void draw_quadrant_counts(const StrategyDisplay& d, Canvas& canvas) {
-  if (d.quadrant_columns <= 0 || d.quadrant_rows <= 0) return;
-  const int cells = d.quadrant_columns * d.quadrant_rows;
-  for (int k = 0; k < cells && static_cast<std::size_t>(k) < d.quadrant_counts.size(); ++k) {
-    const auto r = quadrant_rect(d, k);
-    canvas.label({(r[0].x + r[2].x) / 2, (r[0].y + r[2].y) / 2},
-                 std::to_string(d.quadrant_counts[static_cast<std::size_t>(k)]), palette::kText);
-  }
+  return layers;
 }
 
 void draw_ellipses(const Simulation& sim, Canvas& canvas) {
@@ -132,11 +98,12 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
   const Behaviour& behaviour = sim.behaviour();
   const GridModel& grid = behaviour.grid();
   const RobotParams& robot = sim.spec().robot;
-  const StrategyDisplay display = sim.strategy().display();
+  const Strategy& strategy = sim.strategy();
+  const LayerSet layers = strategy_layers_on(sim, on);
   const Pose belief = behaviour.belief();
 
   if (on.on(Overlay::grid)) draw_grid(grid, canvas);
-  if (on.on(Overlay::quadrants)) draw_quadrants(display, canvas);
+  if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::map);
 
   const auto obstacles = env.obstacles();
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
@@ -164,10 +131,7 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
     for (CellIndex c : collision_cells(sim))
       cell_rect(canvas, c, grid.cell_size(), palette::kCollisionCell, true, 0);
   }
-  if (on.on(Overlay::tracker) && display.tracker_cell > 0) {
-    for (CellIndex c : display.tracker)
-      cell_rect(canvas, c, display.tracker_cell, palette::kTracker, false, 2.0f);
-  }
+  if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::cells);
   if (on.on(Overlay::path)) {
     canvas.polyline(controller.true_path(), palette::kTruePath, 1.5f, false);
     const auto records = behaviour.localisation().records();
@@ -178,28 +142,16 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
   }
   if (on.on(Overlay::ellipses)) draw_ellipses(sim, canvas);
 
-  const StepRecord& last = sim.last();
-  const Vec2 position = sim.pose().position;
-  if (last.step > 0 && last.lidar.range) {
-    const Vec2 hit =
-        position + *last.lidar.range * Vec2{std::cos(last.lidar.angle), std::sin(last.lidar.angle)};
+  for (const Beam& beam : sim.beams()) {
+    if (!beam.range) continue;
+    const Vec2 hit = beam.origin + *beam.range * Vec2{std::cos(beam.angle), std::sin(beam.angle)};
     if (on.on(Overlay::lidar)) {
-      const std::array<Vec2, 2> beam = {position, hit};
-      canvas.polyline(beam, palette::kLidar, 1.0f, false);
+      const std::array<Vec2, 2> ray = {beam.origin, hit};
+      canvas.polyline(ray, palette::kLidar, 1.0f, false);
     }
     if (on.on(Overlay::detector)) canvas.dot(hit, 3.5f, palette::kDetector);
   }
-  if (on.on(Overlay::seek) && display.seek) {
-    // The strategy took its vector from the belief it decided from, a step before the one drawn
-    // here; where it names a quadrant, end at that quadrant's centre, so the arrow points at
-    // what the strategy seeks from where the robot now believes it is.
-    const Vec2 tip = chosen_centre(display).value_or(belief.position + *display.seek);
-    const std::array<Vec2, 2> arrow = {belief.position, tip};
-    canvas.polyline(arrow, palette::kSeek, 2.0f, false);
-    canvas.dot(tip, 3.0f, palette::kSeek);
-  }
-  // The counts over the seek arrow, which ends just below the chosen one's tag.
-  if (on.on(Overlay::quadrants)) draw_quadrant_counts(display, canvas);
+  if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::top);
   if (on.on(Overlay::robot)) {
     const auto body = footprint(sim.pose(), robot.width, robot.height);
     canvas.fill_convex(body, palette::kRobot);
@@ -240,7 +192,7 @@ std::vector<std::string> debug_lines(const SimController& c) {
   add(std::snprintf(buf, sizeof buf, "cell %.4g  points %zu", sim.behaviour().grid().cell_size(),
                     sim.behaviour().grid().points().size()));
   // The status line, one clause ("; "-separated) a line so the panel stays narrow.
-  const std::string status = sim.strategy().display().status;
+  const std::string status = sim.strategy().status();
   if (status.empty()) lines.emplace_back("strategy: -");
   for (std::size_t from = 0; from < status.size();) {
     const std::size_t end = std::min(status.find("; ", from), status.size());

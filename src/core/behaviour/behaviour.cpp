@@ -1,5 +1,9 @@
 #include "core/behaviour/behaviour.h"
 
+#include <algorithm>
+
+#include "core/check.h"
+
 namespace scout {
 
 Behaviour::Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid)
@@ -7,9 +11,20 @@ Behaviour::Behaviour(const RobotParams& robot, const Pose& start, const GridPara
 
 void Behaviour::update(std::uint64_t step, const Command& command, const Motion& motion,
                        const LidarReading& lidar, double beam_phase, const Pose& truth) {
-  localisation_.step(step, command, motion, lidar.range, beam_phase);
+  const Beam beam{truth.position, lidar.angle, beam_phase, lidar.range, lidar.beacon};
+  update(step, command, motion, std::span<const Beam>(&beam, 1), truth);
+}
+
+void Behaviour::update(std::uint64_t step, const Command& command, const Motion& motion,
+                       std::span<const Beam> beams, const Pose& truth) {
+  SCOUT_CHECK(beams.size() <= 1);
+  const bool measured = !beams.empty();
+  localisation_.step(step, command, motion, measured ? beams[0].range : std::nullopt,
+                     measured ? beams[0].bearing : 0.0);
   point_of_record_.emplace_back();
-  if (lidar.range && lidar.beacon) {
+  const bool sighted =
+      std::any_of(beams.begin(), beams.end(), [](const Beam& b) { return b.range && b.beacon; });
+  if (sighted) {
     const auto [first, last] = localisation_.fix(truth);
     // Records [first, last − 1) were smoothed; the last is this step's, not mapped yet.
     updates_.clear();

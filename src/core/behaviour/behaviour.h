@@ -2,13 +2,14 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "core/behaviour/localisation.h"
-#include "core/detector/detector.h"
 #include "core/grid/grid.h"
 #include "core/robot/robot.h"
-#include "core/sim/scenario.h"
+#include "core/sensor/rotating_beam.h"
+#include "core/sensor/sensor.h"
 
 namespace scout {
 
@@ -25,9 +26,14 @@ class Behaviour {
  public:
   Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid);
 
-  /// SPEC 2.4 step 4 for one step: dead reckoning for the executed command; if the beam hit a
-  /// beacon, the fix (belief := `truth`, the seed's simplification) and backward smoothing, with
-  /// the smoothed records' points re-derived and remapped; then the new measured point mapped.
+  /// SPEC 2.4 step 4 for one step, from the step's beams in beam order: dead reckoning for the
+  /// executed command; if a beam hit a beacon, the fix (belief := `truth`, the seed's
+  /// simplification) and backward smoothing, with the smoothed records' points re-derived and
+  /// remapped; then the beam's range, if any, mapped as the new measured point. A record holds
+  /// one measurement, so at most one beam a step for now (the rotating beam's one).
+  void update(std::uint64_t step, const Command& command, const Motion& motion,
+              std::span<const Beam> beams, const Pose& truth);
+  /// The same for the single beam's reading, `beam_phase` relative to the heading.
   void update(std::uint64_t step, const Command& command, const Motion& motion,
               const LidarReading& lidar, double beam_phase, const Pose& truth);
 

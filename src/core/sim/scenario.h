@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/detector/detector.h"
+#include "core/sensor/rotating_beam.h"
 #include "core/geometry/vec2.h"
 #include "core/grid/grid.h"
 #include "core/robot/robot.h"

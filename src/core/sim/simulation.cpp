@@ -65,6 +65,8 @@ Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
       strategy_rng_(seed, Stream::strategy),
       sensor_rng_(seed, Stream::sensor),
       strategy_(make_strategy(*spec_)),
+      sensor_(std::make_unique<const RotatingBeam>(spec_->detector)),
+      sensor_state_(sensor_->start()),
       pose_(spec_->start),
       behaviour_(spec_->robot, spec_->start, spec_->grid),
       stuck_(spec_->start.position, spec_->stuck_distance.value_or(spec_->robot.width),
@@ -95,14 +97,15 @@ const StepRecord& Simulation::step() {
   const Vec2 before = pose_.position;
   r.motion = execute(*env_, spec_->robot, pose_, c, motion_rng_);
 
-  // 3. The beam advances relative to the heading and measures from the true centre.
-  beam_phase_ = wrap_two_pi(beam_phase_ + spec_->detector.lidar_rate * dt_);
-  r.lidar = measure(*env_, spec_->detector, pose_.position,
-                    wrap_two_pi(pose_.heading + beam_phase_), sensor_rng_);
+  // 3. The sensor measures from the true pose (the single beam: it advances relative to the
+  // heading and measures from the true centre).
+  beams_.clear();
+  sensor_->sense(*env_, pose_, dt_, *sensor_state_, sensor_rng_, beams_);
+  if (!beams_.empty()) r.lidar = reading_of(beams_.front());
   r.pose = pose_;
 
   // 4. The behaviour: belief, beacon fix and smoothing, mapping.
-  behaviour_.update(r.step, c, r.motion, r.lidar, beam_phase_, pose_);
+  behaviour_.update(r.step, c, r.motion, beams_, pose_);
   const BeliefRecord& belief = behaviour_.current();
   r.belief = {belief.position, belief.heading};
   r.var_x = belief.var_x;

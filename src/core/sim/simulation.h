@@ -3,11 +3,13 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "core/behaviour/behaviour.h"
-#include "core/detector/detector.h"
 #include "core/robot/robot.h"
+#include "core/sensor/rotating_beam.h"
+#include "core/sensor/sensor.h"
 #include "core/sim/scenario.h"
 #include "core/sim/stuck.h"
 #include "core/strategy/strategy.h"
@@ -29,7 +31,7 @@ struct StepRecord {
   Pose pose;               ///< True pose after the step.
   Command command;
   Motion motion;
-  LidarReading lidar;
+  LidarReading lidar;  ///< The single beam's reading (the sensor's first beam).
   Pose belief;         ///< Believed pose after the step (the fixed pose on a beacon fix).
   double var_x = 0.0;  ///< Belief variances after the step, units².
   double var_y = 0.0;
@@ -72,8 +74,12 @@ class Simulation {
   const RunMetrics& metrics() const { return metrics_; }
   const Environment& environment() const { return *env_; }
   const Behaviour& behaviour() const { return behaviour_; }
-  /// The strategy, for its display state (read-only).
+  /// The strategy, to draw it and show its status (read-only).
   const Strategy& strategy() const { return *strategy_; }
+  /// The sensor, configured from the spec (read-only).
+  const Sensor& sensor() const { return *sensor_; }
+  /// The beams the sensor cast in the last step, in beam order (none before the first).
+  std::span<const Beam> beams() const { return beams_; }
   /// The stuck detector's state (its anchor), for display.
   const StuckDetector& stuck() const { return stuck_; }
   /// Completeness and accuracy at each whole simulated second (SPEC 2.10).
@@ -90,8 +96,10 @@ class Simulation {
   Rng strategy_rng_;
   Rng sensor_rng_;
   std::unique_ptr<Strategy> strategy_;
+  std::unique_ptr<const Sensor> sensor_;
+  std::unique_ptr<SensorState> sensor_state_;  ///< e.g. the beam's phase φ
+  std::vector<Beam> beams_;                    ///< The last step's.
   Pose pose_;
-  double beam_phase_ = 0.0;  ///< φ, radians relative to the heading.
   Behaviour behaviour_;
   StuckDetector stuck_;
   StepRecord last_;

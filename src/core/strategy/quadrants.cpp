@@ -1,8 +1,10 @@
 #include "core/strategy/quadrants.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "core/behaviour/behaviour.h"
 #include "core/check.h"
@@ -125,26 +127,71 @@ class Quadrants final : public Strategy {
     return motion_.next(view, random, steer);
   }
 
-  StrategyDisplay display() const override {
-    StrategyDisplay d;
-    d.quadrant_columns = counts_.columns();
-    d.quadrant_rows = counts_.rows();
-    d.quadrant_counts = counts_.counts();
-    d.quadrant_frame = frame_;
-    d.quadrant_neighbours = neighbours_;
-    d.quadrant_chosen = chosen_;
-    d.seek = seek_;
-    d.status = motion_.status();
+  void draw(DebugDraw& draw, const Behaviour& behaviour, LayerSet layers,
+            DrawStage stage) const override {
+    const int cells = counts_.columns() * counts_.rows();
+    const bool chosen = chosen_ >= 0 && chosen_ < cells;
+    if (stage == DrawStage::map && layers.on(kQuadrantsLayer)) {
+      if (chosen) {
+        const auto r = rect(chosen_);
+        draw.fill_rect(r[0], r[2], kQuadrantChosenColour);
+      }
+      for (int k = 0; k < cells; ++k) draw.polyline(rect(k), kQuadrantLineColour, 1.0f, true);
+      for (int k : neighbours_) {
+        if (k >= 0 && k < cells) draw.polyline(rect(k), kQuadrantNeighbourColour, 2.0f, true);
+      }
+    }
+    if (stage != DrawStage::top) return;
+    if (layers.on(kSeekLayer) && seek_) {
+      // The vector was taken from the belief decided from, a step before the one drawn from;
+      // ending it at the chosen quadrant's centre points at what the strategy seeks from where
+      // the robot now believes it is.
+      const Vec2 from = behaviour.belief().position;
+      const Vec2 tip = chosen ? centre_of(rect(chosen_)) : from + *seek_;
+      const std::array<Vec2, 2> arrow = {from, tip};
+      draw.polyline(arrow, kSeekColour, 2.0f, false);
+      draw.dot(tip, 3.0f, kSeekColour);
+    }
+    // Each count on a tag just above its quadrant's centre, over the seek arrow (which ends just
+    // below the chosen one's tag): the centre is on screen even where the frame (the grid's
+    // extent) overhangs the world, and a tag reads over obstacles and paths.
+    if (layers.on(kQuadrantsLayer)) {
+      const auto counts = counts_.counts();
+      for (int k = 0; k < cells && static_cast<std::size_t>(k) < counts.size(); ++k) {
+        draw.label(centre_of(rect(k)), std::to_string(counts[static_cast<std::size_t>(k)]),
+                   kQuadrantCountColour);
+      }
+    }
+  }
+
+  std::string status() const override {
+    std::string out = motion_.status();
     if (chosen_ >= 0) {
       char s[64];
       std::snprintf(s, sizeof s, "; heading for quadrant (%d, %d)", chosen_ % counts_.columns(),
                     chosen_ / counts_.columns());
-      d.status += s;
+      out += s;
     }
-    return d;
+    return out;
   }
 
  private:
+  static constexpr std::size_t kQuadrantsLayer = 0;  ///< quadrant_layers()'s order
+  static constexpr std::size_t kSeekLayer = 1;
+
+  /// Quadrant k's rectangle over the frame of the last decision, counter-clockwise from its
+  /// lowest corner.
+  std::array<Vec2, 4> rect(int k) const {
+    const double w = (frame_.max.x - frame_.min.x) / counts_.columns();
+    const double h = (frame_.max.y - frame_.min.y) / counts_.rows();
+    const int c = k % counts_.columns(), row = k / counts_.columns();
+    const Vec2 lo{frame_.min.x + c * w, frame_.min.y + row * h};
+    return {lo, Vec2{lo.x + w, lo.y}, Vec2{lo.x + w, lo.y + h}, Vec2{lo.x, lo.y + h}};
+  }
+  static Vec2 centre_of(const std::array<Vec2, 4>& r) {
+    return {(r[0].x + r[2].x) / 2, (r[0].y + r[2].y) / 2};
+  }
+
   static Avoidance::Params with_alternation(Avoidance::Params p, bool alternate) {
     p.alternate = alternate;
     return p;
@@ -174,6 +221,10 @@ std::vector<StrategyParam> quadrant_params() {
   return p;
 }
 
+std::vector<DrawLayer> quadrant_layers() {
+  return {{"quadrants", "Quadrants", 'Q'}, {"seek", "Seek vector", 'K'}};
+}
+
 std::optional<std::string> check_quadrant_params(const StrategyParams& p) {
   for (const char* name : {"columns", "rows"}) {
     if (p.at(name) != std::floor(p.at(name))) return std::string(name) + " must be an integer";
@@ -193,6 +244,7 @@ StrategyInfo direct_quadrants_info() {
       "random avoidance steered towards the neighbouring quadrant with fewest visits, ties to "
       "the least turning (thesis 4.3)";
   info.params = quadrant_params();
+  info.layers = quadrant_layers();
   info.check = check_quadrant_params;
   info.make = [](const StrategyParams& p) -> std::unique_ptr<Strategy> {
     return std::make_unique<Quadrants>(p, SecondOrdering::angular_offset, false);
@@ -208,6 +260,7 @@ StrategyInfo implied_quadrants_info() {
       "direct quadrants in arcs (forward and turning alternate), ties to the nearest quadrant "
       "(thesis 4.4)";
   info.params = quadrant_params();
+  info.layers = quadrant_layers();
   info.check = check_quadrant_params;
   info.make = [](const StrategyParams& p) -> std::unique_ptr<Strategy> {
     return std::make_unique<Quadrants>(p, SecondOrdering::distance, true);

@@ -55,7 +55,17 @@ enum class SecondOrdering {
 int choose_quadrant(const QuadrantCounts& counts, const GridModel& grid, const Pose& belief,
                     std::span<const int> candidates, SecondOrdering ordering);
 
-/// `direct-quadrants` (thesis 4.3, strategy 3) and `implied-quadrants` (4.4, strategy 4).
+/// The colours of the quadrants layer (outlines, the neighbours considered, the chosen one's
+/// fill, the counts) and of the seek layer.
+inline constexpr Rgba kQuadrantLineColour{120, 120, 200, 160};
+inline constexpr Rgba kQuadrantNeighbourColour{240, 140, 0, 230};
+inline constexpr Rgba kQuadrantChosenColour{40, 200, 80, 90};
+inline constexpr Rgba kQuadrantCountColour{20, 20, 60, 255};
+inline constexpr Rgba kSeekColour{20, 150, 40, 255};
+
+/// `direct-quadrants` (thesis 4.3, strategy 3) and `implied-quadrants` (4.4, strategy 4). Both
+/// draw two layers: "quadrants" (the structure, the neighbours considered and the chosen one,
+/// the counts) and "seek" (the vector from the belief to the chosen quadrant's centre).
 StrategyInfo direct_quadrants_info();
 StrategyInfo implied_quadrants_info();
 

@@ -107,11 +107,7 @@ class RandomAvoidance final : public Strategy {
   Command decide(const StrategyView& view, Rng& random) override {
     return motion_.next(view, random);
   }
-  StrategyDisplay display() const override {
-    StrategyDisplay d;
-    d.status = motion_.status();
-    return d;
-  }
+  std::string status() const override { return motion_.status(); }
 
  private:
   Avoidance motion_;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <string>
 #include <vector>
@@ -11,7 +12,7 @@
 namespace scout {
 
 namespace {
-/// The registry: adding a strategy is its own file plus one line here.
+/// The registry: adding a strategy (with its overlays) is its own file plus one line here.
 const std::vector<StrategyInfo>& registry() {
   static const std::vector<StrategyInfo> all = {
       wall_following_info(),    random_avoidance_info(), direct_quadrants_info(),
@@ -47,6 +48,17 @@ std::string strategy_names() {
     if (!out.empty()) out += ", ";
     out += s.name;
     if (s.number > 0) out += " (" + std::to_string(s.number) + ")";
+  }
+  return out;
+}
+
+std::vector<DrawLayer> strategy_layers() {
+  std::vector<DrawLayer> out;
+  for (const StrategyInfo& s : registry()) {
+    for (const DrawLayer& l : s.layers) {
+      const auto same = [&](const DrawLayer& o) { return o.name == l.name; };
+      if (std::find_if(out.begin(), out.end(), same) == out.end()) out.push_back(l);
+    }
   }
   return out;
 }

@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "core/behaviour/behaviour.h"
+#include "core/draw/recording_draw.h"
 #include "core/strategy/quadrants.h"
 #include "core/strategy/random_avoidance.h"
 #include "core/strategy/wall_following.h"
@@ -244,21 +246,41 @@ TEST(Quadrants, TheStrategySteersTowardsTheChosenQuadrant) {
     Rng rng(1, Stream::strategy);
     StrategyView view{robot, 1.0 / 60, 0, false, *b};
     const Command c = s->decide(view, rng);
-    const StrategyDisplay d = s->display();
-    ASSERT_TRUE(d.seek);
+    // What the strategy shows of its decision: the chosen quadrant in its status line, the seek
+    // vector, the counts and the neighbours considered in its layers.
+    const std::string status = s->status();
+    const auto at = status.find("heading for quadrant (");
+    ASSERT_NE(at, std::string::npos) << status;
+    int qx = -1, qy = -1;
+    ASSERT_EQ(std::sscanf(status.c_str() + at, "heading for quadrant (%d, %d)", &qx, &qy), 2);
+    const int chosen = qx + 3 * qy;
+    LayerSet all;
+    all.set(0, true);
+    all.set(1, true);
+    RecordingDraw map, top;
+    s->draw(map, *b, all, DrawStage::map);
+    s->draw(top, *b, all, DrawStage::top);
     if (std::string(name) == "direct-quadrants") {
       // East is 21.8° to the right, beyond the 15° tolerance: turn right on the spot.
-      EXPECT_EQ(d.quadrant_chosen, 5);
+      EXPECT_EQ(chosen, 5);
       EXPECT_EQ(c.kind, CommandKind::right);
     } else {
-      EXPECT_EQ(d.quadrant_chosen, 7);  // north, 90° to the left
+      EXPECT_EQ(chosen, 7);  // north, 90° to the left
       EXPECT_EQ(c.kind, CommandKind::left);
     }
+    // The seek vector runs from the belief to the chosen quadrant's centre (eq. 4.7).
     const double cx[] = {5, 15, 25};
-    EXPECT_DOUBLE_EQ(d.seek->x, cx[d.quadrant_chosen % 3] - 15);
-    EXPECT_DOUBLE_EQ(d.seek->y, cx[d.quadrant_chosen / 3] - 19);
-    EXPECT_EQ(d.quadrant_counts[4], 1u);  // eq. 4.6: the step was counted where the robot is
-    EXPECT_EQ(d.quadrant_neighbours.size(), 8u);
+    const auto seek = top.of(kSeekColour);
+    ASSERT_EQ(seek.size(), 2u);  // the line and its tip
+    ASSERT_EQ(seek[0].points.size(), 2u);
+    EXPECT_DOUBLE_EQ(seek[0].points[0].x, 15);
+    EXPECT_DOUBLE_EQ(seek[0].points[0].y, 19);
+    EXPECT_NEAR(seek[0].points[1].x, cx[chosen % 3], 1e-12);
+    EXPECT_NEAR(seek[0].points[1].y, cx[chosen / 3], 1e-12);
+    const auto counts = top.of(kQuadrantCountColour);
+    ASSERT_EQ(counts.size(), 9u);
+    EXPECT_EQ(counts[4].text, "1");  // eq. 4.6: the step was counted where the robot is
+    EXPECT_EQ(map.of(kQuadrantNeighbourColour).size(), 8u);
     // Implied quadrants alternates a steering turn with a forward move (the belief has not
     // turned here, so the turn flag is still up); direct quadrants keeps turning.
     const bool implied = std::string(name) == "implied-quadrants";

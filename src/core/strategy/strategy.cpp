@@ -8,4 +8,6 @@ bool StrategyView::blocked(const Command& move) const {
   return behaviour.collision(move) > collision_threshold;
 }
 
+void Strategy::draw(DebugDraw&, const Behaviour&, LayerSet, DrawStage) const {}
+
 }  // namespace scout

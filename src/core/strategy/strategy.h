@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/draw/draw.h"
 #include "core/geometry/vec2.h"
 #include "core/grid/grid.h"
 #include "core/random/rng.h"
@@ -40,35 +41,20 @@ struct StrategyView {
   bool blocked(const Command& move) const;
 };
 
-/// A strategy's internal state for display (SPEC 2.8), read-only. Spans point into the strategy
-/// and stay valid until its next decide(). Members a strategy does not have stay empty.
-struct StrategyDisplay {
-  /// Wall following: the DDA cells up to the nearest non-zero one (at `tracker_cell` size).
-  std::span<const CellIndex> tracker;
-  double tracker_cell = 0.0;
-  /// Quadrant strategies: the count structure, `quadrant_columns` × `quadrant_rows` row-major
-  /// from the lowest y, laid over `quadrant_frame` (world units: the grid's extent when counted).
-  int quadrant_columns = 0;
-  int quadrant_rows = 0;
-  std::span<const std::uint32_t> quadrant_counts;
-  Aabb quadrant_frame;
-  /// Indices (into the counts) of the neighbours considered, and of the chosen one (-1: none).
-  std::span<const int> quadrant_neighbours;
-  int quadrant_chosen = -1;
-  /// The seek vector: from the believed position to the chosen quadrant's centre, world units.
-  std::optional<Vec2> seek;
-  /// One line of decision state for the debug panel, e.g. "turning left, remaining 2.4".
-  std::string status;
-};
-
 /// An exploration strategy: one instance per run, holding that run's decision state.
 class Strategy {
  public:
   virtual ~Strategy() = default;
   /// Exactly one command for this step. Its amount is clamped to the step's maximum.
   virtual Command decide(const StrategyView& view, Rng& random) = 0;
-  /// The state to draw; the default shows nothing but the status line.
-  virtual StrategyDisplay display() const { return {}; }
+  /// Draws the strategy's decision state (SPEC 2.8) for the shapes of `stage` of its declared
+  /// layers (StrategyInfo::layers, by index) that are on, read-only. `behaviour` is the one it
+  /// decides from, as it is now (a step after the last decision). The default draws nothing.
+  virtual void draw(DebugDraw& draw, const Behaviour& behaviour, LayerSet layers,
+                    DrawStage stage) const;
+  /// One line of decision state for the debug panel, e.g. "turning left, remaining 2.4"; clauses
+  /// separated by "; ". Empty by default.
+  virtual std::string status() const { return {}; }
 };
 
 /// A numeric tunable of a strategy, set in the config with <param name=… value=…/>.
@@ -89,6 +75,9 @@ struct StrategyInfo {
   int number = 0;       ///< numeric alias (1–4 for the seed's strategies), 0 for none
   std::string summary;  ///< one line for --help and docs
   std::vector<StrategyParam> params;
+  /// What it draws (its overlays), in the order of the indices its draw() receives; the viewer's
+  /// overlay list, its keys and the config's <default> names include them.
+  std::vector<DrawLayer> layers;
   /// Checks relations between parameters; returns what is wrong, or nullopt.
   std::function<std::optional<std::string>(const StrategyParams&)> check;
   std::function<std::unique_ptr<Strategy>(const StrategyParams&)> make;
@@ -105,6 +94,10 @@ StrategyParams default_params(const StrategyInfo& info);
 
 /// "wall-following (1), …, random-walk": every registered strategy, for messages.
 std::string strategy_names();
+/// Every registered strategy's layers, each name once (the first declaration), in registration
+/// order: the strategy part of the viewer's overlays and of the config's <default> names.
+std::vector<DrawLayer> strategy_layers();
+
 /// "minTurn, maxTurn": a strategy's parameter names, for messages (empty when it has none).
 std::string parameter_names(const StrategyInfo& info);
 

@@ -1,6 +1,7 @@
 #include "core/strategy/wall_following.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -141,18 +142,25 @@ class WallFollowing final : public Strategy {
     return c;
   }
 
-  StrategyDisplay display() const override {
-    StrategyDisplay d;
-    d.tracker = wall_.tracker;
-    d.tracker_cell = tracker_cell_;
+  void draw(DebugDraw& draw, const Behaviour&, LayerSet layers, DrawStage stage) const override {
+    if (stage != DrawStage::cells || !layers.on(0) || !(tracker_cell_ > 0)) return;
+    // The DDA cells up to the nearest non-zero one, at the grid's cell size when they were walked.
+    const double g = tracker_cell_;
+    for (CellIndex c : wall_.tracker) {
+      const Vec2 lo{c.i * g, c.j * g}, hi{(c.i + 1) * g, (c.j + 1) * g};
+      const std::array<Vec2, 4> outline = {lo, Vec2{hi.x, lo.y}, hi, Vec2{lo.x, hi.y}};
+      draw.polyline(outline, kTrackerColour, 2.0f, true);
+    }
+  }
+
+  std::string status() const override {
     char s[128];
     if (wall_.distance) {
       std::snprintf(s, sizeof s, "wall at %.2f: %s", *wall_.distance, reason_);
     } else {
       std::snprintf(s, sizeof s, "no wall on the tracker: %s", reason_);
     }
-    d.status = s;
-    return d;
+    return s;
   }
 
  private:
@@ -194,6 +202,7 @@ StrategyInfo wall_following_info() {
        "turning without getting a robot width away after which the band and the query are "
        "ignored for a robot width of travel, degrees"},
   };
+  info.layers = {{"tracker", "Wall tracker cells", 'T'}};
   info.check = [](const StrategyParams& p) -> std::optional<std::string> {
     if (p.at("near") > p.at("far")) return "near must not exceed far";
     return std::nullopt;

@@ -23,7 +23,10 @@ struct WallSensor {
 void sense_wall(const GridModel& grid, const Pose& belief, double width, double height,
                 double max_t, std::vector<CellVisit>& scratch, WallSensor& out);
 
-/// `wall-following` (thesis 4.1, strategy 1).
+/// The colour of the tracker layer's cell outlines.
+inline constexpr Rgba kTrackerColour{0, 190, 220, 200};
+
+/// `wall-following` (thesis 4.1, strategy 1); draws the tracker layer (its wall sensor's cells).
 StrategyInfo wall_following_info();
 
 }  // namespace scout
