@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 #include <set>
 #include <string>
 
+#include "core/strategy/strategy.h"
 #include "io/config.h"
 #include "viewer/controls.h"
 
@@ -39,19 +41,61 @@ TEST(Overlays, EveryDtdOverlayIsKnownAndEveryOverlayButGraphIsInTheDtd) {
   EXPECT_FALSE(dtd.count("graph"));
 }
 
-TEST(Overlays, TableIsInEnumOrderWithDistinctKeysThatNoControlUses) {
+TEST(Overlays, TableHasDistinctOverlaysNamesAndKeysThatNoControlUses) {
   std::set<char> keys;
-  for (std::size_t k = 0; k < overlay_table().size(); ++k) {
-    const OverlayInfo& i = overlay_table()[k];
-    EXPECT_EQ(static_cast<std::size_t>(i.overlay), k);
+  std::set<int> ids;
+  std::set<std::string> names;
+  for (const OverlayInfo& i : overlay_table()) {
+    EXPECT_TRUE(ids.insert(static_cast<int>(i.overlay)).second) << i.name;
+    EXPECT_TRUE(names.insert(i.name).second) << i.name;
     EXPECT_TRUE(keys.insert(i.key).second) << i.key;
+    EXPECT_TRUE(i.key >= 'A' && i.key <= 'Z') << i.key;
+    EXPECT_EQ(&info(i.overlay), &i);
+    EXPECT_EQ(find_overlay(i.name), i.overlay);
     EXPECT_EQ(overlay_for_key(i.key), i.overlay);
     const auto b = binding_for_key(i.key);
     ASSERT_TRUE(b);
     EXPECT_EQ(b->action, Action::toggle_overlay);
     EXPECT_EQ(b->overlay, i.overlay);
   }
-  EXPECT_EQ(overlay_table().size(), static_cast<std::size_t>(kOverlayCount));
+  // The viewer's 14 and the registry's tracker, quadrants and seek.
+  EXPECT_EQ(overlay_table().size(), static_cast<std::size_t>(kStrategyOverlays) + 3u);
+  EXPECT_EQ(overlay_table().back().overlay, Overlay::graph);
+}
+
+TEST(Overlays, EveryRegisteredStrategyLayerIsAnOverlayADefaultElementAndInTheHelp) {
+  const std::set<std::string> dtd = dtd_overlay_names();
+  std::string help = ",";  // the help's list, each name between commas
+  help += overlay_names();
+  help += ',';
+  std::size_t layers = 0;
+  for (const StrategyInfo& s : strategies()) {
+    for (const DrawLayer& l : s.layers) {
+      SCOPED_TRACE(s.name + " " + l.name);
+      ++layers;
+      const auto o = find_overlay(l.name);
+      ASSERT_TRUE(o);
+      EXPECT_GE(static_cast<int>(*o), kStrategyOverlays);
+      EXPECT_EQ(info(*o).label, l.label);
+      EXPECT_EQ(info(*o).key, l.key);
+      EXPECT_TRUE(dtd.count(l.name));
+      std::string item = ",";
+      item += l.name;
+      item += ',';
+      EXPECT_NE(help.find(item), std::string::npos) << help;
+      const std::vector<std::string> element = {l.name + "V"};
+      EXPECT_TRUE(OverlaySet::from_config(element).on(*o));
+    }
+  }
+  EXPECT_EQ(layers, 5u);  // tracker; quadrants and seek for each quadrant strategy
+  // The <default> content model: the viewer's overlays, the strategies' layers, debugV.
+  const std::string text(io::config_dtd());
+  const std::string model = text.substr(text.find("<!ELEMENT default ("));
+  std::vector<std::size_t> at;
+  for (const char* n : {"verticesV?", "trackerV?", "quadrantsV?", "seekV?", "debugV?"})
+    at.push_back(model.find(n));
+  EXPECT_TRUE(std::is_sorted(at.begin(), at.end()));
+  EXPECT_LT(at.back(), model.find(")>"));
 }
 
 TEST(OverlaySet, FromConfigTakesTheElementNamesAndTheGraph) {
@@ -59,7 +103,7 @@ TEST(OverlaySet, FromConfigTakesTheElementNamesAndTheGraph) {
   const OverlaySet s = OverlaySet::from_config(names);
   for (const OverlayInfo& i : overlay_table()) {
     const bool expected = i.overlay == Overlay::robot || i.overlay == Overlay::lidar ||
-                          i.overlay == Overlay::grid || i.overlay == Overlay::quadrants ||
+                          i.overlay == Overlay::grid || i.name == "quadrants" ||
                           i.overlay == Overlay::graph;
     EXPECT_EQ(s.on(i.overlay), expected) << i.name;
   }

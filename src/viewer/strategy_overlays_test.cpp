@@ -1,16 +1,21 @@
-// The strategy overlays (tracker, quadrants, seek) and the debug panel's status line, drawn from
-// real wall-following and quadrant runs on a recording canvas and checked against the strategy's
-// StrategyDisplay, with the geometry recomputed here from the frame and the indices.
+// The strategies' layers (tracker, quadrants, seek) and the debug panel's status line, drawn
+// from real runs of every strategy on a recording canvas: the scene hands each layer to the
+// strategy's draw(), and what the strategies draw is checked against geometry recomputed here.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numeric>
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "core/behaviour/behaviour.h"
+#include "core/strategy/quadrants.h"
+#include "core/strategy/wall_following.h"
 #include "io/config.h"
 #include "viewer/recording_canvas.h"
 #include "viewer/scene.h"
@@ -46,9 +51,9 @@ struct StrategyRun {
   }
   /// One simulated second (a tenth of a second at 10×).
   void second() { controller.frame(0.1); }
-  RecordingCanvas draw(Overlay only) const {
+  RecordingCanvas draw(std::string_view only) const {
     OverlaySet on;
-    on.set(only, true);
+    on.set(*find_overlay(only), true);
     RecordingCanvas canvas;
     draw_world(controller, on, cache, canvas);
     return canvas;
@@ -69,16 +74,52 @@ void expect_points_near(const std::vector<Vec2>& got, const std::vector<Vec2>& w
   }
 }
 
-/// Quadrant k's rectangle, computed from the frame and the index alone.
-std::pair<Vec2, Vec2> quadrant_rect(const StrategyDisplay& d, int k) {
-  const Aabb f = d.quadrant_frame;
-  const int cx = k % d.quadrant_columns, cy = k / d.quadrant_columns;
-  const double w = (f.max.x - f.min.x) / d.quadrant_columns;
-  const double h = (f.max.y - f.min.y) / d.quadrant_rows;
+/// Quadrant k's rectangle of a `columns`-wide structure over `frame`, from the index alone.
+std::pair<Vec2, Vec2> quadrant_rect(const Aabb& f, int columns, int rows, int k) {
+  const int cx = k % columns, cy = k / columns;
+  const double w = (f.max.x - f.min.x) / columns;
+  const double h = (f.max.y - f.min.y) / rows;
   return {{f.min.x + cx * w, f.min.y + cy * h}, {f.min.x + (cx + 1) * w, f.min.y + (cy + 1) * h}};
 }
 
-TEST(StrategyOverlays, TrackerCellsAreTheWallFollowersAtItsCellSize) {
+bool same(const RecordingCanvas::Shape& a, const RecordingCanvas::Shape& b) {
+  return a.kind == b.kind && a.points == b.points && a.colour == b.colour && a.text == b.text;
+}
+
+TEST(StrategyOverlays, TheSceneHandsEachLayerToTheStrategysDrawAtItsStage) {
+  for (const StrategyInfo& strategy : strategies()) {
+    SCOPED_TRACE(strategy.name);
+    StrategyRun run("cluttered", strategy.name);
+    for (int s = 0; s < 15; ++s) run.second();
+    const Simulation& sim = run.controller.sim();
+    // Nothing of the strategy's with only the viewer's own overlays on.
+    OverlaySet viewer_only = OverlaySet::all();
+    for (const DrawLayer& l : strategy.layers) viewer_only.set(*find_overlay(l.name), false);
+    std::size_t drawn = 0;
+    for (std::size_t k = 0; k < strategy.layers.size(); ++k) {
+      SCOPED_TRACE(strategy.layers[k].name);
+      LayerSet one;
+      one.set(k, true);
+      RecordingCanvas direct;
+      for (DrawStage stage : {DrawStage::map, DrawStage::cells, DrawStage::top})
+        sim.strategy().draw(direct, sim.behaviour(), one, stage);
+      const RecordingCanvas scene = run.draw(strategy.layers[k].name);
+      ASSERT_EQ(scene.shapes.size(), direct.shapes.size());
+      for (std::size_t n = 0; n < scene.shapes.size(); ++n)
+        EXPECT_TRUE(same(scene.shapes[n], direct.shapes[n])) << n;
+      drawn += direct.shapes.size();
+    }
+    EXPECT_EQ(drawn > 0, !strategy.layers.empty());
+    // All overlays on: the viewer's shapes, then the strategy's in between at their stages; with
+    // the strategy's layers off, exactly the viewer's.
+    RecordingCanvas all, viewer;
+    draw_world(run.controller, OverlaySet::all(), run.cache, all);
+    draw_world(run.controller, viewer_only, run.cache, viewer);
+    EXPECT_EQ(all.shapes.size(), viewer.shapes.size() + drawn);
+  }
+}
+
+TEST(StrategyOverlays, TrackerCellsAreAContiguousWalkOfGridCells) {
   for (const char* config : {"example", "cluttered"}) {
     SCOPED_TRACE(config);
     StrategyRun run(config, "wall-following");
@@ -86,27 +127,33 @@ TEST(StrategyOverlays, TrackerCellsAreTheWallFollowersAtItsCellSize) {
     std::size_t most = 0;
     for (int s = 0; s < 40; ++s) {
       run.second();
-      const StrategyDisplay d = run.controller.sim().strategy().display();
-      const RecordingCanvas canvas = run.draw(Overlay::tracker);
-      if (d.tracker.empty()) {
-        EXPECT_TRUE(canvas.shapes.empty());
-        continue;
-      }
-      // Wall following's DDA runs over the behaviour's grid: its cells are the grid's.
-      ASSERT_GT(d.tracker_cell, 0.0);
-      ASSERT_EQ(canvas.shapes.size(), d.tracker.size()) << "at " << s + 1 << " s";
-      const double g = d.tracker_cell;
-      for (std::size_t k = 0; k < d.tracker.size(); ++k) {
+      const RecordingCanvas canvas = run.draw("tracker");
+      if (canvas.shapes.empty()) continue;
+      // Wall following's DDA runs over the behaviour's grid: its cells are the grid's, at the
+      // cell size of the step it decided in (the grid may split a level in the step after).
+      const double now = run.controller.sim().behaviour().grid().cell_size();
+      const Vec2 lo0 = canvas.shapes[0].points[0], hi0 = canvas.shapes[0].points[2];
+      const double g = hi0.x - lo0.x;
+      EXPECT_TRUE(g == now || g == 2 * now) << g << " vs " << now;
+      CellIndex previous{};
+      for (std::size_t k = 0; k < canvas.shapes.size(); ++k) {
         const RecordingCanvas::Shape& shape = canvas.shapes[k];
         EXPECT_EQ(shape.kind, "loop");
-        EXPECT_EQ(shape.colour, palette::kTracker);
-        const CellIndex c = d.tracker[k];
+        EXPECT_EQ(shape.colour, kTrackerColour);
+        const CellIndex c{static_cast<int>(std::lround(shape.points[0].x / g)),
+                          static_cast<int>(std::lround(shape.points[0].y / g))};
         expect_points_near(shape.points,
                            corners({c.i * g, c.j * g}, {(c.i + 1) * g, (c.j + 1) * g}),
                            "tracker cell " + std::to_string(k));
+        if (k > 0) {  // a walk: each cell touches the one before
+          EXPECT_LE(std::abs(c.i - previous.i), 1) << k;
+          EXPECT_LE(std::abs(c.j - previous.j), 1) << k;
+          EXPECT_FALSE(c.i == previous.i && c.j == previous.j) << k;
+        }
+        previous = c;
       }
       ++drawn_frames;
-      most = std::max(most, d.tracker.size());
+      most = std::max(most, canvas.shapes.size());
     }
     // A wall follower in these worlds tracks a wall most of the time, over several cells.
     EXPECT_GE(drawn_frames, 20);
@@ -116,7 +163,17 @@ TEST(StrategyOverlays, TrackerCellsAreTheWallFollowersAtItsCellSize) {
 
 class QuadrantOverlays : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(QuadrantOverlays, CellsCountsNeighboursAndChosenOverTheFrame) {
+/// The quadrant index in "heading for quadrant (x, y)" of a status line, or -1.
+int chosen_in_status(const std::string& status, int columns) {
+  const auto at = status.find("heading for quadrant (");
+  int x = -1, y = -1;
+  if (at == std::string::npos ||
+      std::sscanf(status.c_str() + at, "heading for quadrant (%d, %d)", &x, &y) != 2)
+    return -1;
+  return x + columns * y;
+}
+
+TEST_P(QuadrantOverlays, CellsCountsNeighboursAndChosenTileTheGridsExtent) {
   for (const char* config : {"example", "cluttered"}) {
     SCOPED_TRACE(config);
     StrategyRun run(config, GetParam());
@@ -124,65 +181,78 @@ TEST_P(QuadrantOverlays, CellsCountsNeighboursAndChosenOverTheFrame) {
     std::set<int> chosen_seen;
     for (int s = 0; s < 40; ++s) {
       run.second();
-      const StrategyDisplay d = run.controller.sim().strategy().display();
-      const RecordingCanvas canvas = run.draw(Overlay::quadrants);
-      ASSERT_EQ(d.quadrant_columns, 5);  // the default parameters
-      ASSERT_EQ(d.quadrant_rows, 5);
-      const int cells = d.quadrant_columns * d.quadrant_rows;
-      ASSERT_EQ(d.quadrant_counts.size(), static_cast<std::size_t>(cells));
-      ASSERT_GT(d.quadrant_frame.max.x, d.quadrant_frame.min.x);
-      ASSERT_GT(d.quadrant_frame.max.y, d.quadrant_frame.min.y);
+      const Simulation& sim = run.controller.sim();
+      const RecordingCanvas canvas = run.draw("quadrants");
+      constexpr int kColumns = 5, kRows = 5, kCells = 25;  // the default parameters
 
-      // Every quadrant's outline, in index order, over the frame.
-      const auto outlines = canvas.of(palette::kQuadrantLine);
-      ASSERT_EQ(outlines.size(), static_cast<std::size_t>(cells));
-      for (int k = 0; k < cells; ++k) {
-        const auto [lo, hi] = quadrant_rect(d, k);
+      // Every quadrant's outline, in index order, tiling one frame: the grid's extent when the
+      // strategy decided, inside the extent now (it only grows).
+      const auto outlines = canvas.of(kQuadrantLineColour);
+      ASSERT_EQ(outlines.size(), static_cast<std::size_t>(kCells));
+      const Aabb frame{outlines.front().points[0], outlines.back().points[2]};
+      const Aabb extent = QuadrantCounts::frame(sim.behaviour().grid());
+      ASSERT_GT(frame.max.x, frame.min.x);
+      ASSERT_GT(frame.max.y, frame.min.y);
+      EXPECT_GE(frame.min.x, extent.min.x - kEps);
+      EXPECT_GE(frame.min.y, extent.min.y - kEps);
+      EXPECT_LE(frame.max.x, extent.max.x + kEps);
+      EXPECT_LE(frame.max.y, extent.max.y + kEps);
+      for (int k = 0; k < kCells; ++k) {
+        const auto [lo, hi] = quadrant_rect(frame, kColumns, kRows, k);
         EXPECT_EQ(outlines[static_cast<std::size_t>(k)].kind, "loop");
         expect_points_near(outlines[static_cast<std::size_t>(k)].points, corners(lo, hi),
                            "quadrant " + std::to_string(k));
       }
       // Its count, on a tag standing on its centre.
-      const auto texts = canvas.of(palette::kText);
-      ASSERT_EQ(texts.size(), static_cast<std::size_t>(cells));
-      std::uint64_t total = 0;
-      for (int k = 0; k < cells; ++k) {
+      const auto texts = canvas.of(kQuadrantCountColour);
+      ASSERT_EQ(texts.size(), static_cast<std::size_t>(kCells));
+      std::vector<std::uint64_t> counts;
+      for (int k = 0; k < kCells; ++k) {
         const auto& t = texts[static_cast<std::size_t>(k)];
-        const auto [lo, hi] = quadrant_rect(d, k);
+        const auto [lo, hi] = quadrant_rect(frame, kColumns, kRows, k);
         EXPECT_EQ(t.kind, "label");
-        EXPECT_EQ(t.text, std::to_string(d.quadrant_counts[static_cast<std::size_t>(k)]));
+        counts.push_back(std::stoull(t.text));
+        EXPECT_EQ(t.text, std::to_string(counts.back()));
         expect_points_near(t.points, {Vec2{(lo.x + hi.x) / 2, (lo.y + hi.y) / 2}},
                            "count " + std::to_string(k));
-        total += d.quadrant_counts[static_cast<std::size_t>(k)];
       }
       // One count per decision on a non-empty grid: never more than the steps run.
+      const std::uint64_t total = std::accumulate(counts.begin(), counts.end(), std::uint64_t{0});
       EXPECT_GT(total, 0u);
-      EXPECT_LE(total, run.controller.sim().metrics().steps);
+      EXPECT_LE(total, sim.metrics().steps);
 
-      // The neighbours considered, outlined; the chosen one, filled, is among them.
-      const auto marked = canvas.of(palette::kQuadrantNeighbour);
-      ASSERT_EQ(marked.size(), d.quadrant_neighbours.size());
-      ASSERT_FALSE(d.quadrant_neighbours.empty());
-      for (std::size_t n = 0; n < marked.size(); ++n) {
-        const auto [lo, hi] = quadrant_rect(d, d.quadrant_neighbours[n]);
-        expect_points_near(marked[n].points, corners(lo, hi), "neighbour " + std::to_string(n));
+      // The neighbours considered, outlined: quadrants around one (8, fewer at the boundary).
+      const auto marked = canvas.of(kQuadrantNeighbourColour);
+      ASSERT_GE(marked.size(), 3u);
+      ASSERT_LE(marked.size(), 8u);
+      std::vector<int> neighbours;
+      for (const auto& m : marked) {
+        int found = -1;
+        for (int k = 0; k < kCells; ++k)
+          if (outlines[static_cast<std::size_t>(k)].points == m.points) found = k;
+        ASSERT_GE(found, 0);
+        neighbours.push_back(found);
       }
-      ASSERT_GE(d.quadrant_chosen, 0);
-      EXPECT_NE(
-          std::find(d.quadrant_neighbours.begin(), d.quadrant_neighbours.end(), d.quadrant_chosen),
-          d.quadrant_neighbours.end());
-      const auto fill = canvas.of(palette::kQuadrantChosen);
+      for (int a : neighbours)
+        for (int b : neighbours) {
+          EXPECT_LE(std::abs(a % kColumns - b % kColumns), 2);
+          EXPECT_LE(std::abs(a / kColumns - b / kColumns), 2);
+        }
+      // The chosen one, filled, is among them, has the fewest counts of them (eq. 4.8's first
+      // key), and is the one the status line names.
+      const auto fill = canvas.of(kQuadrantChosenColour);
       ASSERT_EQ(fill.size(), 1u);
       EXPECT_EQ(fill[0].kind, "rect");
-      const auto [lo, hi] = quadrant_rect(d, d.quadrant_chosen);
+      const int chosen = chosen_in_status(sim.strategy().status(), kColumns);
+      ASSERT_GE(chosen, 0) << sim.strategy().status();
+      const auto [lo, hi] = quadrant_rect(frame, kColumns, kRows, chosen);
       expect_points_near(fill[0].points, {lo, hi}, "chosen");
-      // The chosen quadrant has the fewest counts of those considered (eq. 4.8's first key).
-      for (int q : d.quadrant_neighbours) {
-        EXPECT_LE(d.quadrant_counts[static_cast<std::size_t>(d.quadrant_chosen)],
-                  d.quadrant_counts[static_cast<std::size_t>(q)]);
+      EXPECT_NE(std::find(neighbours.begin(), neighbours.end(), chosen), neighbours.end());
+      for (int q : neighbours) {
+        EXPECT_LE(counts[static_cast<std::size_t>(chosen)], counts[static_cast<std::size_t>(q)]);
       }
-      EXPECT_EQ(canvas.shapes.size(), cells * 2u + marked.size() + 1u);  // nothing else
-      chosen_seen.insert(d.quadrant_chosen);
+      EXPECT_EQ(canvas.shapes.size(), kCells * 2u + marked.size() + 1u);  // nothing else
+      chosen_seen.insert(chosen);
       ++checked;
     }
     EXPECT_EQ(checked, 40);
@@ -195,32 +265,20 @@ TEST_P(QuadrantOverlays, SeekRunsFromTheBeliefToTheChosenCentre) {
   for (const char* config : {"example", "cluttered"}) {
     SCOPED_TRACE(config);
     StrategyRun run(config, GetParam());
-    int unfixed = 0;
     for (int s = 0; s < 40; ++s) {
       run.second();
-      const StrategyDisplay d = run.controller.sim().strategy().display();
-      ASSERT_TRUE(d.seek);
-      ASSERT_GE(d.quadrant_chosen, 0);
-      const RecordingCanvas canvas = run.draw(Overlay::seek);
+      const RecordingCanvas canvas = run.draw("seek");
       ASSERT_EQ(canvas.shapes.size(), 2u);  // the line and its tip
+      const auto fill = run.draw("quadrants").of(kQuadrantChosenColour);
+      ASSERT_EQ(fill.size(), 1u);
       const Vec2 belief = run.controller.sim().behaviour().belief().position;
-      const auto [lo, hi] = quadrant_rect(d, d.quadrant_chosen);
-      const Vec2 centre{(lo.x + hi.x) / 2, (lo.y + hi.y) / 2};
+      const Vec2 centre = 0.5 * (fill[0].points[0] + fill[0].points[1]);
       EXPECT_EQ(canvas.shapes[0].kind, "line");
-      EXPECT_EQ(canvas.shapes[0].colour, palette::kSeek);
+      EXPECT_EQ(canvas.shapes[0].colour, kSeekColour);
       expect_points_near(canvas.shapes[0].points, {belief, centre}, "seek line");
       EXPECT_EQ(canvas.shapes[1].kind, "dot");
       expect_points_near(canvas.shapes[1].points, {centre}, "seek tip");
-      // The strategy's vector was taken from the belief it decided from, one step before the
-      // one drawn from: off a beacon fix (which moves the belief to the truth) the two differ by
-      // at most that step's believed motion.
-      if (!run.controller.sim().last().fix) {
-        const Vec2 off = belief + *d.seek - centre;
-        EXPECT_LE(std::hypot(off.x, off.y), run.spec->robot.move_rate / run.spec->step_rate + kEps);
-        ++unfixed;
-      }
     }
-    EXPECT_GE(unfixed, 30);
   }
 }
 
@@ -238,21 +296,25 @@ TEST(StrategyOverlays, CountsReadOverObstaclesAndTheSeekArrowButUnderTheRobot) {
   RecordingCanvas canvas;
   draw_world(run.controller, OverlaySet::all(), run.cache, canvas);
   std::size_t first_label = canvas.shapes.size(), last_label = 0, last_under = 0, first_robot = 0;
+  std::size_t last_outline = 0, first_obstacle = canvas.shapes.size();
   for (std::size_t k = 0; k < canvas.shapes.size(); ++k) {
     const auto& s = canvas.shapes[k];
     if (s.kind == "label") {
       first_label = std::min(first_label, k);
       last_label = k;
     }
-    if (s.colour == palette::kObstacle || s.colour == palette::kSeek ||
-        s.colour == palette::kQuadrantNeighbour || s.colour == palette::kTruePath)
+    if (s.colour == palette::kObstacle || s.colour == kSeekColour ||
+        s.colour == kQuadrantNeighbourColour || s.colour == palette::kTruePath)
       last_under = k;
+    if (s.colour == kQuadrantLineColour) last_outline = k;
+    if (s.colour == palette::kObstacle) first_obstacle = std::min(first_obstacle, k);
     if (s.colour == palette::kRobot && first_robot == 0) first_robot = k;
   }
   ASSERT_LT(first_label, canvas.shapes.size());
   EXPECT_EQ(last_label - first_label + 1, 25u);  // all 25 together
   EXPECT_GT(first_label, last_under);
   EXPECT_LT(last_label, first_robot);
+  EXPECT_LT(last_outline, first_obstacle);  // the structure lies under the obstacles
 }
 
 TEST(StrategyOverlays, RandomWalkAndWallFollowingDrawNoQuadrantsOrSeek) {
@@ -260,12 +322,12 @@ TEST(StrategyOverlays, RandomWalkAndWallFollowingDrawNoQuadrantsOrSeek) {
     SCOPED_TRACE(strategy);
     StrategyRun run("example", strategy);
     for (int s = 0; s < 5; ++s) run.second();
-    EXPECT_TRUE(run.draw(Overlay::quadrants).shapes.empty());
-    EXPECT_TRUE(run.draw(Overlay::seek).shapes.empty());
+    EXPECT_TRUE(run.draw("quadrants").shapes.empty());
+    EXPECT_TRUE(run.draw("seek").shapes.empty());
   }
   StrategyRun walk("example", "random-walk");
   for (int s = 0; s < 5; ++s) walk.second();
-  EXPECT_TRUE(walk.draw(Overlay::tracker).shapes.empty());
+  EXPECT_TRUE(walk.draw("tracker").shapes.empty());
 }
 
 TEST(StrategyOverlays, DebugPanelShowsTheStrategysStatusLine) {
@@ -275,8 +337,8 @@ TEST(StrategyOverlays, DebugPanelShowsTheStrategysStatusLine) {
     StrategyRun run("example", strategy);
     for (int s = 0; s < 20; ++s) {
       run.second();
-      const StrategyDisplay d = run.controller.sim().strategy().display();
-      ASSERT_FALSE(d.status.empty());
+      const std::string status = run.controller.sim().strategy().status();
+      ASSERT_FALSE(status.empty());
       // The panel's "strategy: " line and the indented ones after it, rejoined, are the status.
       const auto lines = debug_lines(run.controller);
       const auto first = std::find_if(lines.begin(), lines.end(), [](const std::string& l) {
@@ -288,14 +350,8 @@ TEST(StrategyOverlays, DebugPanelShowsTheStrategysStatusLine) {
         EXPECT_LE(l->size(), 60u) << *l;
         shown += "; " + l->substr(10);
       }
-      EXPECT_EQ(shown, d.status);
+      EXPECT_EQ(shown, status);
       EXPECT_LE(first->size(), 60u) << *first;  // one clause a line keeps the panel narrow
-      if (d.quadrant_chosen >= 0) {  // the quadrant strategies name the quadrant they seek
-        const std::string q = "heading for quadrant (" +
-                              std::to_string(d.quadrant_chosen % d.quadrant_columns) + ", " +
-                              std::to_string(d.quadrant_chosen / d.quadrant_columns) + ")";
-        EXPECT_NE(d.status.find(q), std::string::npos) << d.status;
-      }
     }
   }
 }
