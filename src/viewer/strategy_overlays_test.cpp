@@ -123,7 +123,7 @@ TEST(StrategyOverlays, TrackerCellsAreAContiguousWalkOfGridCells) {
   for (const char* config : {"example", "cluttered"}) {
     SCOPED_TRACE(config);
     StrategyRun run(config, "wall-following");
-    int drawn_frames = 0;
+    int drawn_frames = 0, at_grid_size = 0;
     std::size_t most = 0;
     for (int s = 0; s < 40; ++s) {
       run.second();
@@ -135,6 +135,7 @@ TEST(StrategyOverlays, TrackerCellsAreAContiguousWalkOfGridCells) {
       const Vec2 lo0 = canvas.shapes[0].points[0], hi0 = canvas.shapes[0].points[2];
       const double g = hi0.x - lo0.x;
       EXPECT_TRUE(g == now || g == 2 * now) << g << " vs " << now;
+      at_grid_size += g == now ? 1 : 0;
       CellIndex previous{};
       for (std::size_t k = 0; k < canvas.shapes.size(); ++k) {
         const RecordingCanvas::Shape& shape = canvas.shapes[k];
@@ -157,6 +158,7 @@ TEST(StrategyOverlays, TrackerCellsAreAContiguousWalkOfGridCells) {
     }
     // A wall follower in these worlds tracks a wall most of the time, over several cells.
     EXPECT_GE(drawn_frames, 20);
+    EXPECT_GE(at_grid_size, drawn_frames - 2);  // the grid splits a level in few of the steps
     EXPECT_GE(most, 3u);
   }
 }
