@@ -26,8 +26,8 @@ class Behaviour {
  public:
   Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid);
 
-  /// SPEC 2.4 step 4 for one step, from the step's beams in beam order: dead reckoning for the
-  /// executed command; if a beam hit a beacon, the fix (belief := `truth`, the seed's
+  /// Step 4 of the loop (docs/model.md), from the step's beams in beam order: dead reckoning for
+  /// the executed command; if a beam hit a beacon, the fix (belief := `truth`, the seed's
   /// simplification) and backward smoothing, with the smoothed records' points re-derived and
   /// remapped; then the beam's range, if any, mapped as the new measured point. A record holds
   /// one measurement, so at most one beam a step for now (the rotating beam's one).

@@ -47,9 +47,9 @@ class Strategy {
   virtual ~Strategy() = default;
   /// Exactly one command for this step. Its amount is clamped to the step's maximum.
   virtual Command decide(const StrategyView& view, Rng& random) = 0;
-  /// Draws the strategy's decision state (SPEC 2.8) for the shapes of `stage` of its declared
-  /// layers (StrategyInfo::layers, by index) that are on, read-only. `behaviour` is the one it
-  /// decides from, as it is now (a step after the last decision). The default draws nothing.
+  /// Draws the strategy's decision state (docs/strategies.md) for the shapes of `stage` of its
+  /// declared layers (StrategyInfo::layers, by index) that are on, read-only. `behaviour` is the
+  /// one it decides from, as it is now (a step after the last decision). The default draws nothing.
   virtual void draw(DebugDraw& draw, const Behaviour& behaviour, LayerSet layers,
                     DrawStage stage) const;
   /// One line of decision state for the debug panel, e.g. "turning left, remaining 2.4"; clauses
