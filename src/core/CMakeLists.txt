@@ -13,11 +13,12 @@ scout_library(scout_core_random core/random DEPS scout_core_geometry)
 target_include_directories(scout_core_random SYSTEM PRIVATE ${PCG_INCLUDE_DIR})
 scout_library(scout_core_world core/world DEPS scout_core_geometry)
 scout_library(scout_core_robot core/robot DEPS scout_core_world scout_core_random)
-scout_library(scout_core_detector core/detector DEPS scout_core_world scout_core_random)
+scout_library(scout_core_sensor core/sensor DEPS scout_core_world scout_core_random)
+scout_library(scout_core_draw core/draw DEPS scout_core_geometry)
 scout_library(scout_core_grid core/grid DEPS scout_core_geometry)
 scout_library(scout_core_behaviour core/behaviour
-              DEPS scout_core_grid scout_core_robot scout_core_detector)
-scout_library(scout_core_strategy core/strategy DEPS scout_core_behaviour)
+              DEPS scout_core_grid scout_core_robot scout_core_sensor)
+scout_library(scout_core_strategy core/strategy DEPS scout_core_behaviour scout_core_draw)
 scout_library(scout_core_sim core/sim DEPS scout_core_strategy)
 
 # Everything of the core, for the layers above it.
@@ -26,7 +27,8 @@ target_link_libraries(scout_core INTERFACE scout_core_sim)
 scout_include_rule(scout_core core scout_core_sim)
 
 set(core_tests ${scout_core_geometry_tests} ${scout_core_random_tests} ${scout_core_world_tests}
-               ${scout_core_robot_tests} ${scout_core_detector_tests} ${scout_core_grid_tests}
+               ${scout_core_robot_tests} ${scout_core_sensor_tests}
+               ${scout_core_draw_tests} ${scout_core_grid_tests}
                ${scout_core_behaviour_tests} ${scout_core_strategy_tests} ${scout_core_sim_tests})
 scout_add_tests(scout_core_tests SOURCES ${core_tests} LIBS scout_core)
 if(TARGET scout_core_tests)
