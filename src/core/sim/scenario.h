@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "core/grid/grid.h"
 #include "core/robot/robot.h"
 #include "core/strategy/strategy.h"
+#include "core/world/obstacle_bitmap.h"
 
 namespace scout {
 
@@ -19,12 +21,20 @@ struct ObstacleSpec {
   bool beacon = false;
 };
 
-/// The environment as configured (SPEC 2.1).
+/// The environment as configured (SPEC 2.1; a map world: docs/config.md).
 struct EnvironmentSpec {
   std::string name;  ///< Enters the test seed (SPEC 2.11).
   double width = 50.0;
   double height = 50.0;
+  /// The extent's lower-left corner: (0, 0) for a polygon world, the map's origin for a map.
+  Vec2 origin;
   std::vector<ObstacleSpec> obstacles;
+  /// A map world's obstacle pixels (spanning exactly the extent), or null.
+  std::shared_ptr<const ObstacleBitmap> map;
+  /// The map's YAML file as the config named it (empty for a polygon world).
+  std::string map_file;
+  /// The environment's own start pose, which wins over the config's.
+  std::optional<Pose> start;
 };
 
 /// Everything a run needs, in plain validated values (internal units: radians).

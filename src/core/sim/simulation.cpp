@@ -11,16 +11,21 @@ std::shared_ptr<const Environment> build_environment(const EnvironmentSpec& spec
   std::vector<Polygon> polygons;
   polygons.reserve(spec.obstacles.size());
   for (const ObstacleSpec& o : spec.obstacles) polygons.emplace_back(o.vertices, o.beacon);
-  return std::make_shared<const Environment>(spec.width, spec.height, std::move(polygons));
+  return std::make_shared<const Environment>(spec.origin, spec.width, spec.height,
+                                             std::move(polygons), spec.map);
 }
 
 std::optional<std::string> start_pose_defect(const Environment& env, const RobotParams& robot,
                                              const Pose& start) {
   const auto corners = footprint(start, robot.width, robot.height);
   for (Vec2 p : corners) {
-    if (p.x < 0.0 || p.x > env.width() || p.y < 0.0 || p.y > env.height()) {
+    if (p.x < env.lower_left().x || p.x > env.upper_right().x || p.y < env.lower_left().y ||
+        p.y > env.upper_right().y) {
       return "the robot's footprint at the start pose leaves the environment";
     }
+  }
+  if (env.overlaps_map(corners)) {
+    return "the robot's footprint at the start pose overlaps the map's obstacles";
   }
   const Aabb fb = bounds_of(corners);
   for (std::size_t k = 0; k < env.configured_obstacles(); ++k) {

@@ -38,8 +38,12 @@ Aabb bounds_of_all(std::span<const Polygon> obstacles) {
 EdgeGrid::EdgeGrid(std::span<const Polygon> obstacles)
     : EdgeGrid(obstacles, bounds_of_all(obstacles)) {}
 
-EdgeGrid::EdgeGrid(std::span<const Polygon> obstacles, const Aabb& box, double cells_per_edge) {
-  std::size_t edge_count = 0;
+EdgeGrid::EdgeGrid(std::span<const Polygon> obstacles, const Aabb& box, double cells_per_edge)
+    : EdgeGrid(obstacles, {}, 0, box, cells_per_edge) {}
+
+EdgeGrid::EdgeGrid(std::span<const Polygon> obstacles, std::span<const Segment> segments,
+                   std::uint32_t segment_obstacle, const Aabb& box, double cells_per_edge) {
+  std::size_t edge_count = segments.size();
   for (const Polygon& p : obstacles) edge_count += p.vertices.size();
   SCOUT_CHECK(std::isfinite(box.min.x) && std::isfinite(box.min.y) && std::isfinite(box.max.x) &&
               std::isfinite(box.max.y) && std::isfinite(cells_per_edge) && cells_per_edge > 0);
@@ -90,6 +94,9 @@ EdgeGrid::EdgeGrid(std::span<const Polygon> obstacles, const Aabb& box, double c
       for_each_cell(v[k], v[(k + 1) % v.size()], [&](std::size_t c) { ++counts[c + 1]; });
     }
   }
+  for (const Segment& s : segments) {
+    for_each_cell(s.a, s.b, [&](std::size_t c) { ++counts[c + 1]; });
+  }
   for (std::size_t c = 0; c < cell_count; ++c) counts[c + 1] += counts[c];
   cell_start_ = counts;
   edges_.resize(cell_start_.back());
@@ -101,6 +108,11 @@ EdgeGrid::EdgeGrid(std::span<const Polygon> obstacles, const Aabb& box, double c
         edges_[counts[c]++] = StoredEdge{a, b - a, o, obstacles[o].beacon};
       });
     }
+  }
+  for (const Segment& s : segments) {
+    for_each_cell(s.a, s.b, [&](std::size_t c) {
+      edges_[counts[c]++] = StoredEdge{s.a, s.b - s.a, segment_obstacle, false};
+    });
   }
   compute_clearance();
 }

@@ -17,6 +17,12 @@ struct RayHit {
   bool beacon = false;         ///< Whether that obstacle is a beacon.
 };
 
+/// A straight edge from a to b that is not part of a polygon (a map's boundary, for instance).
+struct Segment {
+  Vec2 a;
+  Vec2 b;
+};
+
 /// A uniform grid over all obstacle edges for exact ray casts. Each cell stores copies of the
 /// edges that touch it (contiguously, so one cell is one cache-friendly scan) and, for each of
 /// the eight octants of directions, its clearance: the length m of the largest empty wedge of
@@ -31,6 +37,10 @@ class EdgeGrid {
   /// never reported). `cells_per_edge` sets the resolution: about that many square cells per
   /// edge in total.
   EdgeGrid(std::span<const Polygon> obstacles, const Aabb& box, double cells_per_edge = 16.0);
+  /// Indexes the edges of `obstacles` and also `segments`, whose hits report obstacle
+  /// `segment_obstacle` (not a beacon).
+  EdgeGrid(std::span<const Polygon> obstacles, std::span<const Segment> segments,
+           std::uint32_t segment_obstacle, const Aabb& box, double cells_per_edge = 16.0);
   /// Indexes every edge of `obstacles` over their bounding box.
   explicit EdgeGrid(std::span<const Polygon> obstacles);
 

@@ -9,27 +9,51 @@
 namespace scout {
 
 std::vector<Polygon> wall_polygons(double w, double h) {
+  return wall_polygons({0, 0}, {w, h});
+}
+
+std::vector<Polygon> wall_polygons(Vec2 lo, Vec2 hi) {
   const double t = Environment::kWallThickness;
   auto box = [](double x0, double y0, double x1, double y1) {
     return Polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, false);
   };
-  return {box(-t, -t, w + t, 0), box(-t, h, w + t, h + t), box(-t, 0, 0, h), box(w, 0, w + t, h)};
+  return {box(lo.x - t, lo.y - t, hi.x + t, lo.y), box(lo.x - t, hi.y, hi.x + t, hi.y + t),
+          box(lo.x - t, lo.y, lo.x, hi.y), box(hi.x, lo.y, hi.x + t, hi.y)};
 }
 
 namespace {
-std::vector<Polygon> with_walls(std::vector<Polygon> obstacles, double w, double h) {
+std::vector<Polygon> with_walls(std::vector<Polygon> obstacles, Vec2 lo, double w, double h) {
   SCOUT_CHECK(std::isfinite(w) && std::isfinite(h) && w > 0 && h > 0);
-  for (Polygon& wall : wall_polygons(w, h)) obstacles.push_back(std::move(wall));
+  SCOUT_CHECK(std::isfinite(lo.x) && std::isfinite(lo.y));
+  for (Polygon& wall : wall_polygons(lo, {lo.x + w, lo.y + h}))
+    obstacles.push_back(std::move(wall));
   return obstacles;
+}
+
+std::vector<Segment> outline_of(const ObstacleBitmap* map) {
+  return map != nullptr ? pixel_outline(*map) : std::vector<Segment>{};
 }
 }  // namespace
 
 Environment::Environment(double width, double height, std::vector<Polygon> obstacles)
-    : width_(width),
+    : Environment({0, 0}, width, height, std::move(obstacles), nullptr) {}
+
+Environment::Environment(Vec2 lower_left, double width, double height,
+                         std::vector<Polygon> obstacles, std::shared_ptr<const ObstacleBitmap> map)
+    : lower_left_(lower_left),
+      upper_right_{lower_left.x + width, lower_left.y + height},
+      width_(width),
       height_(height),
-      obstacles_(with_walls(std::move(obstacles), width, height)),
+      obstacles_(with_walls(std::move(obstacles), lower_left, width, height)),
+      map_(std::move(map)),
       edges_(std::span<const Polygon>(obstacles_).first(obstacles_.size() - 4),
-             Aabb{{0, 0}, {width, height}}) {
+             outline_of(map_.get()), kMapObstacle, Aabb{lower_left_, upper_right_}) {
+  if (map_ != nullptr) {
+    // The map spans exactly the extent (the loader builds both from the same numbers).
+    SCOUT_CHECK(map_->origin == lower_left_ && map_->width() == width_ &&
+                map_->height() == height_);
+    map_collider_.emplace(*map_);
+  }
   build_bins();
 }
 
@@ -42,17 +66,20 @@ void Environment::build_bins() {
   bin_size_ = std::max(width_ / bins_x_, height_ / bins_y_);
   const auto bins = static_cast<std::size_t>(bins_x_) * static_cast<std::size_t>(bins_y_);
   std::vector<std::uint32_t> counts(bins + 1, 0);
-  const auto lo = [&](double v, int count) {
-    return static_cast<int>(std::clamp(std::floor(v / bin_size_), 0.0, count - 1.0));
+  const auto lo = [&](double v, double corner, int count) {
+    return static_cast<int>(std::clamp(std::floor((v - corner) / bin_size_), 0.0, count - 1.0));
   };
   first_bin_.clear();
   for (std::size_t k = 0; k < configured_obstacles(); ++k) {
     const Aabb& b = obstacles_[k].bounds;
-    first_bin_.push_back({lo(b.min.x, bins_x_), lo(b.min.y, bins_y_)});
+    first_bin_.push_back(
+        {lo(b.min.x, lower_left_.x, bins_x_), lo(b.min.y, lower_left_.y, bins_y_)});
   }
   auto for_each_bin = [&](const Aabb& b, auto&& visit) {
-    for (int j = lo(b.min.y, bins_y_); j <= lo(b.max.y, bins_y_); ++j) {
-      for (int i = lo(b.min.x, bins_x_); i <= lo(b.max.x, bins_x_); ++i) {
+    const int i0 = lo(b.min.x, lower_left_.x, bins_x_), i1 = lo(b.max.x, lower_left_.x, bins_x_);
+    const int j0 = lo(b.min.y, lower_left_.y, bins_y_), j1 = lo(b.max.y, lower_left_.y, bins_y_);
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
         visit(static_cast<std::size_t>(j) * bins_x_ + i);
       }
     }
@@ -71,7 +98,8 @@ void Environment::build_bins() {
 }
 
 std::optional<RayHit> Environment::cast(Vec2 origin, Vec2 dir, double max_distance) const {
-  if (!(origin.x >= 0.0 && origin.x <= width_ && origin.y >= 0.0 && origin.y <= height_)) {
+  const Vec2 lo = lower_left_, hi = upper_right_;
+  if (!(origin.x >= lo.x && origin.x <= hi.x && origin.y >= lo.y && origin.y <= hi.y)) {
     return std::nullopt;
   }
   // A unit direction has |x|, |y| ≤ 1 and x² + y² ≈ 1; this also rejects NaN, ±∞ and zero.
@@ -84,10 +112,13 @@ std::optional<RayHit> Environment::cast(Vec2 origin, Vec2 dir, double max_distan
   const double inf = std::numeric_limits<double>::infinity();
   const Vec2 inv{1.0 / dir.x, 1.0 / dir.y};
   const bool right = dir.x > 0.0, up = dir.y > 0.0;
-  const double tx = dir.x != 0.0 ? (width_ * static_cast<double>(right) - origin.x) * inv.x : inf;
-  const double ty = dir.y != 0.0 ? (height_ * static_cast<double>(up) - origin.y) * inv.y : inf;
+  // lo + extent·1 is hi and lo + extent·0 is lo, exactly.
+  const double tx =
+      dir.x != 0.0 ? (lo.x + width_ * static_cast<double>(right) - origin.x) * inv.x : inf;
+  const double ty =
+      dir.y != 0.0 ? (lo.y + height_ * static_cast<double>(up) - origin.y) * inv.y : inf;
   const double t_wall = std::min(tx, ty);
-  // The grid's box starts at (0, 0) and covers the environment, so the origin is inside it.
+  // The grid's box is the extent, so the origin is inside it.
   if (auto hit = edges_.walk(origin, dir, inv, 0.0, std::min(t_wall, max_distance))) return hit;
   if (t_wall > max_distance) return std::nullopt;
   // Walls are stored last: bottom, top, left, right.
@@ -101,16 +132,20 @@ bool Environment::collides(std::span<const Vec2> footprint) const {
   // Leaving the border is exactly overlapping a wall (they abut it); testing the bounds first
   // makes the walls free and keeps the guarantee even for a move longer than a wall is thick.
   for (Vec2 p : footprint) {
-    if (p.x < 0.0 || p.x > width_ || p.y < 0.0 || p.y > height_) return true;
+    if (p.x < lower_left_.x || p.x > upper_right_.x || p.y < lower_left_.y ||
+        p.y > upper_right_.y) {
+      return true;
+    }
   }
   const Aabb fb = bounds_of(footprint);
-  // The footprint lies within [0, W] × [0, H] here, so truncation is floor.
+  if (map_collider_ && map_collider_->overlaps(footprint, fb)) return true;
+  // The footprint lies within the extent here, so truncation is floor.
   const double inv_bin = 1.0 / bin_size_;
-  const auto bin = [&](double v, int count) {
-    return std::min(static_cast<int>(v * inv_bin), count - 1);
+  const auto bin = [&](double v, double corner, int count) {
+    return std::min(static_cast<int>((v - corner) * inv_bin), count - 1);
   };
-  const int i0 = bin(fb.min.x, bins_x_), i1 = bin(fb.max.x, bins_x_);
-  const int j0 = bin(fb.min.y, bins_y_), j1 = bin(fb.max.y, bins_y_);
+  const int i0 = bin(fb.min.x, lower_left_.x, bins_x_), i1 = bin(fb.max.x, lower_left_.x, bins_x_);
+  const int j0 = bin(fb.min.y, lower_left_.y, bins_y_), j1 = bin(fb.max.y, lower_left_.y, bins_y_);
   const bool one_bin = i0 == i1 && j0 == j1;
   for (int j = j0; j <= j1; ++j) {
     for (int i = i0; i <= i1; ++i) {
@@ -129,6 +164,10 @@ bool Environment::collides(std::span<const Vec2> footprint) const {
     }
   }
   return false;
+}
+
+bool Environment::overlaps_map(std::span<const Vec2> footprint) const {
+  return map_collider_ && map_collider_->overlaps(footprint, bounds_of(footprint));
 }
 
 }  // namespace scout

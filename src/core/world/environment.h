@@ -1,52 +1,78 @@
 #pragma once
 
 #include <array>
+#include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "core/geometry/polygon.h"
 #include "core/world/edge_grid.h"
+#include "core/world/obstacle_bitmap.h"
 
 namespace scout {
 
-/// The world: the environment's extent, its obstacles (the configured ones, then four walls just
-/// outside the border) and the ray-cast index over all their edges. Immutable once built, so one
+/// The world: the environment's extent [x0, x0 + W] × [y0, y0 + H] (its lower-left corner
+/// (x0, y0) is (0, 0) for a polygon world, a map's origin for a map world), its obstacles (the
+/// configured polygons, then four walls just outside the border), in a map world the map's
+/// obstacle pixels, and the ray-cast index over all their edges. Immutable once built, so one
 /// instance is shared by every run of a configuration.
 class Environment {
  public:
-  /// Thickness of the four wall polygons added around [0, width] × [0, height].
+  /// Thickness of the four wall polygons added around the extent.
   static constexpr double kWallThickness = 1.0;
+  /// RayHit::obstacle of a hit on the map's obstacle pixels.
+  static constexpr std::uint32_t kMapObstacle = 0xFFFFFFFFu;
 
-  /// Builds from obstacles that are already valid (see polygon_defect).
+  /// Builds [0, width] × [0, height] from obstacles that are already valid (see polygon_defect).
   Environment(double width, double height, std::vector<Polygon> obstacles);
+  /// Builds [lower_left, lower_left + (width, height)] from valid obstacles and, in a map world,
+  /// the map's obstacle pixels (`map` may be null).
+  Environment(Vec2 lower_left, double width, double height, std::vector<Polygon> obstacles,
+              std::shared_ptr<const ObstacleBitmap> map);
 
   double width() const { return width_; }
   double height() const { return height_; }
-  /// All obstacles, the configured ones first and the four walls last.
+  /// The lower-left corner of the extent.
+  Vec2 lower_left() const { return lower_left_; }
+  /// The upper-right corner of the extent.
+  Vec2 upper_right() const { return upper_right_; }
+  /// All obstacle polygons, the configured ones first and the four walls last.
   std::span<const Polygon> obstacles() const { return obstacles_; }
   std::size_t configured_obstacles() const { return obstacles_.size() - 4; }
-  /// The ray index over the configured obstacles (not the walls), covering [0, W] × [0, H].
+  /// The map's obstacle pixels, or null in a polygon world.
+  const ObstacleBitmap* map() const { return map_.get(); }
+  /// The ray index over the configured obstacles and the map's boundary (not the walls),
+  /// covering the extent.
   const EdgeGrid& edges() const { return edges_; }
 
   /// The nearest obstacle or wall hit along origin + t·dir, t in [0, max_distance], `dir` a unit
-  /// vector, for an origin inside [0, W] × [0, H] (nullopt for an origin outside, or when the
-  /// nearest hit is beyond max_distance). The walls' inner faces are the environment's border, so
-  /// their hit is the ray's exit from the rectangle, in closed form; the grid then only has to
-  /// search up to that distance.
+  /// vector, for an origin inside the extent (nullopt for an origin outside, or when the nearest
+  /// hit is beyond max_distance). The walls' inner faces are the environment's border, so their
+  /// hit is the ray's exit from the rectangle, in closed form; the grid then only has to search
+  /// up to that distance. A hit on the map's pixels reports kMapObstacle.
   std::optional<RayHit> cast(Vec2 origin, Vec2 dir,
                              double max_distance = std::numeric_limits<double>::infinity()) const;
 
-  /// True when a convex footprint leaves [0, width] × [0, height] or its interior overlaps an
-  /// obstacle's interior (SPEC 2.2; touching is not a collision). Only obstacles whose bounding
-  /// boxes share a bin with the footprint's are tested (overlapping boxes are necessary).
+  /// True when a convex footprint leaves the extent or its interior overlaps an obstacle's
+  /// interior (SPEC 2.2; touching is not a collision). Only obstacles whose bounding boxes share
+  /// a bin with the footprint's are tested (overlapping boxes are necessary); the map's pixels
+  /// through PixelCollider, exactly.
   bool collides(std::span<const Vec2> footprint) const;
+  /// True when a convex footprint's interior overlaps one of the map's obstacle pixels (false
+  /// in a polygon world).
+  bool overlaps_map(std::span<const Vec2> footprint) const;
 
  private:
+  Vec2 lower_left_;
+  Vec2 upper_right_;
   double width_;
   double height_;
   std::vector<Polygon> obstacles_;
+  std::shared_ptr<const ObstacleBitmap> map_;
+  std::optional<PixelCollider> map_collider_;
   EdgeGrid edges_;
-  // Bins over [0, W] × [0, H], each listing (CSR) the configured obstacles whose bounding box
+  // Bins over the extent, each listing (CSR) the configured obstacles whose bounding box
   // touches it.
   int bins_x_ = 1;
   int bins_y_ = 1;
@@ -60,5 +86,7 @@ class Environment {
 
 /// The four wall polygons around [0, width] × [0, height], each kWallThickness thick.
 std::vector<Polygon> wall_polygons(double width, double height);
+/// The four wall polygons around [lower_left, upper_right], each kWallThickness thick.
+std::vector<Polygon> wall_polygons(Vec2 lower_left, Vec2 upper_right);
 
 }  // namespace scout

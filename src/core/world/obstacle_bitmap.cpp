@@ -1,0 +1,121 @@
+#include "core/world/obstacle_bitmap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/check.h"
+
+namespace scout {
+
+std::size_t ObstacleBitmap::obstacle_pixels() const {
+  return static_cast<std::size_t>(std::count(obstacle.begin(), obstacle.end(), std::uint8_t{1}));
+}
+
+std::vector<Segment> pixel_outline(const ObstacleBitmap& bitmap) {
+  std::vector<Segment> out;
+  // Along each pixel edge line, a unit edge is on the boundary when the pixels on its two sides
+  // differ; its direction keeps the obstacle on the left. A run of unit edges of the same
+  // direction is one segment. Where the direction flips without a gap (two pixels touching at a
+  // corner) the run ends, so that corner ends two segments on this line, as it must.
+  for (int b = 0; b <= bitmap.rows; ++b) {
+    const double y = bitmap.y_edge(b);
+    int run_start = 0, run_kind = 0;  // kind: +1 obstacle above (east), −1 below (west)
+    for (int i = 0; i <= bitmap.columns; ++i) {
+      int kind = 0;
+      if (i < bitmap.columns) {
+        const bool below = bitmap.at(i, b - 1), above = bitmap.at(i, b);
+        kind = below == above ? 0 : (above ? 1 : -1);
+      }
+      if (kind == run_kind) continue;
+      if (run_kind > 0) out.push_back({{bitmap.x_edge(run_start), y}, {bitmap.x_edge(i), y}});
+      if (run_kind < 0) out.push_back({{bitmap.x_edge(i), y}, {bitmap.x_edge(run_start), y}});
+      run_start = i;
+      run_kind = kind;
+    }
+  }
+  for (int i = 0; i <= bitmap.columns; ++i) {
+    const double x = bitmap.x_edge(i);
+    int run_start = 0, run_kind = 0;  // kind: +1 obstacle on the left (north), −1 right (south)
+    for (int b = 0; b <= bitmap.rows; ++b) {
+      int kind = 0;
+      if (b < bitmap.rows) {
+        const bool left = bitmap.at(i - 1, b), right = bitmap.at(i, b);
+        kind = left == right ? 0 : (left ? 1 : -1);
+      }
+      if (kind == run_kind) continue;
+      if (run_kind > 0) out.push_back({{x, bitmap.y_edge(run_start)}, {x, bitmap.y_edge(b)}});
+      if (run_kind < 0) out.push_back({{x, bitmap.y_edge(b)}, {x, bitmap.y_edge(run_start)}});
+      run_start = b;
+      run_kind = kind;
+    }
+  }
+  return out;
+}
+
+PixelCollider::PixelCollider(const ObstacleBitmap& bitmap)
+    : columns_(bitmap.columns),
+      rows_(bitmap.rows),
+      resolution_(bitmap.resolution),
+      origin_(bitmap.origin),
+      inv_resolution_(1.0 / bitmap.resolution) {
+  SCOUT_CHECK(columns_ > 0 && rows_ > 0 && std::isfinite(resolution_) && resolution_ > 0);
+  SCOUT_CHECK(bitmap.obstacle.size() ==
+              static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_));
+  const auto stride = static_cast<std::size_t>(columns_) + 1;
+  prefix_.assign(stride * static_cast<std::size_t>(rows_), 0);
+  for (int b = 0; b < rows_; ++b) {
+    std::uint32_t* row = prefix_.data() + static_cast<std::size_t>(b) * stride;
+    const std::uint8_t* pixels =
+        bitmap.obstacle.data() + static_cast<std::size_t>(b) * static_cast<std::size_t>(columns_);
+    for (int i = 0; i < columns_; ++i) row[i + 1] = row[i] + pixels[i];
+  }
+}
+
+bool PixelCollider::overlaps(std::span<const Vec2> convex, const Aabb& bounds) const {
+  const auto clamp_index = [](double v, int n) {
+    return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(n)));
+  };
+  const int b0 =
+      std::max(0, clamp_index(std::floor((bounds.min.y - origin_.y) * inv_resolution_), rows_) - 1);
+  const int b1 = std::min(
+      rows_ - 1, clamp_index(std::floor((bounds.max.y - origin_.y) * inv_resolution_), rows_) + 1);
+  const auto stride = static_cast<std::size_t>(columns_) + 1;
+  const std::size_t n = convex.size();
+  for (int b = b0; b <= b1; ++b) {
+    // The polygon's interior meets the row's open band exactly when their open y-ranges do.
+    const double y0 = std::max(y_edge(b), bounds.min.y), y1 = std::min(y_edge(b + 1), bounds.max.y);
+    if (!(y0 < y1)) continue;
+    // x-range of the polygon clipped to y0 ≤ y ≤ y1: its vertices within, and its edges'
+    // crossings of the two lines.
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 p = convex[k], q = convex[(k + 1) % n];
+      if (p.y >= y0 && p.y <= y1) {
+        lo = std::min(lo, p.x);
+        hi = std::max(hi, p.x);
+      }
+      for (const double y : {y0, y1}) {
+        if ((p.y - y) * (q.y - y) < 0.0) {
+          const double x = p.x + (q.x - p.x) * ((y - p.y) / (q.y - p.y));
+          lo = std::min(lo, x);
+          hi = std::max(hi, x);
+        }
+      }
+    }
+    if (!(lo < hi)) continue;
+    // The pixels with x_edge(i) < hi and x_edge(i + 1) > lo.
+    int i0 = clamp_index(std::floor((lo - origin_.x) * inv_resolution_), columns_) - 1;
+    while (i0 < columns_ && x_edge(i0 + 1) <= lo) ++i0;
+    int i1 = clamp_index(std::floor((hi - origin_.x) * inv_resolution_), columns_) + 1;
+    while (i1 >= 0 && x_edge(i1) >= hi) --i1;
+    i0 = std::max(i0, 0);
+    i1 = std::min(i1, columns_ - 1);
+    if (i0 > i1) continue;
+    const std::uint32_t* row = prefix_.data() + static_cast<std::size_t>(b) * stride;
+    if (row[i1 + 1] != row[i0]) return true;
+  }
+  return false;
+}
+
+}  // namespace scout
