@@ -307,6 +307,29 @@ std::string configuration_text(const io::Suite& suite) {
       }
       out += '\n';
     }
+    // Map worlds only, so a polygon world's text (and its database identity) is unchanged.
+    if (e.map) {
+      const ObstacleBitmap& m = *e.map;
+      // FNV-1a over the obstacle flags: the pixels, not the file's bytes, are the world.
+      std::uint64_t hash = 0xcbf29ce484222325ull;
+      for (const std::uint8_t p : m.obstacle) hash = (hash ^ p) * 0x100000001b3ull;
+      out += " map " + std::to_string(m.columns) + "x" + std::to_string(m.rows) + " pixels ";
+      append(out, m.resolution);
+      out += " origin ";
+      append(out, m.origin.x);
+      out += ',';
+      append(out, m.origin.y);
+      out += " fnv1a " + std::to_string(hash) + "\n";
+    }
+    if (e.start) {
+      out += " start ";
+      append(out, e.start->position.x);
+      out += ',';
+      append(out, e.start->position.y);
+      out += ',';
+      append(out, e.start->heading);
+      out += '\n';
+    }
   }
   for (const io::SuiteStrategy& s : suite.strategies) {
     out += "strategy=" + s.name + "\n";

@@ -1,17 +1,21 @@
 #include "io/config.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <system_error>
 #include <utility>
 
 #include "core/geometry/polygon.h"
 #include "core/sim/simulation.h"
+#include "io/map_yaml.h"
 #include "io/values.h"
 #include "io/xml.h"
 
@@ -141,6 +145,10 @@ class EnvironmentReader {
     return spec;
   }
 
+  /// Where the environment's own start pose is written (empty file when it has none).
+  const std::string& start_file() const { return start_file_; }
+  long start_line() const { return start_line_; }
+
  private:
   struct Link {
     std::string identity;
@@ -155,8 +163,18 @@ class EnvironmentReader {
       if (!named_) spec.name = std::string(trimmed);
       named_ = true;
     }
-    if (const std::optional<Field> target = attribute_field(file, e, "file")) {
-      follow(spec, e, file, *target);
+    read_start(spec, e, file);
+    const std::optional<Field> target = attribute_field(file, e, "file");
+    if (e.attribute("unknown") && !(target && is_map_file(target->text))) {
+      throw InputError(file, e.attribute_line("unknown"),
+                       "<environment> unknown is only allowed with file= naming a map's YAML");
+    }
+    if (target) {
+      if (is_map_file(target->text)) {
+        follow_map(spec, e, file, *target);
+      } else {
+        follow(spec, e, file, *target);
+      }
       return;
     }
     const std::optional<Field> width = attribute_field(file, e, "width");
@@ -173,9 +191,89 @@ class EnvironmentReader {
     read_polygons(spec, e, file);
   }
 
+  /// A map_server map is named by its YAML (the extension decides).
+  static bool is_map_file(std::string_view name) {
+    std::string ext = fs::path(trim_xml_space(name)).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".yaml" || ext == ".yml";
+  }
+
+  static bool has_polygons(const XmlElement& e) {
+    for (const XmlElement& c : e.children()) {
+      if (c.name() == "polygon") return true;
+    }
+    return false;
+  }
+
+  /// The environment's own start pose: `<start><vertex …/></start>` or start="x y θ" (θ in
+  /// degrees). The one nearest the config wins, as for the name.
+  void read_start(EnvironmentSpec& spec, const XmlElement& e, const std::string& file) {
+    const std::optional<Field> attribute = attribute_field(file, e, "start");
+    const std::optional<XmlElement> child = e.child("start");
+    if (attribute && child) {
+      throw InputError(file, child->line(),
+                       "<environment> has both start= and <start>; give one of them");
+    }
+    if ((!attribute && !child) || start_found_) return;
+    start_found_ = true;
+    Pose pose;
+    if (attribute) {
+      std::istringstream words{std::string(trim_xml_space(attribute->text))};
+      std::vector<std::string> parts;
+      for (std::string w; words >> w;) parts.push_back(w);
+      std::optional<double> v[3];
+      for (std::size_t k = 0; k < parts.size() && k < 3; ++k) v[k] = parse_finite(parts[k]);
+      if (parts.size() != 3 || !v[0] || !v[1] || !v[2] || std::abs(*v[0]) > kMaxMagnitude ||
+          std::abs(*v[1]) > kMaxMagnitude || std::abs(*v[2]) > kMaxMagnitude) {
+        attribute->fail("three finite numbers \"x y θ\" (θ in degrees)");
+      }
+      pose = {{*v[0], *v[1]}, wrap_two_pi(degrees_to_radians(*v[2]))};
+      start_line_ = attribute->line;
+    } else {
+      const XmlElement vertex = required_child(file, *child, "vertex");
+      pose.position = {number(required_attribute(file, vertex, "x"), Sign::any),
+                       number(required_attribute(file, vertex, "y"), Sign::any)};
+      if (const std::optional<Field> angle = attribute_field(file, vertex, "angle")) {
+        pose.heading = wrap_two_pi(degrees_to_radians(number(*angle, Sign::any)));
+      }
+      start_line_ = vertex.line();
+    }
+    spec.start = pose;
+    start_file_ = file;
+  }
+
+  void follow_map(EnvironmentSpec& spec, const XmlElement& e, const std::string& file,
+                  const Field& target) {
+    if (e.attribute("width") || e.attribute("height")) {
+      throw InputError(file, e.line(),
+                       "<environment file=…> takes its size from the map, so it must not have "
+                       "width or height");
+    }
+    const std::string path = resolve_beside(file, trim_xml_space(target.text));
+    UnknownPixels unknown = UnknownPixels::obstacle;
+    if (e.attribute("unknown") == "free") unknown = UnknownPixels::free;
+    ObstacleBitmap bitmap;
+    try {
+      bitmap = load_map(path, unknown);
+    } catch (const UnreadableFile& unreadable) {
+      throw InputError(file, target.line,
+                       "map file " + path + ": " + std::string(unreadable.what()));
+    }
+    spec.origin = bitmap.origin;
+    spec.width = bitmap.width();
+    spec.height = bitmap.height();
+    spec.map = std::make_shared<const ObstacleBitmap>(std::move(bitmap));
+    spec.map_file = path;
+    if (!named_) spec.name = fs::path(path).stem().string();
+    named_ = true;
+    // Polygons (beacons among them) added to the map, in the map's frame.
+    read_polygons(spec, e, file);
+  }
+
   void follow(EnvironmentSpec& spec, const XmlElement& e, const std::string& file,
               const Field& target) {
-    if (!e.children().empty() || e.attribute("width") || e.attribute("height")) {
+    if (has_polygons(e) || e.attribute("width") || e.attribute("height")) {
       throw InputError(file, e.line(),
                        "<environment file=…> takes its size and polygons from that file, so it "
                        "must not have width, height or polygons of its own");
@@ -212,6 +310,7 @@ class EnvironmentReader {
   void read_polygons(EnvironmentSpec& spec, const XmlElement& e, const std::string& file) {
     std::size_t index = 0;
     for (const XmlElement& polygon : e.children()) {
+      if (polygon.name() != "polygon") continue;
       ++index;
       const std::string what = "polygon " + std::to_string(index);
       const std::vector<XmlElement> vertices = polygon.children();
@@ -246,6 +345,9 @@ class EnvironmentReader {
 
   std::vector<Link> chain_;  ///< The files being read, the config first.
   bool named_ = false;
+  bool start_found_ = false;
+  std::string start_file_;
+  long start_line_ = 0;
   std::size_t total_vertices_ = 0;
 };
 
@@ -296,19 +398,28 @@ void read_strategy(ScenarioSpec& scenario, const XmlElement& behaviour, const st
   scenario.strategy_params = std::move(params);
 }
 
-/// The robot, its start pose and its detector from <robot>.
-void read_robot(ScenarioSpec& scenario, const XmlElement& robot, const std::string& file) {
+/// The robot, its start pose and its detector from <robot>. The environment's own start pose,
+/// written at `env_start_file`:`env_start_line`, wins over the robot's <start>.
+void read_robot(ScenarioSpec& scenario, const XmlElement& robot, const std::string& file,
+                const std::string& env_start_file, long env_start_line) {
   RobotParams& r = scenario.robot;
   r.width = number(required_attribute(file, robot, "width"), Sign::positive);
   r.height = number(required_attribute(file, robot, "height"), Sign::positive);
 
-  const XmlElement start = required_child(file, required_child(file, robot, "start"), "vertex");
-  scenario.start.position = {number(required_attribute(file, start, "x"), Sign::any),
-                             number(required_attribute(file, start, "y"), Sign::any)};
-  if (const std::optional<Field> angle = attribute_field(file, start, "angle")) {
-    scenario.start.heading = wrap_two_pi(degrees_to_radians(number(*angle, Sign::any)));
-  } else {
-    scenario.start.heading = 0.0;
+  long start_line = robot.line();
+  if (const std::optional<XmlElement> start_element = robot.child("start")) {
+    const XmlElement start = required_child(file, *start_element, "vertex");
+    scenario.start.position = {number(required_attribute(file, start, "x"), Sign::any),
+                               number(required_attribute(file, start, "y"), Sign::any)};
+    if (const std::optional<Field> angle = attribute_field(file, start, "angle")) {
+      scenario.start.heading = wrap_two_pi(degrees_to_radians(number(*angle, Sign::any)));
+    } else {
+      scenario.start.heading = 0.0;
+    }
+    start_line = start.line();
+  } else if (!scenario.environment.start) {
+    throw InputError(file, robot.line(),
+                     "<robot> needs <start>, unless the environment has its own start pose");
   }
 
   const auto child_number = [&](std::string_view name, Sign sign) {
@@ -332,10 +443,16 @@ void read_robot(ScenarioSpec& scenario, const XmlElement& robot, const std::stri
     }
   }
 
-  const auto env = build_environment(scenario.environment);
+  const EnvironmentSpec& environment = scenario.environment;
+  if (environment.start) scenario.start = *environment.start;
+  const auto env = build_environment(environment);
   if (const std::optional<std::string> defect =
           start_pose_defect(*env, scenario.robot, scenario.start)) {
-    throw InputError(file, start.line(), *defect);
+    if (environment.start) {
+      throw InputError(env_start_file, env_start_line,
+                       "environment " + quote(environment.name) + ": " + *defect);
+    }
+    throw InputError(file, start_line, *defect);
   }
 }
 
@@ -403,7 +520,8 @@ Config load_config(const std::string& path) {
 
   EnvironmentReader environments(path);
   scenario.environment = environments.read(required_child(path, root, "environment"), path);
-  read_robot(scenario, required_child(path, root, "robot"), path);
+  read_robot(scenario, required_child(path, root, "robot"), path, environments.start_file(),
+             environments.start_line());
   const XmlElement behaviour = required_child(path, root, "behaviour");
   read_grid(scenario, required_child(path, behaviour, "grid"), path);
   scenario.collision_threshold = 0.0;

@@ -15,12 +15,14 @@ constexpr std::string_view kDtd =
 <!ELEMENT stuckDistance (#PCDATA)>
 <!ELEMENT stuckTime (#PCDATA)>
 <!ELEMENT results (#PCDATA)>
-<!ELEMENT environment (polygon*)>
+<!ELEMENT environment (start?, polygon*)>
 <!ATTLIST environment
   width CDATA #IMPLIED
   height CDATA #IMPLIED
   file CDATA #IMPLIED
-  name CDATA #IMPLIED>
+  name CDATA #IMPLIED
+  unknown (obstacle|free) #IMPLIED
+  start CDATA #IMPLIED>
 <!ELEMENT polygon (vertex+)>
 <!ATTLIST polygon beacon (true|false) "false">
 <!ELEMENT vertex EMPTY>
@@ -28,7 +30,7 @@ constexpr std::string_view kDtd =
   x CDATA #REQUIRED
   y CDATA #REQUIRED
   angle CDATA #IMPLIED>
-<!ELEMENT robot (start, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?)>
+<!ELEMENT robot (start?, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?)>
 <!ATTLIST robot
   width CDATA #REQUIRED
   height CDATA #REQUIRED>

@@ -411,7 +411,7 @@ TEST_F(ConfigTest, ElementsOutOfOrder) {
   const std::string text = replace_line(replace_line(kBase, 10, "    <turnRate>90</turnRate>"), 11,
                                         "    <moveRate>2</moveRate>");
   const std::string swapped = write("swapped.xml", text);
-  EXPECT_TRUE(fails_with(swapped, swapped, 8, "expecting (start , moveRate , turnRate"));
+  EXPECT_TRUE(fails_with(swapped, swapped, 8, "expecting (start? , moveRate , turnRate"));
 }
 
 TEST_F(ConfigTest, MissingRequiredAttribute) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "io/values.h"
+#include "io/xml.h"
 
 namespace scout::io {
 
@@ -328,6 +329,8 @@ MapYaml read_map_yaml(const std::string& path) {
     std::string what = e.what();
     const std::string prefix = "image " + path + ": ";
     if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+    // A YAML that cannot be opened is reported by the file that names it, as for XML.
+    if (what.rfind("cannot open", 0) == 0) throw UnreadableFile(path, what);
     throw InputError(path, 0, what);
   }
   FlatMappingHandler handler;

@@ -212,6 +212,7 @@ std::string document_element(std::string text, const std::string& path) {
 ScenarioSpec Suite::scenario(std::size_t environment, std::size_t strategy) const {
   ScenarioSpec s = base;
   s.environment = environments.at(environment);
+  if (s.environment.start) s.start = *s.environment.start;  // the environment's own wins
   s.strategy = strategies.at(strategy).name;
   s.strategy_params = strategies.at(strategy).params;
   return s;
@@ -326,7 +327,7 @@ Suite load_suite(const std::string& path) {
     }
     const auto built = build_environment(env);
     if (const std::optional<std::string> defect =
-            start_pose_defect(*built, suite.base.robot, suite.base.start)) {
+            start_pose_defect(*built, suite.base.robot, env.start.value_or(suite.base.start))) {
       throw InputError(path, line, "environment " + quote(env.name) + ": " + *defect);
     }
   }

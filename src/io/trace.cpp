@@ -21,6 +21,11 @@ std::string trace_header(const ScenarioSpec& spec, std::uint64_t seed) {
   append_number(s, spec.environment.width);
   s += R"(,"height":)";
   append_number(s, spec.environment.height);
+  if (spec.environment.map) {
+    // A map world's extent starts at the map's origin (polygon worlds: at (0, 0), not written).
+    s += R"(,"origin":)";
+    append_numbers(s, {spec.environment.origin.x, spec.environment.origin.y});
+  }
   s += "}}";
   return s;
 }

@@ -106,6 +106,38 @@ void draw_ellipses(const Simulation& sim, Canvas& canvas) {
 
 SceneCache::SceneCache(const Environment& env) {
   for (const Polygon& p : env.obstacles()) triangles.push_back(triangulate(p.vertices));
+  const ObstacleBitmap* map = env.map();
+  if (map == nullptr) return;
+  // Runs [i0, i1) of each row b; a run open since row b0 grows upwards while the next row has
+  // exactly the same run.
+  struct Run {
+    int i0, i1, b0;
+  };
+  std::vector<Run> open, next;
+  const auto close = [&](const Run& r, int b_end) {
+    map_rects.push_back(
+        {Vec2{map->x_edge(r.i0), map->y_edge(r.b0)}, Vec2{map->x_edge(r.i1), map->y_edge(b_end)}});
+  };
+  for (int b = 0; b <= map->rows; ++b) {
+    next.clear();
+    std::size_t k = 0;
+    for (int i = 0; b < map->rows && i < map->columns;) {
+      if (!map->at(i, b)) {
+        ++i;
+        continue;
+      }
+      const int i0 = i;
+      while (i < map->columns && map->at(i, b)) ++i;
+      while (k < open.size() && open[k].i0 < i0) close(open[k++], b);
+      if (k < open.size() && open[k].i0 == i0 && open[k].i1 == i) {
+        next.push_back(open[k++]);
+      } else {
+        next.push_back({i0, i, b});
+      }
+    }
+    while (k < open.size()) close(open[k++], b);
+    std::swap(open, next);
+  }
 }
 
 std::vector<CellIndex> collision_cells(const Simulation& sim) {
@@ -138,6 +170,9 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
   if (on.on(Overlay::grid)) draw_grid(grid, canvas);
   if (on.on(Overlay::quadrants)) draw_quadrants(display, canvas);
 
+  if (on.on(Overlay::obstacles)) {
+    for (const auto& r : cache.map_rects) canvas.fill_rect(r[0], r[1], palette::kObstacle);
+  }
   const auto obstacles = env.obstacles();
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     if (on.on(Overlay::beacons) && obstacles[k].beacon) {

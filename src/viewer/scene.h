@@ -14,6 +14,9 @@ namespace scout::viewer {
 struct SceneCache {
   /// Per obstacle (Environment::obstacles() order), its triangles.
   std::vector<std::vector<std::array<Vec2, 3>>> triangles;
+  /// A map world's obstacle pixels as rectangles [lo, hi]: each row's runs, merged with the
+  /// identical runs of the rows above (empty in a polygon world).
+  std::vector<std::array<Vec2, 2>> map_rects;
   explicit SceneCache(const Environment& env);
 };
 

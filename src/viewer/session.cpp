@@ -5,11 +5,12 @@
 namespace scout::viewer {
 
 ViewerSession::ViewerSession(SimController controller, OverlaySet overlays, double world_width,
-                             double world_height)
+                             double world_height, Vec2 lower_left)
     : controller_(std::move(controller)),
       overlays_(overlays),
       world_width_(world_width),
-      world_height_(world_height) {}
+      world_height_(world_height),
+      lower_left_(lower_left) {}
 
 void ViewerSession::apply(const KeyBinding& b) {
   const double pan = kPanStep * std::max(world_width_, world_height_) / camera_.zoom;

@@ -11,8 +11,9 @@ namespace scout::viewer {
 /// items act on it through apply().
 class ViewerSession {
  public:
+  /// A session over the world [lower_left, lower_left + (world_width, world_height)].
   ViewerSession(SimController controller, OverlaySet overlays, double world_width,
-                double world_height);
+                double world_height, Vec2 lower_left = {});
 
   /// Carries out one action (SPEC's controls: pause, step, speed, restart, next test, overlay
   /// toggles, zoom, pan, screenshot, quit).
@@ -27,7 +28,9 @@ class ViewerSession {
   Camera& camera() { return camera_; }
   const Camera& camera() const { return camera_; }
   /// The world point at the centre of the whole world (what zoom keys zoom about, after pan).
-  Vec2 world_centre() const { return {world_width_ / 2, world_height_ / 2}; }
+  Vec2 world_centre() const {
+    return {lower_left_.x + world_width_ / 2, lower_left_.y + world_height_ / 2};
+  }
 
   bool quit_requested() const { return quit_; }
   /// Whether a screenshot was asked for since the last call.
@@ -48,6 +51,7 @@ class ViewerSession {
   Camera camera_;
   double world_width_;
   double world_height_;
+  Vec2 lower_left_;
   bool quit_ = false;
   bool screenshot_ = false;
 };

@@ -42,9 +42,10 @@ void Camera::zoom_about(double factor, Vec2 anchor, Vec2 world_centre) {
 }
 
 WorldToPixel::WorldToPixel(const PixelRect& viewport, double world_width, double world_height,
-                           const Camera& camera)
+                           const Camera& camera, Vec2 lower_left)
     : origin_{viewport.x + viewport.width / 2, viewport.y + viewport.height / 2},
-      centre_{world_width / 2 + camera.pan.x, world_height / 2 + camera.pan.y},
+      centre_{lower_left.x + world_width / 2 + camera.pan.x,
+              lower_left.y + world_height / 2 + camera.pan.y},
       scale_(world_width > 0 ? viewport.width / world_width * camera.zoom : 1.0) {}
 
 }  // namespace scout::viewer

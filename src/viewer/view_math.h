@@ -44,11 +44,12 @@ struct Camera {
 };
 
 /// The affine map from world coordinates (x right, y up) to window pixels (x right, y down) for a
-/// world of world_width × world_height shown in `viewport` through `camera`.
+/// world [lower_left, lower_left + (world_width, world_height)] shown in `viewport` through
+/// `camera`.
 class WorldToPixel {
  public:
   WorldToPixel(const PixelRect& viewport, double world_width, double world_height,
-               const Camera& camera = {});
+               const Camera& camera = {}, Vec2 lower_left = {});
 
   /// The pixel position (fractional; pixel (c, r) covers [c, c+1) × [r, r+1)) of a world point.
   Vec2 to_pixel(Vec2 world) const {

@@ -420,7 +420,8 @@ int run_viewer(const ViewerOptions& options) {
   const auto spec = std::make_shared<const ScenarioSpec>(config.scenario);
   const auto env = build_environment(spec->environment);
   const double world_w = spec->environment.width, world_h = spec->environment.height;
-  const Vec2 world_centre{world_w / 2, world_h / 2};
+  const Vec2 lower_left = env->lower_left();  // a map world's origin; (0, 0) for polygons
+  const Vec2 world_centre{lower_left.x + world_w / 2, lower_left.y + world_h / 2};
 
   // Opened first, so an unwritable path fails before any window appears and a failed run leaves
   // no partial file.
@@ -434,7 +435,7 @@ int run_viewer(const ViewerOptions& options) {
 
   ViewerSession session(SimController(spec, env, options.first_test),
                         options.overlays.value_or(OverlaySet::from_config(config.display.overlays)),
-                        world_w, world_h);
+                        world_w, world_h, lower_left);
   SimController& controller = session.controller();
   const SceneCache cache(*env);
   PanelPlacer debug_panel(10, false, 0, true), graph_panel(10, true, kGraphHeight, false);
@@ -470,7 +471,7 @@ int run_viewer(const ViewerOptions& options) {
     }
     keys.keys.clear();
     if (!options.at && !io.WantCaptureMouse && viewport.width > 0) {
-      const WorldToPixel map(viewport, world_w, world_h, session.camera());
+      const WorldToPixel map(viewport, world_w, world_h, session.camera(), lower_left);
       if (io.MouseWheel != 0) {
         const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
         session.camera().zoom_about(std::pow(1.15, io.MouseWheel), anchor, world_centre);
@@ -504,7 +505,7 @@ int run_viewer(const ViewerOptions& options) {
                     static_cast<float>(viewport.y + viewport.height));
     bg->PushClipRect(v0, v1, false);
     bg->AddRectFilled(v0, v1, to_imgui(palette::kBackground));
-    const WorldToPixel map(viewport, world_w, world_h, session.camera());
+    const WorldToPixel map(viewport, world_w, world_h, session.camera(), lower_left);
     ImGuiCanvas canvas(bg, map, static_cast<int>(io.DisplaySize.x),
                        static_cast<int>(io.DisplaySize.y));
     draw_world(controller, session.overlays(), cache, canvas);
