@@ -8,12 +8,14 @@
 <!ELEMENT stuckDistance (#PCDATA)>
 <!ELEMENT stuckTime (#PCDATA)>
 <!ELEMENT results (#PCDATA)>
-<!ELEMENT environment (polygon*)>
+<!ELEMENT environment (start?, polygon*)>
 <!ATTLIST environment
   width CDATA #IMPLIED
   height CDATA #IMPLIED
   file CDATA #IMPLIED
-  name CDATA #IMPLIED>
+  name CDATA #IMPLIED
+  unknown (obstacle|free) #IMPLIED
+  start CDATA #IMPLIED>
 <!ELEMENT polygon (vertex+)>
 <!ATTLIST polygon beacon (true|false) "false">
 <!ELEMENT vertex EMPTY>
@@ -21,7 +23,7 @@
   x CDATA #REQUIRED
   y CDATA #REQUIRED
   angle CDATA #IMPLIED>
-<!ELEMENT robot (start, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?)>
+<!ELEMENT robot (start?, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?)>
 <!ATTLIST robot
   width CDATA #REQUIRED
   height CDATA #REQUIRED>

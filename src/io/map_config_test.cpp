@@ -2,13 +2,17 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "core/sim/simulation.h"
 #include "io/config.h"
 #include "io/suite.h"
+#include "io/trace.h"
 
 namespace scout::io {
 namespace {
@@ -180,6 +184,71 @@ TEST_F(MapConfigTest, ASuiteMixesWorldsEachWithItsStart) {
                                ":4: environment \"room\": the robot's footprint at the "
                                "start pose overlaps the map's obstacles");
   }
+}
+
+/// The number after `key` in a trace line, and the ones following it when it is a list.
+std::vector<double> trace_numbers(const std::string& line, const std::string& key, int count) {
+  std::size_t at = line.find(key);
+  EXPECT_NE(at, std::string::npos) << key;
+  at += key.size();
+  std::vector<double> out;
+  for (int k = 0; k < count; ++k) {
+    std::size_t used = 0;
+    out.push_back(std::stod(line.substr(at), &used));
+    at += used + 1;
+  }
+  return out;
+}
+
+TEST_F(MapConfigTest, TraceHitsLieOnTheMapsPixelsInItsFrame) {
+  // A 4 × 4 block in the image's rows 2–5, columns 12–15 covers [2, 6] × [4, 8] in the frame of
+  // a 20 × 20 map at (−10, −10).
+  std::string pixels(400, static_cast<char>(254));
+  for (int j = 2; j < 6; ++j) {
+    for (int i = 12; i < 16; ++i) pixels[static_cast<std::size_t>(j * 20 + i)] = 0;
+  }
+  write("room.pgm", "P5\n20 20\n255\n" + pixels);
+  const Config c = load_config(
+      write("config.xml", config_text("<environment file=\"room.yaml\"/>",
+                                      "<start><vertex x=\"0\" y=\"0\" angle=\"30\"/></start>")));
+  const auto spec = std::make_shared<const ScenarioSpec>(c.scenario);
+  EXPECT_NE(trace_header(*spec, 1).find(R"("origin":[-10,-10])"), std::string::npos);
+  Simulation sim(spec, build_environment(spec->environment), 1);
+  int block_hits = 0, border_hits = 0;
+  for (int step = 0; step < 2000; ++step) {
+    const std::string line = trace_line(sim.step());
+    if (line.find(R"("range":null)") != std::string::npos) continue;
+    const std::vector<double> pose = trace_numbers(line, R"("pose":[)", 2);
+    const double angle = degrees_to_radians(trace_numbers(line, R"("angle":)", 1)[0]);
+    const double range = trace_numbers(line, R"("range":)", 1)[0];
+    const Vec2 hit{pose[0] + range * std::cos(angle), pose[1] + range * std::sin(angle)};
+    const double eps = 1e-6;  // the trace prints shortest round-trip numbers
+    const bool on_block = hit.x > 2 - eps && hit.x < 6 + eps && hit.y > 4 - eps &&
+                          hit.y < 8 + eps &&
+                          (std::abs(hit.x - 2) < eps || std::abs(hit.x - 6) < eps ||
+                           std::abs(hit.y - 4) < eps || std::abs(hit.y - 8) < eps);
+    const bool on_border =
+        std::abs(std::abs(hit.x) - 10) < eps || std::abs(std::abs(hit.y) - 10) < eps;
+    ASSERT_TRUE(on_block || on_border) << line;
+    block_hits += on_block;
+    border_hits += on_border;
+  }
+  EXPECT_GT(block_hits, 20);
+  EXPECT_GT(border_hits, 20);
+}
+
+TEST(ShippedMaps, ConfigsAndSuiteLoad) {
+  const fs::path maps = fs::path(SCOUT_SOURCE_DIR) / "configs/maps";
+  const Config tb3 = load_config((maps / "tb3_sandbox.xml").string());
+  EXPECT_EQ(tb3.scenario.environment.origin, (Vec2{-10, -10}));
+  EXPECT_EQ(tb3.scenario.environment.map->columns, 384);
+  const Config office = load_config((maps / "office.xml").string());
+  EXPECT_EQ(office.scenario.environment.origin, (Vec2{-15, -10}));
+  EXPECT_EQ(office.scenario.environment.obstacles.size(), 2u);
+  EXPECT_EQ(office.scenario.start.position, (Vec2{-12, 0}));
+  const Suite suite = load_suite((maps / "suite.xml").string());
+  EXPECT_EQ(suite.environments.size(), 2u);
+  EXPECT_EQ(suite.scenario(1, 0).start.position, (Vec2{-2, -0.5}));
 }
 
 }  // namespace
