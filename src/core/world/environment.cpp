@@ -29,10 +29,6 @@ std::vector<Polygon> with_walls(std::vector<Polygon> obstacles, Vec2 lo, double 
     obstacles.push_back(std::move(wall));
   return obstacles;
 }
-
-std::vector<Segment> outline_of(const ObstacleBitmap* map) {
-  return map != nullptr ? pixel_outline(*map) : std::vector<Segment>{};
-}
 }  // namespace
 
 Environment::Environment(double width, double height, std::vector<Polygon> obstacles)
@@ -47,7 +43,7 @@ Environment::Environment(Vec2 lower_left, double width, double height,
       obstacles_(with_walls(std::move(obstacles), lower_left, width, height)),
       map_(std::move(map)),
       edges_(std::span<const Polygon>(obstacles_).first(obstacles_.size() - 4),
-             outline_of(map_.get()), kMapObstacle, Aabb{lower_left_, upper_right_}) {
+             Aabb{lower_left_, upper_right_}) {
   if (map_ != nullptr) {
     // The map spans exactly the extent (the loader builds both from the same numbers).
     SCOUT_CHECK(map_->origin == lower_left_ && map_->width() == width_ &&
@@ -119,7 +115,16 @@ std::optional<RayHit> Environment::cast(Vec2 origin, Vec2 dir, double max_distan
       dir.y != 0.0 ? (lo.y + height_ * static_cast<double>(up) - origin.y) * inv.y : inf;
   const double t_wall = std::min(tx, ty);
   // The grid's box is the extent, so the origin is inside it.
-  if (auto hit = edges_.walk(origin, dir, inv, 0.0, std::min(t_wall, max_distance))) return hit;
+  const double t_stop = std::min(t_wall, max_distance);
+  std::optional<RayHit> hit = edges_.walk(origin, dir, inv, 0.0, t_stop);
+  if (map_ != nullptr) {
+    // The map's pixels by a walk over the bitmap (faster than its outline in the edge grid,
+    // bench/map_bench.cpp); a polygon hit at the same distance wins (it may be a beacon).
+    const double bound = hit ? hit->distance : t_stop;
+    const std::optional<double> t = pixel_ray(*map_, origin, dir, inv, bound);
+    if (t && (!hit || *t < hit->distance)) return RayHit{*t, kMapObstacle, false};
+  }
+  if (hit) return hit;
   if (t_wall > max_distance) return std::nullopt;
   // Walls are stored last: bottom, top, left, right.
   const std::size_t walls = obstacles_.size() - 4;

@@ -42,15 +42,16 @@ class Environment {
   std::size_t configured_obstacles() const { return obstacles_.size() - 4; }
   /// The map's obstacle pixels, or null in a polygon world.
   const ObstacleBitmap* map() const { return map_.get(); }
-  /// The ray index over the configured obstacles and the map's boundary (not the walls),
-  /// covering the extent.
+  /// The ray index over the configured obstacles (not the walls, not the map's pixels, which
+  /// cast() walks directly), covering the extent.
   const EdgeGrid& edges() const { return edges_; }
 
   /// The nearest obstacle or wall hit along origin + t·dir, t in [0, max_distance], `dir` a unit
   /// vector, for an origin inside the extent (nullopt for an origin outside, or when the nearest
   /// hit is beyond max_distance). The walls' inner faces are the environment's border, so their
   /// hit is the ray's exit from the rectangle, in closed form; the grid then only has to search
-  /// up to that distance. A hit on the map's pixels reports kMapObstacle.
+  /// up to that distance. In a map world, a walk over the bitmap's pixels (pixel_ray) finds the
+  /// map's nearest hit, reported as kMapObstacle; exact against the pixels' union.
   std::optional<RayHit> cast(Vec2 origin, Vec2 dir,
                              double max_distance = std::numeric_limits<double>::infinity()) const;
 

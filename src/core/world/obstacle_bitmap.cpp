@@ -53,6 +53,37 @@ std::vector<Segment> pixel_outline(const ObstacleBitmap& bitmap) {
   return out;
 }
 
+std::optional<double> pixel_ray(const ObstacleBitmap& m, Vec2 o, Vec2 d, Vec2 inv, double t_stop) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double inv_r = 1.0 / m.resolution;
+  // Truncation is floor for the non-negative offsets of an origin in the extent.
+  int i = std::clamp(static_cast<int>((o.x - m.origin.x) * inv_r), 0, m.columns - 1);
+  int b = std::clamp(static_cast<int>((o.y - m.origin.y) * inv_r), 0, m.rows - 1);
+  const int si = d.x > 0.0 ? 1 : -1, sb = d.y > 0.0 ? 1 : -1;
+  const int next_i = d.x > 0.0 ? 1 : 0, next_b = d.y > 0.0 ? 1 : 0;
+  const auto stride = static_cast<std::ptrdiff_t>(m.columns);
+  const std::uint8_t* cell = m.obstacle.data() + b * stride + i;
+  double t = 0.0;
+  for (;;) {
+    if (*cell != 0) return t;
+    const double tx = d.x != 0.0 ? (m.x_edge(i + next_i) - o.x) * inv.x : inf;
+    const double ty = d.y != 0.0 ? (m.y_edge(b + next_b) - o.y) * inv.y : inf;
+    if (tx <= ty) {
+      t = tx;
+      i += si;
+      cell += si;
+    } else {
+      t = ty;
+      b += sb;
+      cell += sb * stride;
+    }
+    if (t > t_stop || static_cast<unsigned>(i) >= static_cast<unsigned>(m.columns) ||
+        static_cast<unsigned>(b) >= static_cast<unsigned>(m.rows)) {
+      return std::nullopt;
+    }
+  }
+}
+
 PixelCollider::PixelCollider(const ObstacleBitmap& bitmap)
     : columns_(bitmap.columns),
       rows_(bitmap.rows),

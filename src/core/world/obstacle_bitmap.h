@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -46,6 +47,14 @@ struct ObstacleBitmap {
 /// point on both sides), so every segment ends at a corner of the boundary and the segment count
 /// equals the number of boundary corners. O(columns · rows).
 std::vector<Segment> pixel_outline(const ObstacleBitmap& bitmap);
+
+/// The nearest t in [0, t_stop] at which origin + t·dir enters an obstacle pixel's closed square,
+/// or nullopt: a walk over the pixels the ray crosses (Amanatides–Woo), each crossing time
+/// computed from the pixel edge's coordinate as (edge − origin)·inv_dir, so the result is the
+/// same number an exact edge intersection gives. `origin` must lie in the bitmap's extent and
+/// inv_dir = (1/dir.x, 1/dir.y). O(pixels crossed).
+std::optional<double> pixel_ray(const ObstacleBitmap& bitmap, Vec2 origin, Vec2 dir, Vec2 inv_dir,
+                                double t_stop);
 
 /// An exact collision query against a bitmap's obstacle union: per row, a prefix count of
 /// obstacle pixels, so a footprint costs one lookup per pixel row it spans.

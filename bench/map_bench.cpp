@@ -1,0 +1,240 @@
+// Map-world benchmarks (docs/config.md, "Map environments"). Run: build/bin/scout_map_bench
+//   BM_MapLoadIndex   load a 600 × 600-pixel map_server map (PGM + YAML) and build its
+//                     environment (outline, edge grid, collider): ms per map
+//   BM_MapIndex       the environment build alone
+//   BM_MapRayCast/0   the map's traced outline in an EdgeGrid (the design not chosen): rays/s
+//   BM_MapRayCast/1   Environment::cast: walls, polygons, and a walk over the bitmap's pixels
+//                     (pixel_ray, the design chosen): rays/s
+//   BM_MapCollision   footprint checks/s
+//   BM_MapRun         a 120 s random-walk run with two beacons: x_realtime
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/random/rng.h"
+#include "core/sim/simulation.h"
+#include "io/config.h"
+#include "io/map_yaml.h"
+
+namespace scout {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kSide = 600;
+constexpr double kResolution = 0.05;
+
+/// A 600 × 600 floor at 0.05 m (30 m square, origin (−15, −15)): outer walls, a 6 m grid of
+/// room walls with doorways, and small random clutter until the outline has about 16,000 edges.
+ObstacleBitmap generated_map() {
+  ObstacleBitmap m;
+  m.columns = m.rows = kSide;
+  m.resolution = kResolution;
+  m.origin = {-15, -15};
+  m.obstacle.assign(static_cast<std::size_t>(kSide) * kSide, 0);
+  const auto set = [&](int i, int b) {
+    if (i >= 0 && b >= 0 && i < kSide && b < kSide) {
+      m.obstacle[static_cast<std::size_t>(b) * kSide + static_cast<std::size_t>(i)] = 1;
+    }
+  };
+  for (int k = 0; k < kSide; ++k) {
+    for (int t = 0; t < 4; ++t) {
+      set(k, t), set(k, kSide - 1 - t), set(t, k), set(kSide - 1 - t, k);
+    }
+  }
+  for (int wall = 120; wall < kSide; wall += 120) {
+    for (int k = 0; k < kSide; ++k) {
+      if (k % 120 > 50 && k % 120 < 70) continue;  // doorways
+      for (int t = 0; t < 4; ++t) set(wall + t, k), set(k, wall + t);
+    }
+  }
+  Rng rng(600, Stream::motion);
+  while (pixel_outline(m).size() < 16000) {
+    for (int n = 0; n < 100; ++n) {
+      const int i = static_cast<int>(rng.next_u32() % kSide),
+                b = static_cast<int>(rng.next_u32() % kSide);
+      const int w = 1 + static_cast<int>(rng.next_u32() % 5),
+                h = 1 + static_cast<int>(rng.next_u32() % 5);
+      for (int y = b; y < b + h; ++y) {
+        for (int x = i; x < i + w; ++x) set(x, y);
+      }
+    }
+  }
+  return m;
+}
+
+/// The generated map written as map_server files in a temporary folder; the YAML's path.
+const std::string& map_yaml() {
+  static const std::string path = [] {
+    const ObstacleBitmap m = generated_map();
+    const fs::path dir =
+        fs::temp_directory_path() / ("scout-map-bench-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::string pgm = "P5\n600 600\n255\n";
+    for (int j = 0; j < kSide; ++j) {
+      for (int i = 0; i < kSide; ++i) pgm += m.at(i, kSide - 1 - j) ? '\0' : static_cast<char>(254);
+    }
+    std::ofstream(dir / "floor.pgm", std::ios::binary) << pgm;
+    std::ofstream(dir / "floor.yaml")
+        << "image: floor.pgm\nresolution: 0.05\norigin: [-15, -15, 0]\n"
+           "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    return (dir / "floor.yaml").string();
+  }();
+  return path;
+}
+
+std::shared_ptr<const ObstacleBitmap> loaded_map() {
+  static const auto map =
+      std::make_shared<const ObstacleBitmap>(io::load_map(map_yaml(), io::UnknownPixels::obstacle));
+  return map;
+}
+
+/// The map world with two beacons, robot and behaviour from configs/maps/office.xml.
+std::shared_ptr<const ScenarioSpec> map_scenario() {
+  static const auto spec = [] {
+    io::Config c = io::load_config(std::string(SCOUT_SOURCE_DIR) + "/configs/maps/office.xml");
+    ScenarioSpec s = c.scenario;
+    const auto map = loaded_map();
+    s.environment = {};
+    s.environment.name = "floor";
+    s.environment.origin = map->origin;
+    s.environment.width = map->width();
+    s.environment.height = map->height();
+    s.environment.map = map;
+    for (const Vec2 c0 : {Vec2{-9, -12}, Vec2{9, 12}}) {
+      s.environment.obstacles.push_back(
+          {{c0, c0 + Vec2{0.4, 0}, c0 + Vec2{0.4, 0.4}, c0 + Vec2{0, 0.4}}, true});
+    }
+    s.environment.start.reset();
+    // A free start: the first pose on a spiral from the centre where the footprint is free.
+    const auto env = build_environment(s.environment);
+    for (double r = 0;; r += 0.05) {
+      const Pose p{{r * std::cos(r), r * std::sin(r)}, 0.0};
+      if (!start_pose_defect(*env, s.robot, p)) {
+        s.start = p;
+        break;
+      }
+    }
+    s.runtime = 120;
+    s.stuck_time = 1e9;
+    s.strategy = "random-walk";
+    s.strategy_params = default_params(*find_strategy("random-walk"));
+    return std::make_shared<const ScenarioSpec>(s);
+  }();
+  return spec;
+}
+
+std::shared_ptr<const Environment> map_environment() {
+  static const auto env = build_environment(map_scenario()->environment);
+  return env;
+}
+
+void BM_MapLoadIndex(benchmark::State& state) {
+  map_yaml();
+  std::size_t edges = 0;
+  for (auto _ : state) {
+    auto map = std::make_shared<const ObstacleBitmap>(
+        io::load_map(map_yaml(), io::UnknownPixels::obstacle));
+    const Environment env(map->origin, map->width(), map->height(), {}, map);
+    edges = env.edges().stored_edges();
+    benchmark::DoNotOptimize(edges);
+  }
+  state.SetLabel(std::to_string(pixel_outline(*loaded_map()).size()) + " boundary edges");
+}
+BENCHMARK(BM_MapLoadIndex)->Unit(benchmark::kMillisecond);
+
+void BM_MapIndex(benchmark::State& state) {
+  const auto map = loaded_map();
+  for (auto _ : state) {
+    const Environment env(map->origin, map->width(), map->height(), {}, map);
+    benchmark::DoNotOptimize(env.edges().stored_edges());
+  }
+}
+BENCHMARK(BM_MapIndex)->Unit(benchmark::kMillisecond);
+
+void BM_MapRayCast(benchmark::State& state) {
+  const auto env = map_environment();
+  const ObstacleBitmap& m = *env->map();
+  Rng rng(1, Stream::motion);
+  std::vector<Vec2> origins, dirs;
+  while (origins.size() < 4096) {
+    const Vec2 p{m.origin.x + rng.uniform(0, m.width()), m.origin.y + rng.uniform(0, m.height())};
+    const int i = static_cast<int>((p.x - m.origin.x) / m.resolution);
+    const int b = static_cast<int>((p.y - m.origin.y) / m.resolution);
+    if (!m.at(i, b)) origins.push_back(p);
+  }
+  for (int k = 0; k < 4096; ++k) dirs.push_back(direction(rng.uniform(0, 2 * kPi)));
+  // The outline in an edge grid, with the border's edges: what cast() would walk without the
+  // pixel walk. The two agree (beacons aside): counted, not assumed.
+  const EdgeGrid outline({}, pixel_outline(m), 0, Aabb{env->lower_left(), env->upper_right()});
+  int disagree = 0;
+  for (int k = 0; k < 4096; ++k) {
+    const auto a = outline.cast(origins[k], dirs[k]);
+    const auto hit = env->cast(origins[k], dirs[k]);
+    disagree += !a || !hit || (std::abs(hit->distance - a->distance) > 1e-9 && !hit->beacon);
+  }
+  const bool dda = state.range(0) == 1;
+  state.SetLabel(
+      std::string(dda ? "Environment::cast, pixel walk" : "outline edge grid") +
+      (dda ? std::string() : ", " + std::to_string(outline.stored_edges()) + " stored edges") +
+      ", " + std::to_string(disagree) + " disagreements in 4096");
+  std::size_t k = 0;
+  double sum = 0;
+  for (auto _ : state) {
+    const Vec2 o = origins[k & 4095], d = dirs[(k * 7) & 4095];
+    const auto hit = dda ? env->cast(o, d) : outline.cast(o, d);
+    sum += hit ? hit->distance : 0.0;
+    ++k;
+  }
+  benchmark::DoNotOptimize(sum);
+  state.counters["rays/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MapRayCast)->DenseRange(0, 1)->Unit(benchmark::kNanosecond);
+
+void BM_MapCollision(benchmark::State& state) {
+  const auto env = map_environment();
+  const ScenarioSpec& s = *map_scenario();
+  Rng rng(2, Stream::motion);
+  std::vector<std::array<Vec2, 4>> prints;
+  while (prints.size() < 4096) {
+    const Pose p{{env->lower_left().x + rng.uniform(0, env->width()),
+                  env->lower_left().y + rng.uniform(0, env->height())},
+                 rng.uniform(0, 2 * kPi)};
+    prints.push_back(footprint(p, s.robot.width, s.robot.height));
+  }
+  std::size_t k = 0, hits = 0;
+  for (auto _ : state) hits += env->collides(prints[k++ & 4095]);
+  benchmark::DoNotOptimize(hits);
+  state.counters["checks/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MapCollision);
+
+void BM_MapRun(benchmark::State& state) {
+  const auto spec = map_scenario();
+  const auto env = map_environment();
+  std::uint64_t seed = 1;
+  double simulated = 0;
+  for (auto _ : state) {
+    Simulation sim(spec, env, seed++);
+    while (!sim.finished()) sim.step();
+    simulated += sim.metrics().sim_time;
+    benchmark::DoNotOptimize(sim.metrics().path_length);
+  }
+  state.SetLabel("120 s random-walk, two beacons");
+  state.counters["x_realtime"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MapRun)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace scout
+
+BENCHMARK_MAIN();
