@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -85,6 +86,8 @@ const std::string& map_yaml() {
     std::ofstream(dir / "floor.yaml")
         << "image: floor.pgm\nresolution: 0.05\norigin: [-15, -15, 0]\n"
            "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    static const fs::path folder = dir;
+    std::atexit([] { fs::remove_all(folder); });
     return (dir / "floor.yaml").string();
   }();
   return path;

@@ -1,6 +1,7 @@
 // `scout validate CONFIG`: load and check a config; exit 0 or 2.
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "cli/command.h"
 #include "io/config.h"
@@ -14,12 +15,19 @@ Subcommand add_validate(CLI::App& app) {
   return {cmd, [path] {
             const io::Config config = io::load_config(*path);
             const ScenarioSpec& s = config.scenario;
+            std::string map;  // a map world says so, with its frame
+            if (const ObstacleBitmap* m = s.environment.map.get()) {
+              char buf[160];
+              std::snprintf(buf, sizeof buf, " (map %d × %d pixels of %g from (%g, %g))",
+                            m->columns, m->rows, m->resolution, m->origin.x, m->origin.y);
+              map = buf;
+            }
             std::printf(
-                "%s: ok: environment \"%s\" %g × %g with %zu obstacles, strategy %s, %d test%s × "
-                "%g s\n",
+                "%s: ok: environment \"%s\" %g × %g%s with %zu obstacles, strategy %s, %d test%s "
+                "× %g s\n",
                 path->c_str(), s.environment.name.c_str(), s.environment.width,
-                s.environment.height, s.environment.obstacles.size(), s.strategy.c_str(),
-                config.tests, config.tests == 1 ? "" : "s", s.runtime);
+                s.environment.height, map.c_str(), s.environment.obstacles.size(),
+                s.strategy.c_str(), config.tests, config.tests == 1 ? "" : "s", s.runtime);
             return 0;
           }};
 }
