@@ -61,21 +61,34 @@ std::optional<double> pixel_ray(const ObstacleBitmap& m, Vec2 o, Vec2 d, Vec2 in
   int b = std::clamp(static_cast<int>((o.y - m.origin.y) * inv_r), 0, m.rows - 1);
   const int si = d.x > 0.0 ? 1 : -1, sb = d.y > 0.0 ? 1 : -1;
   const int next_i = d.x > 0.0 ? 1 : 0, next_b = d.y > 0.0 ? 1 : 0;
+  // A ray along a pixel edge line grazes the closed squares on both sides of it: the row below
+  // (column left of) the one it walks in is checked too.
+  const int graze_b = d.y == 0.0 && b > 0 && o.y == m.y_edge(b) ? -1 : 0;
+  const int graze_i = d.x == 0.0 && i > 0 && o.x == m.x_edge(i) ? -1 : 0;
   const auto stride = static_cast<std::ptrdiff_t>(m.columns);
   const std::uint8_t* cell = m.obstacle.data() + b * stride + i;
+  const std::ptrdiff_t graze = graze_b * stride + graze_i;
   double t = 0.0;
   for (;;) {
-    if (*cell != 0) return t;
+    if (*cell != 0 || (graze != 0 && cell[graze] != 0)) return t;
     const double tx = d.x != 0.0 ? (m.x_edge(i + next_i) - o.x) * inv.x : inf;
     const double ty = d.y != 0.0 ? (m.y_edge(b + next_b) - o.y) * inv.y : inf;
-    if (tx <= ty) {
+    if (tx < ty) {
       t = tx;
       i += si;
       cell += si;
-    } else {
+    } else if (ty < tx) {
       t = ty;
       b += sb;
       cell += sb * stride;
+    } else {
+      // Through a pixel corner: the two pixels beside the diagonal one are touched there too.
+      t = tx;
+      if (t > t_stop) return std::nullopt;
+      if ((m.at(i + si, b) || m.at(i, b + sb))) return t;
+      i += si;
+      b += sb;
+      cell += si + sb * stride;
     }
     if (t > t_stop || static_cast<unsigned>(i) >= static_cast<unsigned>(m.columns) ||
         static_cast<unsigned>(b) >= static_cast<unsigned>(m.rows)) {

@@ -195,6 +195,44 @@ TEST(MapEnvironment, RaysEqualBruteForceOverEveryPixel) {
   EXPECT_GT(hits, 2000);
 }
 
+/// Rays along pixel edge lines and through pixel corners touch closed squares they do not enter:
+/// the brute force over closed squares counts those touches as hits, and so must the cast.
+TEST(MapEnvironment, GrazingAndCornerRaysEqualBruteForce) {
+  Rng rng(14, Stream::sensor);
+  int checked = 0;
+  for (int map = 0; map < 20; ++map) {
+    const int w = 5 + static_cast<int>(rng.next_u32() % 30);
+    const int h = 5 + static_cast<int>(rng.next_u32() % 30);
+    // Dyadic resolution and origin: pixel edges and diagonal steps are exact.
+    const auto m = shared(random_bitmap(rng, w, h, 0.5, {-8, -4}, 0.15));
+    const Environment env = map_environment(m);
+    for (int q = 0; q < 400; ++q) {
+      // An origin at a pixel corner or on a pixel edge, away from every obstacle pixel it
+      // touches (a robot's centre never touches an obstacle).
+      const int i = static_cast<int>(rng.next_u32() % static_cast<unsigned>(w));
+      const int b = static_cast<int>(rng.next_u32() % static_cast<unsigned>(h));
+      if (m->at(i, b) || m->at(i - 1, b) || m->at(i, b - 1) || m->at(i - 1, b - 1)) continue;
+      const bool corner = rng.next_u32() % 2 == 0;
+      const Vec2 o{m->x_edge(i), m->y_edge(b) + (corner ? 0.0 : 0.25)};
+      static const Vec2 kDirs[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      const double s = std::sqrt(0.5);
+      static const Vec2 kDiagonals[] = {{s, s}, {-s, s}, {s, -s}, {-s, -s}};
+      for (const Vec2 d : kDirs) {
+        ASSERT_NEAR(env.cast(o, d)->distance, brute_force_ray(*m, o, d), 1e-12)
+            << "map " << map << " origin " << o.x << "," << o.y << " dir " << d.x << "," << d.y;
+        ++checked;
+      }
+      if (!corner) continue;
+      for (const Vec2 d : kDiagonals) {
+        ASSERT_NEAR(env.cast(o, d)->distance, brute_force_ray(*m, o, d), 1e-9)
+            << "map " << map << " origin " << o.x << "," << o.y << " dir " << d.x << "," << d.y;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 4000);
+}
+
 TEST(MapEnvironment, CollisionsEqualBruteForceOverEveryPixel) {
   Rng rng(13, Stream::motion);
   int collisions = 0, free = 0;
