@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/world/obstacle_bitmap.h"
 #include "io/error.h"
@@ -29,8 +30,8 @@ PixelClass classify_pixel(double mean_value, bool negate, double occupied_thresh
 
 /// The values of a map_server YAML, checked.
 struct MapYaml {
-  std::string image;  ///< The image's path, resolved against the YAML's folder.
-  long image_line = 0;
+  std::string image;        ///< The image's path, resolved against the YAML's folder.
+  long image_line = 0;      ///< The YAML line of the `image` key, for the image's errors.
   double resolution = 0.0;  ///< Units per pixel, > 0.
   double origin_x = 0.0;    ///< The lower-left corner of the image, in the map's frame.
   double origin_y = 0.0;

@@ -32,8 +32,9 @@ struct ObstacleBitmap {
   double x_edge(int i) const { return origin.x + static_cast<double>(i) * resolution; }
   /// The y of the pixel row edge b (0 ≤ b ≤ rows).
   double y_edge(int b) const { return origin.y + static_cast<double>(b) * resolution; }
-  /// The extent, width × height: columns · r × rows · r.
+  /// The extent's width, columns · r.
   double width() const { return static_cast<double>(columns) * resolution; }
+  /// The extent's height, rows · r.
   double height() const { return static_cast<double>(rows) * resolution; }
   /// Number of obstacle pixels.
   std::size_t obstacle_pixels() const;
