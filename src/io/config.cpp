@@ -1,19 +1,23 @@
 #include "io/config.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <system_error>
 #include <utility>
 
 #include "core/geometry/polygon.h"
 #include "core/sim/parameters.h"
 #include "core/sim/simulation.h"
+#include "io/map_yaml.h"
 #include "io/values.h"
 #include "io/xml.h"
 
@@ -115,6 +119,10 @@ class EnvironmentReader {
     return spec;
   }
 
+  /// Where the environment's own start pose is written (empty file when it has none).
+  const std::string& start_file() const { return start_file_; }
+  long start_line() const { return start_line_; }
+
  private:
   struct Link {
     std::string identity;
@@ -129,8 +137,18 @@ class EnvironmentReader {
       if (!named_) spec.name = std::string(trimmed);
       named_ = true;
     }
-    if (const std::optional<Field> target = attribute_field(file, e, "file")) {
-      follow(spec, e, file, *target);
+    read_start(spec, e, file);
+    const std::optional<Field> target = attribute_field(file, e, "file");
+    if (e.attribute("unknown") && !(target && is_map_file(target->text))) {
+      throw InputError(file, e.attribute_line("unknown"),
+                       "<environment> unknown is only allowed with file= naming a map's YAML");
+    }
+    if (target) {
+      if (is_map_file(target->text)) {
+        follow_map(spec, e, file, *target);
+      } else {
+        follow(spec, e, file, *target);
+      }
       return;
     }
     const std::optional<Field> width = attribute_field(file, e, "width");
@@ -147,9 +165,89 @@ class EnvironmentReader {
     read_polygons(spec, e, file);
   }
 
+  /// A map_server map is named by its YAML (the extension decides).
+  static bool is_map_file(std::string_view name) {
+    std::string ext = fs::path(trim_xml_space(name)).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".yaml" || ext == ".yml";
+  }
+
+  static bool has_polygons(const XmlElement& e) {
+    for (const XmlElement& c : e.children()) {
+      if (c.name() == "polygon") return true;
+    }
+    return false;
+  }
+
+  /// The environment's own start pose: `<start><vertex …/></start>` or start="x y θ" (θ in
+  /// degrees). The one nearest the config wins, as for the name.
+  void read_start(EnvironmentSpec& spec, const XmlElement& e, const std::string& file) {
+    const std::optional<Field> attribute = attribute_field(file, e, "start");
+    const std::optional<XmlElement> child = e.child("start");
+    if (attribute && child) {
+      throw InputError(file, child->line(),
+                       "<environment> has both start= and <start>; give one of them");
+    }
+    if ((!attribute && !child) || start_found_) return;
+    start_found_ = true;
+    Pose pose;
+    if (attribute) {
+      std::istringstream words{std::string(trim_xml_space(attribute->text))};
+      std::vector<std::string> parts;
+      for (std::string w; words >> w;) parts.push_back(w);
+      std::optional<double> v[3];
+      for (std::size_t k = 0; k < parts.size() && k < 3; ++k) v[k] = parse_finite(parts[k]);
+      if (parts.size() != 3 || !v[0] || !v[1] || !v[2] || std::abs(*v[0]) > kMaxMagnitude ||
+          std::abs(*v[1]) > kMaxMagnitude || std::abs(*v[2]) > kMaxMagnitude) {
+        attribute->fail("three finite numbers \"x y θ\" (θ in degrees)");
+      }
+      pose = {{*v[0], *v[1]}, wrap_two_pi(degrees_to_radians(*v[2]))};
+      start_line_ = attribute->line;
+    } else {
+      const XmlElement vertex = required_child(file, *child, "vertex");
+      pose.position = {number(required_attribute(file, vertex, "x"), Sign::any),
+                       number(required_attribute(file, vertex, "y"), Sign::any)};
+      if (const std::optional<Field> angle = attribute_field(file, vertex, "angle")) {
+        pose.heading = wrap_two_pi(degrees_to_radians(number(*angle, Sign::any)));
+      }
+      start_line_ = vertex.line();
+    }
+    spec.start = pose;
+    start_file_ = file;
+  }
+
+  void follow_map(EnvironmentSpec& spec, const XmlElement& e, const std::string& file,
+                  const Field& target) {
+    if (e.attribute("width") || e.attribute("height")) {
+      throw InputError(file, e.line(),
+                       "<environment file=…> takes its size from the map, so it must not have "
+                       "width or height");
+    }
+    const std::string path = resolve_beside(file, trim_xml_space(target.text));
+    UnknownPixels unknown = UnknownPixels::obstacle;
+    if (e.attribute("unknown") == "free") unknown = UnknownPixels::free;
+    ObstacleBitmap bitmap;
+    try {
+      bitmap = load_map(path, unknown);
+    } catch (const UnreadableFile& unreadable) {
+      throw InputError(file, target.line,
+                       "map file " + path + ": " + std::string(unreadable.what()));
+    }
+    spec.origin = bitmap.origin;
+    spec.width = bitmap.width();
+    spec.height = bitmap.height();
+    spec.map = std::make_shared<const ObstacleBitmap>(std::move(bitmap));
+    spec.map_file = path;
+    if (!named_) spec.name = fs::path(path).stem().string();
+    named_ = true;
+    // Polygons (beacons among them) added to the map, in the map's frame.
+    read_polygons(spec, e, file);
+  }
+
   void follow(EnvironmentSpec& spec, const XmlElement& e, const std::string& file,
               const Field& target) {
-    if (!e.children().empty() || e.attribute("width") || e.attribute("height")) {
+    if (has_polygons(e) || e.attribute("width") || e.attribute("height")) {
       throw InputError(file, e.line(),
                        "<environment file=…> takes its size and polygons from that file, so it "
                        "must not have width, height or polygons of its own");
@@ -186,6 +284,7 @@ class EnvironmentReader {
   void read_polygons(EnvironmentSpec& spec, const XmlElement& e, const std::string& file) {
     std::size_t index = 0;
     for (const XmlElement& polygon : e.children()) {
+      if (polygon.name() != "polygon") continue;
       ++index;
       const std::string what = "polygon " + std::to_string(index);
       const std::vector<XmlElement> vertices = polygon.children();
@@ -220,6 +319,9 @@ class EnvironmentReader {
 
   std::vector<Link> chain_;  ///< The files being read, the config first.
   bool named_ = false;
+  bool start_found_ = false;
+  std::string start_file_;
+  long start_line_ = 0;
   std::size_t total_vertices_ = 0;
 };
 
@@ -300,9 +402,21 @@ std::optional<Field> locate(const Parameter& p, const XmlElement& root, const st
 
 /// Every scenario parameter of the table from its config location, then the checks that tie
 /// them together (core/sim/parameters.h). Needs the environment already read.
-void read_parameters(ScenarioSpec& scenario, const XmlElement& root, const std::string& file) {
+void read_parameters(ScenarioSpec& scenario, const XmlElement& root, const std::string& file,
+                     const EnvironmentReader& environments) {
+  // An environment's own start pose wins over the robot's <start>, which it makes optional.
+  const std::optional<Pose>& own_start = scenario.environment.start;
+  const auto is_start = [](const Parameter& p) { return p.name.starts_with("robot.start."); };
+  if (!own_start) {
+    const XmlElement robot = required_child(file, root, "robot");
+    if (!robot.child("start")) {
+      throw InputError(file, robot.line(),
+                       "<robot> needs <start>, unless the environment has its own start pose");
+    }
+  }
   Locations where;
   for (const Parameter& p : parameters()) {
+    if (own_start && is_start(p)) continue;
     const std::optional<Field> field = locate(p, root, file);
     if (!field) {
       if (p.default_value) p.set(scenario, *p.default_value);
@@ -311,9 +425,15 @@ void read_parameters(ScenarioSpec& scenario, const XmlElement& root, const std::
     apply(scenario, p, parameter_value(p, field->text, file, field->line, field->label));
     where.emplace(&p, *field);
   }
+  if (own_start) scenario.start = *own_start;
   const std::vector<ParameterDefect> defects = validate(scenario);
   if (defects.empty()) return;
   const ParameterDefect& d = defects.front();
+  if (own_start && is_start(*d.parameter)) {
+    throw InputError(
+        environments.start_file(), environments.start_line(),
+        "environment " + quote(scenario.environment.name) + ": " + d.describe(d.parameter->name));
+  }
   const auto it = where.find(d.parameter);
   if (it == where.end()) throw InputError(file, root.line(), d.describe(d.parameter->name));
   throw InputError(file, it->second.line, d.describe(it->second.label));
@@ -347,7 +467,7 @@ Config load_config(const std::string& path) {
   }
   EnvironmentReader environments(path);
   scenario.environment = environments.read(required_child(path, root, "environment"), path);
-  read_parameters(scenario, root, path);
+  read_parameters(scenario, root, path, environments);
   const XmlElement behaviour = required_child(path, root, "behaviour");
   read_strategy(scenario, behaviour, path);
 

@@ -22,12 +22,14 @@ constexpr std::string_view kHead =
 <!ELEMENT stuckDistance (#PCDATA)>
 <!ELEMENT stuckTime (#PCDATA)>
 <!ELEMENT results (#PCDATA)>
-<!ELEMENT environment (polygon*)>
+<!ELEMENT environment (start?, polygon*)>
 <!ATTLIST environment
   width CDATA #IMPLIED
   height CDATA #IMPLIED
   file CDATA #IMPLIED
-  name CDATA #IMPLIED>
+  name CDATA #IMPLIED
+  unknown (obstacle|free) #IMPLIED
+  start CDATA #IMPLIED>
 <!ELEMENT polygon (vertex+)>
 <!ATTLIST polygon beacon (true|false) "false">
 <!ELEMENT vertex EMPTY>
@@ -35,7 +37,7 @@ constexpr std::string_view kHead =
   x CDATA #REQUIRED
   y CDATA #REQUIRED
   angle CDATA #IMPLIED>
-<!ELEMENT robot (start, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?)>
+<!ELEMENT robot (start?, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?)>
 <!ATTLIST robot
   width CDATA #REQUIRED
   height CDATA #REQUIRED>

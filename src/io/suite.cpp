@@ -128,6 +128,7 @@ std::string document_element(std::string text, const std::string& path) {
 ScenarioSpec Suite::scenario(std::size_t environment, std::size_t strategy) const {
   ScenarioSpec s = base;
   s.environment = environments.at(environment);
+  if (s.environment.start) s.start = *s.environment.start;  // the environment's own wins
   s.strategy = strategies.at(strategy).name;
   s.strategy_params = strategies.at(strategy).params;
   return s;
@@ -228,6 +229,8 @@ Suite load_suite(const std::string& path) {
   for (std::size_t k = 0; k < suite.environments.size(); ++k) {
     ScenarioSpec scenario = suite.base;
     scenario.environment = suite.environments[k];
+    // An environment's own start wins over the base config's (docs/config.md, map environments).
+    if (scenario.environment.start) scenario.start = *scenario.environment.start;
     const std::vector<ParameterDefect> defects = validate(scenario);
     if (defects.empty()) continue;
     const ParameterDefect& d = defects.front();
