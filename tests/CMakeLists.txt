@@ -19,5 +19,5 @@ foreach(case wrong right)
                    -P ${PROJECT_SOURCE_DIR}/cmake/check_includes.cmake)
 endforeach()
 set_tests_properties(DependencyRule.wrong PROPERTIES
-  PASS_REGULAR_EXPRESSION "wrong.h: includes \"core/sim/scenario.h\", but")
+  PASS_REGULAR_EXPRESSION "wrong.h: includes \"core/sim/scenario.h\", but scout_core_grid may only use core/grid, core/geometry, core/check.h\n")
 set_tests_properties(DependencyRule.right PROPERTIES FAIL_REGULAR_EXPRESSION "dependency rule")
