@@ -19,15 +19,17 @@ scout_library(scout_core_behaviour core/behaviour
               DEPS scout_core_grid scout_core_robot scout_core_detector)
 scout_library(scout_core_strategy core/strategy DEPS scout_core_behaviour)
 scout_library(scout_core_sim core/sim DEPS scout_core_strategy)
+scout_library(scout_core_truth core/truth DEPS scout_core_world)
 
 # Everything of the core, for the layers above it.
 add_library(scout_core INTERFACE)
-target_link_libraries(scout_core INTERFACE scout_core_sim)
+target_link_libraries(scout_core INTERFACE scout_core_sim scout_core_truth)
 scout_include_rule(scout_core core scout_core_sim)
 
 set(core_tests ${scout_core_geometry_tests} ${scout_core_random_tests} ${scout_core_world_tests}
                ${scout_core_robot_tests} ${scout_core_detector_tests} ${scout_core_grid_tests}
-               ${scout_core_behaviour_tests} ${scout_core_strategy_tests} ${scout_core_sim_tests})
+               ${scout_core_behaviour_tests} ${scout_core_strategy_tests} ${scout_core_sim_tests}
+               ${scout_core_truth_tests})
 scout_add_tests(scout_core_tests SOURCES ${core_tests} LIBS scout_core)
 if(TARGET scout_core_tests)
   target_include_directories(scout_core_tests SYSTEM PRIVATE ${PCG_INCLUDE_DIR})

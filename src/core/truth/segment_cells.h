@@ -1,0 +1,145 @@
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "core/geometry/vec2.h"
+#include "core/truth/orientation.h"
+
+namespace scout {
+
+/// A lattice of square cells: cell (i, j), 0 ≤ i < columns, 0 ≤ j < rows, is the open square
+/// (edge_x(i), edge_x(i + 1)) × (edge_y(j), edge_y(j + 1)), the edges computed as below in
+/// double arithmetic (so every user of the lattice sees the same edges).
+struct Lattice {
+  Vec2 origin;      ///< Lower-left corner of cell (0, 0).
+  double cell = 1;  ///< Side of a cell, units (> 0).
+  int columns = 0;  ///< Cells along x.
+  int rows = 0;     ///< Cells along y.
+
+  double edge_x(int i) const { return origin.x + static_cast<double>(i) * cell; }
+  double edge_y(int j) const { return origin.y + static_cast<double>(j) * cell; }
+  /// The lattice with x and y exchanged.
+  Lattice transposed() const { return {{origin.y, origin.x}, cell, rows, columns}; }
+};
+
+namespace segment_cells_detail {
+
+/// Clamps an estimated index into [lo, hi] (NaN and huge estimates included).
+inline int clamp_index(double estimate, int lo, int hi) {
+  if (!(estimate >= lo)) return lo;
+  if (estimate >= hi) return hi;
+  return static_cast<int>(estimate);
+}
+
+/// The smallest k in [lo, hi] with pred(k), for pred false below some k and true from it on
+/// (hi + 1 when pred(hi) is false), searched from `guess`.
+template <class Pred>
+int first_true(int lo, int hi, int guess, Pred&& pred) {
+  int k = std::clamp(guess, lo, hi);
+  if (pred(k)) {
+    while (k > lo && pred(k - 1)) --k;
+    return k;
+  }
+  while (k < hi) {
+    if (pred(++k)) return k;
+  }
+  return hi + 1;
+}
+
+/// The walk of for_each_interior_cell along the columns, for a segment with a.x ≤ b.x (and
+/// a.y ≤ b.y when a.x = b.x), visiting (i, j) in the lattice's own frame.
+template <class Visit>
+void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Visit& visit) {
+  const double inv = 1.0 / l.cell;
+  const int last_column = l.columns - 1;
+  const int last_row = l.rows - 1;
+  const auto column_guess = [&](double x) {
+    return clamp_index((x - l.origin.x) * inv, 0, last_column);
+  };
+  const auto row_guess = [&](double y) { return clamp_index((y - l.origin.y) * inv, 0, last_row); };
+  // The columns whose open x-range meets [a.x, b.x]: edge_x(i + 1) > a.x and edge_x(i) < b.x.
+  const int i_first =
+      first_true(0, last_column, column_guess(a.x), [&](int i) { return l.edge_x(i + 1) > a.x; });
+  const int i_past =
+      first_true(0, last_column, column_guess(b.x), [&](int i) { return !(l.edge_x(i) < b.x); });
+  if (i_first >= i_past) return;
+  if (a.x == b.x) {
+    // Vertical, strictly inside column i_first: the rows whose open y-range meets [a.y, b.y].
+    const int j_first =
+        first_true(0, last_row, row_guess(a.y), [&](int j) { return l.edge_y(j + 1) > a.y; });
+    const int j_past =
+        first_true(0, last_row, row_guess(b.y), [&](int j) { return !(l.edge_y(j) < b.y); });
+    for (int j = j_first; j < j_past; ++j) visit(i_first, j);
+    return;
+  }
+  const bool rising = b.y >= a.y;
+  const double slope = (b.y - a.y) / (b.x - a.x);
+  const Vec2 low_point = rising ? a : b;
+  const Vec2 high_point = rising ? b : a;
+  for (int i = i_first; i < i_past; ++i) {
+    // Over the column the segment spans x in [max(edge, a.x), min(edge, b.x)], and y between
+    // the line's y at those two ends: an end point's y (exact) or the line's y at a lattice edge,
+    // compared with a row edge by the exact orientation (a point lies above the line, to the
+    // left of a → b, when orient > 0).
+    const double x0 = l.edge_x(i);
+    const double x1 = l.edge_x(i + 1);
+    const bool left_is_a = x0 <= a.x;
+    const bool right_is_b = x1 >= b.x;
+    const bool low_is_point = rising ? left_is_a : right_is_b;
+    const bool high_is_point = rising ? right_is_b : left_is_a;
+    const double low_x = rising ? x0 : x1;
+    const double high_x = rising ? x1 : x0;
+    // True when the row edge y lies strictly above the segment's lowest point over the column.
+    const auto above_low = [&](double y) {
+      if (low_is_point) return low_point.y < y;
+      return orientation_sign(a, b, {low_x, y}) > 0;
+    };
+    // True when the row edge y lies strictly below the segment's highest point over the column.
+    const auto below_high = [&](double y) {
+      if (high_is_point) return high_point.y > y;
+      return orientation_sign(a, b, {high_x, y}) < 0;
+    };
+    const double low_y = low_is_point ? low_point.y : a.y + (low_x - a.x) * slope;
+    const double high_y = high_is_point ? high_point.y : a.y + (high_x - a.x) * slope;
+    // Rows met: edge_y(j + 1) above the lowest point and edge_y(j) below the highest.
+    const int j_first = first_true(0, last_row, row_guess(low_y),
+                                   [&](int j) { return above_low(l.edge_y(j + 1)); });
+    const int j_past =
+        first_true(0, last_row, row_guess(high_y), [&](int j) { return !below_high(l.edge_y(j)); });
+    for (int j = j_first; j < j_past; ++j) visit(i, j);
+  }
+}
+
+}  // namespace segment_cells_detail
+
+/// Calls visit(i, j) for every cell of the lattice whose open interior the closed segment [a, b]
+/// meets, each once. Exact for finite inputs: a segment along a cell edge meets neither cell
+/// beside it there, one through a lattice vertex meets neither diagonal neighbour, a segment
+/// ending on an edge does not enter the cell beyond, and a segment of zero length marks the
+/// cell whose interior holds the point. Every decision compares exact double coordinates or
+/// takes the exact orientation sign of a lattice vertex against the line (orientation.h).
+///
+/// The cost is one exact span computation per column (or row) crossed plus one call per cell:
+/// the walk steps along the axis the segment spans fewer lattice lines of, so each step visits a
+/// run of cells.
+template <class Visit>
+void for_each_interior_cell(const Lattice& l, Vec2 a, Vec2 b, Visit&& visit) {
+  if (l.columns <= 0 || l.rows <= 0) return;
+  const auto ordered = [](Vec2& p, Vec2& q) {
+    if (q.x < p.x || (q.x == p.x && q.y < p.y)) std::swap(p, q);
+  };
+  if (std::abs(b.x - a.x) <= std::abs(b.y - a.y)) {
+    ordered(a, b);
+    segment_cells_detail::walk_columns(l, a, b, visit);
+    return;
+  }
+  // Mostly horizontal: walk the rows, as the columns of the transposed lattice.
+  Vec2 ta{a.y, a.x}, tb{b.y, b.x};
+  ordered(ta, tb);
+  auto transposed_visit = [&](int j, int i) { visit(i, j); };
+  segment_cells_detail::walk_columns(l.transposed(), ta, tb, transposed_visit);
+}
+
+}  // namespace scout
