@@ -325,7 +325,9 @@ TEST(TruthGrid, ObserveMatchesBruteForceOverBeams) {
         }
       }
       EXPECT_EQ(got, expected) << "after beam " << k;
-      if (k == 20) EXPECT_LT(grid.coverage(), 0.5);
+      if (k == 20) {
+        EXPECT_LT(grid.coverage(), 0.5);
+      }
     }
   }
   EXPECT_EQ(grid.observed_count(), expected.size());
