@@ -7,3 +7,6 @@ target_link_libraries(scout_grid_bench PRIVATE scout_core benchmark::benchmark s
 add_executable(scout_protocol_bench protocol_bench.cpp)
 target_link_libraries(scout_protocol_bench PRIVATE scout_eval benchmark::benchmark scout_flags)
 target_compile_definitions(scout_protocol_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(scout_truth_bench truth_bench.cpp)
+target_link_libraries(scout_truth_bench PRIVATE scout_io benchmark::benchmark scout_flags)
+target_compile_definitions(scout_truth_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

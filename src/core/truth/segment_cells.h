@@ -48,10 +48,10 @@ int first_true(int lo, int hi, int guess, Pred&& pred) {
   return hi + 1;
 }
 
-/// The walk of for_each_interior_cell along the columns, for a segment with a.x ≤ b.x (and
-/// a.y ≤ b.y when a.x = b.x), visiting (i, j) in the lattice's own frame.
-template <class Visit>
-void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Visit& visit) {
+/// The walk of for_each_interior_run along the columns, for a segment with a.x ≤ b.x (and
+/// a.y ≤ b.y when a.x = b.x), calling run(i, j_first, j_past) in the lattice's own frame.
+template <class Run>
+void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run) {
   const double inv = 1.0 / l.cell;
   const int last_column = l.columns - 1;
   const int last_row = l.rows - 1;
@@ -71,13 +71,24 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Visit& visit) {
         first_true(0, last_row, row_guess(a.y), [&](int j) { return l.edge_y(j + 1) > a.y; });
     const int j_past =
         first_true(0, last_row, row_guess(b.y), [&](int j) { return !(l.edge_y(j) < b.y); });
-    for (int j = j_first; j < j_past; ++j) visit(i_first, j);
+    if (j_first < j_past) run(i_first, j_first, j_past);
     return;
   }
   const bool rising = b.y >= a.y;
   const double slope = (b.y - a.y) / (b.x - a.x);
   const Vec2 low_point = rising ? a : b;
   const Vec2 high_point = rising ? b : a;
+  // a.y + (x − a.x)·slope for x in [a.x, b.x] is within 8ε(|a.y| + |b.y − a.y|) of the line's
+  // y (a few roundings of terms bounded by those magnitudes); `tolerance` is generous above it.
+  const double tolerance = 1e-14 * (std::abs(a.y) + 2.0 * std::abs(b.y - a.y)) + 1e-300;
+  // The row whose open range holds every y within `tolerance` of `y`, or −1 (near an edge or
+  // outside the lattice).
+  const auto row_inside = [&](double y) {
+    const double estimate = (y - l.origin.y) * inv;
+    if (!(estimate >= 0.0 && estimate < static_cast<double>(l.rows))) return -1;
+    const int j = static_cast<int>(estimate);
+    return l.edge_y(j) + tolerance < y && y + tolerance < l.edge_y(j + 1) ? j : -1;
+  };
   for (int i = i_first; i < i_past; ++i) {
     // Over the column the segment spans x in [max(edge, a.x), min(edge, b.x)], and y between
     // the line's y at those two ends: an end point's y (exact) or the line's y at a lattice edge,
@@ -103,43 +114,69 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Visit& visit) {
     };
     const double low_y = low_is_point ? low_point.y : a.y + (low_x - a.x) * slope;
     const double high_y = high_is_point ? high_point.y : a.y + (high_x - a.x) * slope;
-    // Rows met: edge_y(j + 1) above the lowest point and edge_y(j) below the highest.
-    const int j_first = first_true(0, last_row, row_guess(low_y),
-                                   [&](int j) { return above_low(l.edge_y(j + 1)); });
-    const int j_past =
-        first_true(0, last_row, row_guess(high_y), [&](int j) { return !below_high(l.edge_y(j)); });
-    for (int j = j_first; j < j_past; ++j) visit(i, j);
+    // Rows met: edge_y(j + 1) above the lowest point and edge_y(j) below the highest. When the
+    // rounded y lies farther than its error bound from the edges of the row it falls in, that
+    // row decides without an orientation; otherwise the exact search does.
+    int j_first = row_inside(low_y);
+    if (j_first < 0) {
+      j_first = first_true(0, last_row, row_guess(low_y),
+                           [&](int j) { return above_low(l.edge_y(j + 1)); });
+    }
+    int j_past = row_inside(high_y);
+    if (j_past < 0) {
+      j_past = first_true(0, last_row, row_guess(high_y),
+                          [&](int j) { return !below_high(l.edge_y(j)); });
+    } else {
+      ++j_past;
+    }
+    if (j_first < j_past) run(i, j_first, j_past);
   }
 }
 
 }  // namespace segment_cells_detail
 
-/// Calls visit(i, j) for every cell of the lattice whose open interior the closed segment [a, b]
-/// meets, each once. Exact for finite inputs: a segment along a cell edge meets neither cell
+/// Calls column_run(i, j_first, j_past) or row_run(j, i_first, i_past) for runs of cells, each
+/// cell once, that together are every cell of the lattice whose open interior the closed
+/// segment [a, b] meets. Exact for finite inputs: a segment along a cell edge meets neither cell
 /// beside it there, one through a lattice vertex meets neither diagonal neighbour, a segment
 /// ending on an edge does not enter the cell beyond, and a segment of zero length marks the
 /// cell whose interior holds the point. Every decision compares exact double coordinates or
-/// takes the exact orientation sign of a lattice vertex against the line (orientation.h).
+/// takes the exact orientation sign of a lattice vertex against the line (orientation.h); the
+/// rounded line is used only where its error bound cannot change the answer.
 ///
-/// The cost is one exact span computation per column (or row) crossed plus one call per cell:
-/// the walk steps along the axis the segment spans fewer lattice lines of, so each step visits a
-/// run of cells.
-template <class Visit>
-void for_each_interior_cell(const Lattice& l, Vec2 a, Vec2 b, Visit&& visit) {
+/// The walk steps along the axis the segment spans fewer lattice lines of: along x it reports
+/// one column run per column crossed, along y one row run per row. The cost is one span
+/// computation per run plus whatever the callbacks do.
+template <class ColumnRun, class RowRun>
+void for_each_interior_run(const Lattice& l, Vec2 a, Vec2 b, ColumnRun&& column_run,
+                           RowRun&& row_run) {
   if (l.columns <= 0 || l.rows <= 0) return;
   const auto ordered = [](Vec2& p, Vec2& q) {
     if (q.x < p.x || (q.x == p.x && q.y < p.y)) std::swap(p, q);
   };
   if (std::abs(b.x - a.x) <= std::abs(b.y - a.y)) {
     ordered(a, b);
-    segment_cells_detail::walk_columns(l, a, b, visit);
+    segment_cells_detail::walk_columns(l, a, b, column_run);
     return;
   }
   // Mostly horizontal: walk the rows, as the columns of the transposed lattice.
   Vec2 ta{a.y, a.x}, tb{b.y, b.x};
   ordered(ta, tb);
-  auto transposed_visit = [&](int j, int i) { visit(i, j); };
-  segment_cells_detail::walk_columns(l.transposed(), ta, tb, transposed_visit);
+  segment_cells_detail::walk_columns(l.transposed(), ta, tb, row_run);
+}
+
+/// Calls visit(i, j) once for every cell of the lattice whose open interior the closed segment
+/// [a, b] meets (for_each_interior_run, cell by cell).
+template <class Visit>
+void for_each_interior_cell(const Lattice& l, Vec2 a, Vec2 b, Visit&& visit) {
+  for_each_interior_run(
+      l, a, b,
+      [&](int i, int j_first, int j_past) {
+        for (int j = j_first; j < j_past; ++j) visit(i, j);
+      },
+      [&](int j, int i_first, int i_past) {
+        for (int i = i_first; i < i_past; ++i) visit(i, j);
+      });
 }
 
 }  // namespace scout

@@ -1,6 +1,7 @@
 #include "core/truth/truth_grid.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -84,7 +85,10 @@ TruthGrid::TruthGrid(const Environment& env, Vec2 origin, double width, double h
   };
   const int si = start_index(start.x, origin.x, columns());
   const int sj = start_index(start.y, origin.y, rows());
-  if ((flags_[index(si, sj)] & kFree) == 0) return;
+  if ((flags_[index(si, sj)] & kFree) == 0) {
+    reset_done();
+    return;
+  }
   std::vector<std::size_t> stack{index(si, sj)};
   flags_[index(si, sj)] |= kReachable;
   while (!stack.empty()) {
@@ -104,17 +108,76 @@ TruthGrid::TruthGrid(const Environment& env, Vec2 origin, double width, double h
     if (j > 0) visit(k - nx);
     if (j + 1 < ny) visit(k + nx);
   }
+  reset_done();
+}
+
+void TruthGrid::reset_done() {
+  const std::size_t cells = flags_.size();
+  done_by_row_.assign((cells + 63) / 64, 0);
+  done_by_column_.assign((cells + 63) / 64, 0);
+  const auto nx = static_cast<std::size_t>(columns());
+  const auto ny = static_cast<std::size_t>(rows());
+  for (std::size_t k = 0; k < cells; ++k) {
+    if ((flags_[k] & (kReachable | kObserved)) == kReachable) continue;
+    const std::size_t c = (k % nx) * ny + k / nx;
+    done_by_row_[k / 64] |= std::uint64_t{1} << (k % 64);
+    done_by_column_[c / 64] |= std::uint64_t{1} << (c % 64);
+  }
+}
+
+template <class CellOf>
+std::size_t TruthGrid::mark_run(std::vector<std::uint64_t>& done, std::size_t first,
+                                std::size_t past, std::vector<std::uint64_t>& other_done,
+                                CellOf&& cell_of) {
+  std::size_t added = 0;
+  for (std::size_t w = first / 64; w * 64 < past; ++w) {
+    const std::size_t lo = std::max(first, w * 64) - w * 64;
+    const std::size_t hi = std::min(past, w * 64 + 64) - w * 64;
+    const std::uint64_t mask = (hi == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << hi) - 1) &
+                               ~((std::uint64_t{1} << lo) - 1);
+    std::uint64_t fresh = mask & ~done[w];
+    if (fresh == 0) continue;
+    done[w] |= fresh;
+    added += static_cast<std::size_t>(std::popcount(fresh));
+    while (fresh != 0) {
+      const std::size_t bit = w * 64 + static_cast<std::size_t>(std::countr_zero(fresh));
+      fresh &= fresh - 1;
+      const auto [i, j, other] = cell_of(bit);
+      flags_[index(i, j)] |= kObserved;
+      other_done[other / 64] |= std::uint64_t{1} << (other % 64);
+    }
+  }
+  return added;
 }
 
 std::size_t TruthGrid::observe(Vec2 from, Vec2 to) {
+  const auto nx = static_cast<std::size_t>(columns());
+  const auto ny = static_cast<std::size_t>(rows());
+  struct Cell {
+    int i, j;
+    std::size_t other;
+  };
   std::size_t added = 0;
-  for_each_interior_cell(lattice_, from, to, [&](int i, int j) {
-    std::uint8_t& f = flags_[index(i, j)];
-    if ((f & (kReachable | kObserved)) == kReachable) {
-      f |= kObserved;
-      ++added;
-    }
-  });
+  for_each_interior_run(
+      lattice_, from, to,
+      [&](int i, int j_first, int j_past) {
+        const std::size_t base = static_cast<std::size_t>(i) * ny;
+        added +=
+            mark_run(done_by_column_, base + static_cast<std::size_t>(j_first),
+                     base + static_cast<std::size_t>(j_past), done_by_row_, [&](std::size_t bit) {
+                       const std::size_t j = bit - base;
+                       return Cell{i, static_cast<int>(j), j * nx + static_cast<std::size_t>(i)};
+                     });
+      },
+      [&](int j, int i_first, int i_past) {
+        const std::size_t base = static_cast<std::size_t>(j) * nx;
+        added += mark_run(
+            done_by_row_, base + static_cast<std::size_t>(i_first),
+            base + static_cast<std::size_t>(i_past), done_by_column_, [&](std::size_t bit) {
+              const std::size_t i = bit - base;
+              return Cell{static_cast<int>(i), j, i * ny + static_cast<std::size_t>(j)};
+            });
+      });
   observed_ += added;
   return added;
 }
@@ -122,6 +185,7 @@ std::size_t TruthGrid::observe(Vec2 from, Vec2 to) {
 void TruthGrid::clear_observed() {
   for (std::uint8_t& f : flags_) f &= static_cast<std::uint8_t>(~kObserved);
   observed_ = 0;
+  reset_done();
 }
 
 }  // namespace scout

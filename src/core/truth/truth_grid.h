@@ -60,7 +60,8 @@ class TruthGrid {
 
   /// Marks every reachable cell whose interior the closed segment [from, to] meets (exactly, as
   /// for_each_interior_cell) and returns how many were not observed before. The cost is that
-  /// of the walk: proportional to the columns or rows and the cells the segment crosses.
+  /// of the walk, one span and a word or two of bits per column (or row) it crosses, plus a
+  /// constant per newly observed cell.
   std::size_t observe(Vec2 from, Vec2 to);
 
   /// Forgets every observation (the flags and counter), keeping free and reachable.
@@ -73,9 +74,20 @@ class TruthGrid {
 
   Lattice lattice_;
   std::vector<std::uint8_t> flags_;  ///< Row-major from the lowest row.
+  // "Nothing left to observe" (not reachable, or observed) as bits, row-major (bit j·nx + i) and
+  // column-major (bit i·ny + j), so that a run of cells along either axis is a run of bits.
+  std::vector<std::uint64_t> done_by_row_;
+  std::vector<std::uint64_t> done_by_column_;
   std::size_t free_ = 0;
   std::size_t reachable_ = 0;
   std::size_t observed_ = 0;
+
+  /// Marks the cells of bits [first, past) of `done` (in the layout where they are a run),
+  /// observing the new ones; `cell_of` maps a bit to (i, j), `other` is the bit in `other_done`.
+  template <class CellOf>
+  std::size_t mark_run(std::vector<std::uint64_t>& done, std::size_t first, std::size_t past,
+                       std::vector<std::uint64_t>& other_done, CellOf&& cell_of);
+  void reset_done();
 
   std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(lattice_.columns) +
