@@ -70,6 +70,13 @@ std::size_t cells_walked(const TruthGrid& g, Vec2 a, Vec2 b) {
   return n;
 }
 
+std::size_t runs_walked(const TruthGrid& g, Vec2 a, Vec2 b) {
+  std::size_t n = 0;
+  const auto count = [&](int, int, int) { ++n; };
+  for_each_interior_run(g.lattice(), a, b, count, count);
+  return n;
+}
+
 void BM_TruthObserve(benchmark::State& state) {
   const World& w = worlds()[static_cast<std::size_t>(state.range(0))];
   TruthGrid grid = make_grid(w);
@@ -103,8 +110,11 @@ BENCHMARK(BM_TruthObserve)->DenseRange(0, 2)->Unit(benchmark::kNanosecond);
 void BM_TruthSweep(benchmark::State& state) {
   const World& w = worlds()[static_cast<std::size_t>(state.range(0))];
   TruthGrid grid = make_grid(w);
-  std::size_t cells = 0;
-  for (const auto& [a, b] : w.sweep) cells += cells_walked(grid, a, b);
+  std::size_t cells = 0, runs = 0;
+  for (const auto& [a, b] : w.sweep) {
+    cells += cells_walked(grid, a, b);
+    runs += runs_walked(grid, a, b);
+  }
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& [a, b] = w.sweep[i];
@@ -112,7 +122,9 @@ void BM_TruthSweep(benchmark::State& state) {
     if (++i == w.sweep.size()) i = 0;
   }
   const double per_beam = static_cast<double>(cells) / static_cast<double>(w.sweep.size());
-  state.SetLabel(w.name + ", " + std::to_string(static_cast<int>(per_beam)) + " cells/beam");
+  const double runs_per_beam = static_cast<double>(runs) / static_cast<double>(w.sweep.size());
+  state.SetLabel(w.name + ", " + std::to_string(static_cast<int>(per_beam)) + " cells, " +
+                 std::to_string(static_cast<int>(runs_per_beam)) + " runs per beam");
   state.counters["cells/s"] = benchmark::Counter(per_beam * static_cast<double>(state.iterations()),
                                                  benchmark::Counter::kIsRate);
   state.counters["beams/s"] =

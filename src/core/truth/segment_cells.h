@@ -89,6 +89,11 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run) {
     const int j = static_cast<int>(estimate);
     return l.edge_y(j) + tolerance < y && y + tolerance < l.edge_y(j + 1) ? j : -1;
   };
+  const auto line_y = [&](double x) { return a.y + (x - a.x) * slope; };
+  // The left end of the current column: a in the first column when it lies inside it, else the
+  // line at the column's left edge; each column's right end is the next one's left end.
+  double left_y = l.edge_x(i_first) <= a.x ? a.y : line_y(l.edge_x(i_first));
+  int left_row = row_inside(left_y);
   for (int i = i_first; i < i_past; ++i) {
     // Over the column the segment spans x in [max(edge, a.x), min(edge, b.x)], and y between
     // the line's y at those two ends: an end point's y (exact) or the line's y at a lattice edge,
@@ -98,6 +103,8 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run) {
     const double x1 = l.edge_x(i + 1);
     const bool left_is_a = x0 <= a.x;
     const bool right_is_b = x1 >= b.x;
+    const double right_y = right_is_b ? b.y : line_y(x1);
+    const int right_row = row_inside(right_y);
     const bool low_is_point = rising ? left_is_a : right_is_b;
     const bool high_is_point = rising ? right_is_b : left_is_a;
     const double low_x = rising ? x0 : x1;
@@ -112,23 +119,22 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run) {
       if (high_is_point) return high_point.y > y;
       return orientation_sign(a, b, {high_x, y}) < 0;
     };
-    const double low_y = low_is_point ? low_point.y : a.y + (low_x - a.x) * slope;
-    const double high_y = high_is_point ? high_point.y : a.y + (high_x - a.x) * slope;
     // Rows met: edge_y(j + 1) above the lowest point and edge_y(j) below the highest. When the
-    // rounded y lies farther than its error bound from the edges of the row it falls in, that
-    // row decides without an orientation; otherwise the exact search does.
-    int j_first = row_inside(low_y);
-    if (j_first < 0) {
-      j_first = first_true(0, last_row, row_guess(low_y),
-                           [&](int j) { return above_low(l.edge_y(j + 1)); });
-    }
-    int j_past = row_inside(high_y);
-    if (j_past < 0) {
-      j_past = first_true(0, last_row, row_guess(high_y),
-                          [&](int j) { return !below_high(l.edge_y(j)); });
-    } else {
-      ++j_past;
-    }
+    // rounded y lies farther than its error bound from the edges of its row, that row decides
+    // without an orientation; otherwise the exact search does.
+    const int low_row = rising ? left_row : right_row;
+    const int high_row = rising ? right_row : left_row;
+    const double low_y = rising ? left_y : right_y;
+    const double high_y = rising ? right_y : left_y;
+    const int j_first =
+        low_row >= 0 ? low_row : first_true(0, last_row, row_guess(low_y), [&](int j) {
+          return above_low(l.edge_y(j + 1));
+        });
+    const int j_past = high_row >= 0 ? high_row + 1
+                                     : first_true(0, last_row, row_guess(high_y),
+                                                  [&](int j) { return !below_high(l.edge_y(j)); });
+    left_y = right_y;
+    left_row = right_row;
     if (j_first < j_past) run(i, j_first, j_past);
   }
 }

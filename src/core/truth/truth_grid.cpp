@@ -118,17 +118,17 @@ void TruthGrid::reset_done() {
   const auto nx = static_cast<std::size_t>(columns());
   const auto ny = static_cast<std::size_t>(rows());
   for (std::size_t k = 0; k < cells; ++k) {
-    if ((flags_[k] & (kReachable | kObserved)) == kReachable) continue;
+    if ((flags_[k] & kReachable) != 0) continue;
     const std::size_t c = (k % nx) * ny + k / nx;
     done_by_row_[k / 64] |= std::uint64_t{1} << (k % 64);
     done_by_column_[c / 64] |= std::uint64_t{1} << (c % 64);
   }
 }
 
-template <class CellOf>
+template <class OtherOf>
 std::size_t TruthGrid::mark_run(std::vector<std::uint64_t>& done, std::size_t first,
                                 std::size_t past, std::vector<std::uint64_t>& other_done,
-                                CellOf&& cell_of) {
+                                OtherOf&& other_of) {
   std::size_t added = 0;
   for (std::size_t w = first / 64; w * 64 < past; ++w) {
     const std::size_t lo = std::max(first, w * 64) - w * 64;
@@ -142,8 +142,7 @@ std::size_t TruthGrid::mark_run(std::vector<std::uint64_t>& done, std::size_t fi
     while (fresh != 0) {
       const std::size_t bit = w * 64 + static_cast<std::size_t>(std::countr_zero(fresh));
       fresh &= fresh - 1;
-      const auto [i, j, other] = cell_of(bit);
-      flags_[index(i, j)] |= kObserved;
+      const std::size_t other = other_of(bit);
       other_done[other / 64] |= std::uint64_t{1} << (other % 64);
     }
   }
@@ -153,37 +152,28 @@ std::size_t TruthGrid::mark_run(std::vector<std::uint64_t>& done, std::size_t fi
 std::size_t TruthGrid::observe(Vec2 from, Vec2 to) {
   const auto nx = static_cast<std::size_t>(columns());
   const auto ny = static_cast<std::size_t>(rows());
-  struct Cell {
-    int i, j;
-    std::size_t other;
-  };
   std::size_t added = 0;
   for_each_interior_run(
       lattice_, from, to,
       [&](int i, int j_first, int j_past) {
-        const std::size_t base = static_cast<std::size_t>(i) * ny;
-        added +=
-            mark_run(done_by_column_, base + static_cast<std::size_t>(j_first),
-                     base + static_cast<std::size_t>(j_past), done_by_row_, [&](std::size_t bit) {
-                       const std::size_t j = bit - base;
-                       return Cell{i, static_cast<int>(j), j * nx + static_cast<std::size_t>(i)};
-                     });
+        const auto column = static_cast<std::size_t>(i);
+        const std::size_t base = column * ny;
+        added += mark_run(done_by_column_, base + static_cast<std::size_t>(j_first),
+                          base + static_cast<std::size_t>(j_past), done_by_row_,
+                          [&](std::size_t bit) { return (bit - base) * nx + column; });
       },
       [&](int j, int i_first, int i_past) {
-        const std::size_t base = static_cast<std::size_t>(j) * nx;
-        added += mark_run(
-            done_by_row_, base + static_cast<std::size_t>(i_first),
-            base + static_cast<std::size_t>(i_past), done_by_column_, [&](std::size_t bit) {
-              const std::size_t i = bit - base;
-              return Cell{static_cast<int>(i), j, i * ny + static_cast<std::size_t>(j)};
-            });
+        const auto row = static_cast<std::size_t>(j);
+        const std::size_t base = row * nx;
+        added += mark_run(done_by_row_, base + static_cast<std::size_t>(i_first),
+                          base + static_cast<std::size_t>(i_past), done_by_column_,
+                          [&](std::size_t bit) { return (bit - base) * ny + row; });
       });
   observed_ += added;
   return added;
 }
 
 void TruthGrid::clear_observed() {
-  for (std::uint8_t& f : flags_) f &= static_cast<std::uint8_t>(~kObserved);
   observed_ = 0;
   reset_done();
 }

@@ -48,7 +48,10 @@ class TruthGrid {
   /// True when cell (i, j), inside the lattice, is reachable.
   bool reachable(int i, int j) const { return (flags_[index(i, j)] & kReachable) != 0; }
   /// True when cell (i, j), inside the lattice, is reachable and observed.
-  bool observed(int i, int j) const { return (flags_[index(i, j)] & kObserved) != 0; }
+  bool observed(int i, int j) const {
+    const std::size_t k = index(i, j);
+    return (flags_[k] & kReachable) != 0 && ((done_by_row_[k / 64] >> (k % 64)) & 1) != 0;
+  }
 
   std::size_t free_count() const { return free_; }
   std::size_t reachable_count() const { return reachable_; }
@@ -70,23 +73,23 @@ class TruthGrid {
  private:
   static constexpr std::uint8_t kFree = 1;
   static constexpr std::uint8_t kReachable = 2;
-  static constexpr std::uint8_t kObserved = 4;
 
   Lattice lattice_;
-  std::vector<std::uint8_t> flags_;  ///< Row-major from the lowest row.
+  std::vector<std::uint8_t> flags_;  ///< kFree | kReachable, row-major from the lowest row.
   // "Nothing left to observe" (not reachable, or observed) as bits, row-major (bit j·nx + i) and
-  // column-major (bit i·ny + j), so that a run of cells along either axis is a run of bits.
+  // column-major (bit i·ny + j), so that a run of cells along either axis is a run of bits; a
+  // reachable cell is observed when its bit is set.
   std::vector<std::uint64_t> done_by_row_;
   std::vector<std::uint64_t> done_by_column_;
   std::size_t free_ = 0;
   std::size_t reachable_ = 0;
   std::size_t observed_ = 0;
 
-  /// Marks the cells of bits [first, past) of `done` (in the layout where they are a run),
-  /// observing the new ones; `cell_of` maps a bit to (i, j), `other` is the bit in `other_done`.
-  template <class CellOf>
-  std::size_t mark_run(std::vector<std::uint64_t>& done, std::size_t first, std::size_t past,
-                       std::vector<std::uint64_t>& other_done, CellOf&& cell_of);
+  /// Sets bits [first, past) of `done` (the layout where they are a run) and, for each newly set
+  /// one, the bit other_of(bit) of `other_done`; returns how many were new.
+  template <class OtherOf>
+  static std::size_t mark_run(std::vector<std::uint64_t>& done, std::size_t first, std::size_t past,
+                              std::vector<std::uint64_t>& other_done, OtherOf&& other_of);
   void reset_done();
 
   std::size_t index(int i, int j) const {
