@@ -296,9 +296,11 @@ TEST(TruthGrid, SizesAndCap) {
   EXPECT_THROW(TruthGrid(env, {0, 0}, 12, 10, 1e-4, {1, 1}), InvariantError);
 }
 
-TEST(TruthGrid, ObserveMatchesBruteForceOverBeams) {
+class ObserveTest : public ::testing::TestWithParam<GridCase> {};
+
+TEST_P(ObserveTest, MatchesBruteForceOverBeams) {
   const Environment env = test_world();
-  const GridCase g{{0, 0}, 12, 10, 0.25, {0.5, 0.5}, false};
+  const GridCase g = GetParam();
   TruthGrid grid(env, g.origin, g.width, g.height, g.cell, g.start);
   std::set<Cell> expected;
   Rng rng(9, Stream::motion);
@@ -339,6 +341,11 @@ TEST(TruthGrid, ObserveMatchesBruteForceOverBeams) {
   EXPECT_EQ(grid.observed_count(), 0u);
   EXPECT_EQ(grid.coverage(), 0.0);
 }
+
+// The whole world, and a part of it from another origin (beams leave and enter its lattice).
+INSTANTIATE_TEST_SUITE_P(TruthGrid, ObserveTest,
+                         ::testing::Values(GridCase{{0, 0}, 12, 10, 0.25, {0.5, 0.5}, false},
+                                           GridCase{{2, 1.5}, 8.5, 7.25, 0.125, {6.5, 5}, true}));
 
 TEST(TruthGrid, StartCellNotFreeReachesNothing) {
   const Environment env = test_world();
