@@ -7,6 +7,7 @@
 //                            per step observe the beam and record the coverage series; compare
 //                            the time per run with BM_Run/<world> of scout_bench
 //   BM_TruthBuild/<world>    building the grid alone
+//   BM_TruthCopy/<world>     copying a built grid (a batch's alternative to building per run)
 // Worlds: 0 example, 1 referenced, 2 cluttered (configs/*.xml).
 #include <benchmark/benchmark.h>
 
@@ -167,6 +168,18 @@ void BM_TruthBuild(benchmark::State& state) {
                                                  benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_TruthBuild)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_TruthCopy(benchmark::State& state) {
+  const World& w = worlds()[static_cast<std::size_t>(state.range(0))];
+  const TruthGrid built = make_grid(w);
+  for (auto _ : state) {
+    TruthGrid copy = built;
+    benchmark::DoNotOptimize(copy.observe(w.sweep[0].first, w.sweep[0].second));
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel(w.name + ", a prebuilt grid copied for a run");
+}
+BENCHMARK(BM_TruthCopy)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace scout
