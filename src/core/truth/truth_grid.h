@@ -61,10 +61,10 @@ class TruthGrid {
     return reachable_ == 0 ? 0.0 : static_cast<double>(observed_) / static_cast<double>(reachable_);
   }
 
-  /// Marks every reachable cell whose interior the closed segment [from, to] meets (exactly, as
-  /// for_each_interior_cell) and returns how many were not observed before. The cost is that
-  /// of the walk, one span and a word or two of bits per column (or row) it crosses, plus a
-  /// constant per newly observed cell.
+  /// Marks every reachable cell whose interior the closed segment [from, to] (finite end points)
+  /// meets (exactly, as for_each_interior_cell) and returns how many were not observed before. The
+  /// cost is that of the walk, one span and a word or two of bits per column (or row) it crosses,
+  /// plus a constant per newly observed cell.
   std::size_t observe(Vec2 from, Vec2 to);
 
   /// Forgets every observation (the flags and counter), keeping free and reachable.
