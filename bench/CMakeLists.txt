@@ -10,3 +10,6 @@ target_compile_definitions(scout_protocol_bench PRIVATE SCOUT_SOURCE_DIR="${PROJ
 add_executable(scout_map_bench map_bench.cpp)
 target_link_libraries(scout_map_bench PRIVATE scout_io benchmark::benchmark scout_flags)
 target_compile_definitions(scout_map_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(scout_truth_bench truth_bench.cpp)
+target_link_libraries(scout_truth_bench PRIVATE scout_io benchmark::benchmark scout_flags)
+target_compile_definitions(scout_truth_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
