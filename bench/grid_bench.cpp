@@ -1,4 +1,5 @@
-// Grid model benchmarks (SPEC 2.6–2.7, 7). Run: build/bin/scout_grid_bench [--benchmark_filter=…]
+// Grid model benchmarks (docs/overview.md#grid, #performance-targets). Run:
+// build/bin/scout_grid_bench [--benchmark_filter=…]
 //   BM_MapPoint/<k>           7,200 map_points at g = 0.5, variances uniform on [k/100, k/10]
 //                             (counters cells/s: box cells evaluated per second; points/s)
 //   BM_UpdatePointsReplay     the 120 smoothings of a synthetic run (60 points each, the points

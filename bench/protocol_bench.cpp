@@ -1,5 +1,6 @@
-// The whole seed protocol (SPEC 7): configs/seed-suite.xml, 4 strategies × 3 environments × 100
-// tests × 120 s, through scout's batch runner into an SQLite database, at 1 and 2 jobs.
+// The whole seed protocol (docs/overview.md#performance-targets): configs/seed-suite.xml, 4
+// strategies × 3 environments × 100 tests × 120 s, through scout's batch runner into an SQLite
+// database, at 1 and 2 jobs.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <unistd.h>

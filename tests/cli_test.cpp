@@ -1,4 +1,4 @@
-// The command line of SPEC 4: exit codes, the one-line error format, --json, --test and the
+// The command line of docs/cli.md: exit codes, the one-line error format, --json, --test and the
 // all-or-nothing trace file.
 #include <gtest/gtest.h>
 

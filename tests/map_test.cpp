@@ -1,5 +1,6 @@
-// The map export of SPEC 5.2, checked against an independent from-scratch build of its own
-// points, and the trace's behaviour fields (SPEC 5.1) against dead reckoning.
+// The map export of docs/formats.md#map-export, checked against an independent from-scratch build
+// of its own points, and the trace's behaviour fields (docs/formats.md#trace) against dead
+// reckoning.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +17,7 @@ namespace {
 using nlohmann::json;
 
 /// p of cell (i, j) at granularity g from every point, per cell with std::erfc: the plain
-/// definition of SPEC 2.6, independent of the production code's separable evaluation.
+/// definition of docs/overview.md#grid, independent of the production code's separable evaluation.
 double reference_cell(const json& points, double g, long i, long j) {
   const auto factor = [&](double mu, double var, long c) {
     const double lo = static_cast<double>(c) * g, hi = static_cast<double>(c + 1) * g;

@@ -66,7 +66,7 @@ const char* kSchema =
     "exit_time REAL, steps INTEGER, collisions INTEGER, path_length REAL, wall_seconds REAL, "
     "PRIMARY KEY (environment, strategy, test))";
 
-/// A results database with the SPEC 5.3 columns holding `rows`.
+/// A results database with the docs/formats.md#results-database columns holding `rows`.
 void write_db(const std::string& path, const std::vector<Row>& rows) {
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);

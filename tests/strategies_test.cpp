@@ -1,4 +1,4 @@
-// The four thesis strategies in every bundled environment (issue 4): no overlap with obstacles,
+// The four thesis strategies in every bundled environment: no overlap with obstacles,
 // the decision rules visible in the executed commands, and completeness against random-walk's.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
-// The trace of SPEC 5.1, checked line by line against independent recomputation, and the
-// determinism guarantees of SPEC 2.11 (byte-identical traces; a golden hash in every build type).
+// The trace of docs/formats.md#trace, checked line by line against independent recomputation, and
+// the determinism guarantees of docs/overview.md#seeds-and-determinism (byte-identical traces; a
+// golden hash in every build type).
 #include <gtest/gtest.h>
 
 #include <cmath>

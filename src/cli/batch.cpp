@@ -1,4 +1,5 @@
-// `scout batch CONFIG_OR_SUITE --db FILE`: every test into the results database (SPEC 4, 5.3).
+// `scout batch CONFIG_OR_SUITE --db FILE`: every test into the results database (docs/cli.md,
+// docs/formats.md#results-database).
 #include <unistd.h>
 
 #include <cmath>
@@ -48,7 +49,7 @@ eval::Shard resolve_shard(const std::string& flag) {
   return {*k - *lo, *n};
 }
 
-/// Progress on stderr (SPEC 4): a refreshing line on a terminal, else a line per 5 %.
+/// Progress on stderr (docs/cli.md): a refreshing line on a terminal, else a line per 5 %.
 class ProgressPrinter {
  public:
   ProgressPrinter() : terminal_(::isatty(STDERR_FILENO) == 1) {}

@@ -1,4 +1,4 @@
-// `scout merge OUT IN…`: combine shard databases (SPEC 4).
+// `scout merge OUT IN…`: combine shard databases (docs/cli.md).
 #include <cstdio>
 #include <memory>
 #include <string>

@@ -1,5 +1,6 @@
 // `scout rank --stats CSV [--application NAME | --weights w1,…,w6] [--json]`: rank sums and
-// application scores from a statistics table (SPEC 5.4, 5.5, 6).
+// application scores from a statistics table (docs/formats.md#statistics-csv, #rank-json;
+// docs/statistics.md).
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -71,7 +72,8 @@ Subcommand add_rank(CLI::App& app) {
                                   "score custom weights w1,…,w6 for c_mean, c_var, a_mean, a_var, "
                                   "e_mean, e_frac");
   application->excludes(weights);
-  cmd->add_flag("--json", o->json, "print SPEC 5.5's JSON object instead of text");
+  cmd->add_flag("--json", o->json,
+                "print the JSON object of docs/formats.md#rank-json instead of text");
   cmd->footer(
       "Ranks: 1 is best within each environment; ties share the best rank. Scores are "
       "rank sums times weights; lower is better.");

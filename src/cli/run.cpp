@@ -53,7 +53,7 @@ int run_command(const RunOptions& opt) {
   const std::string results = one_test ? std::string() : config.results_file;
 #ifdef SCOUT_HAVE_VIEWER
   // With a display and no headless output asked for (--trace, --map-out, --json imply
-  // --headless), the viewer runs the tests instead (SPEC 4).
+  // --headless), the viewer runs the tests instead (docs/cli.md).
   if (!opt.headless && opt.trace.empty() && opt.map_out.empty() && !opt.json &&
       viewer::display_available()) {
     viewer::ViewerOptions v;

@@ -1,4 +1,4 @@
-// `scout slurm SUITE --array N --db-dir DIR`: print an sbatch script for a job array (SPEC 4).
+// `scout slurm SUITE --array N --db-dir DIR`: print an sbatch script for a job array (docs/cli.md).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

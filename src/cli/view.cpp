@@ -1,4 +1,4 @@
-// `scout view CONFIG`: the config's tests in the interactive viewer (SPEC 4, issue 6).
+// `scout view CONFIG`: the config's tests in the interactive viewer (docs/cli.md).
 #include <cmath>
 #include <memory>
 #include <optional>

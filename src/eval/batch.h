@@ -8,7 +8,7 @@
 #include "eval/db.h"
 #include "io/suite.h"
 
-// Batch evaluation (SPEC 4 `batch`): every test of a suite, in parallel, into a results
+// Batch evaluation (docs/cli.md `batch`): every test of a suite, in parallel, into a results
 // database, resumable and independent of thread count, shard split and interruption.
 
 namespace scout::eval {

@@ -24,7 +24,7 @@ struct DisplayConfig {
   std::vector<std::string> overlays;
 };
 
-/// A loaded configuration file (SPEC 3), every value checked.
+/// A loaded configuration file (docs/overview.md#configuration), every value checked.
 struct Config {
   std::string path;       ///< The config's path, as given to load_config.
   ScenarioSpec scenario;  ///< Validated, in internal units (radians), defaults filled in.

@@ -30,7 +30,8 @@ std::string config_file(const std::string& name) {
   return (kConfigs / name).string();
 }
 
-// The SPEC's minimal seed-style file, one element per line so each has its own line number.
+// The minimal seed-style file of docs/config.md, one element per line so each has its own line
+// number.
 constexpr std::string_view kBase = R"(<root>
   <tests>100</tests>
   <environment width="50" height="50">

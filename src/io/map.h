@@ -6,8 +6,8 @@
 
 namespace scout::io {
 
-/// The map export of SPEC 5.2 for a run as it stands: the grid over its logical extent (`p`
-/// row-major from the lowest row) and the mapped points after smoothing, in step order.
+/// The map export of docs/formats.md#map-export for a run as it stands: the grid over its logical
+/// extent (`p` row-major from the lowest row) and the mapped points after smoothing, in step order.
 std::string map_json(const Simulation& sim);
 
 /// Writes map_json to PREFIX.json, atomically (temporary name, then rename).

@@ -18,9 +18,9 @@ struct SuiteStrategy {
   StrategyParams params;
 };
 
-/// The unit of batch evaluation (SPEC 3): environments × strategies × tests, every value
-/// checked. Test `t` of (environment `e`, strategy `s`) runs `scenario(e, s)` with the seed
-/// test_seed(base.base_seed, environments[e].name, strategies[s].name, t).
+/// The unit of batch evaluation (docs/overview.md#configuration): environments × strategies ×
+/// tests, every value checked. Test `t` of (environment `e`, strategy `s`) runs `scenario(e, s)`
+/// with the seed test_seed(base.base_seed, environments[e].name, strategies[s].name, t).
 struct Suite {
   std::string path;  ///< As given to the loader.
   std::string name;  ///< The suite's name (the file's stem unless it names itself).

@@ -17,7 +17,8 @@ struct Selection {
 /// and, with a selection, its scores, as aligned plain text.
 std::string rank_text(const stats::RankTable& table, const std::optional<Selection>& selection);
 
-/// The same as one JSON object (SPEC 5.5), with "scores" only when there is a selection.
+/// The same as one JSON object (docs/formats.md#rank-json), with "scores" only when there is a
+/// selection.
 std::string rank_json(const stats::RankTable& table, const std::optional<Selection>& selection);
 
 /// Formats a score: at most 9 decimals, trailing zeros dropped (8.3, 6.9, 9).

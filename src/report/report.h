@@ -15,9 +15,10 @@ struct ReportInput {
 };
 
 /// Writes the report into `out_dir` (created if missing): the figures (scatter-*.svg/png per
-/// environment and combined, early-exits and exit-times), stats.csv (per environment, SPEC 5.4),
-/// stats-combined.csv (environment "combined"), and last report.md, each file written to a
-/// temporary name and renamed. Returns the names of the files written, in order.
+/// environment and combined, early-exits and exit-times), stats.csv (per environment,
+/// docs/formats.md#statistics-csv), stats-combined.csv (environment "combined"), and last
+/// report.md, each file written to a temporary name and renamed. Returns the names of the files
+/// written, in order.
 std::vector<std::string> write_report(const ReportInput& input, const std::string& out_dir);
 
 }  // namespace scout::report

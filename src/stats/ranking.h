@@ -10,7 +10,7 @@
 
 namespace scout::stats {
 
-/// The six ranking criteria of the thesis (Tables 5.1–5.5), in SPEC 5.5 order.
+/// The six ranking criteria of the thesis (Tables 5.1–5.5), in docs/formats.md#rank-json order.
 enum class Criterion { c_mean, c_var, a_mean, a_var, e_mean, e_frac };
 inline constexpr int kCriterionCount = 6;
 inline constexpr std::array<Criterion, kCriterionCount> kCriteria = {
@@ -25,7 +25,8 @@ bool higher_is_better(Criterion c);
 /// The value a pair scores on a criterion; none only for e_mean with no early exit.
 std::optional<double> criterion_value(const PairStats& s, Criterion c);
 
-/// Standard competition ranks 1…k, best first (SPEC 6): equal values share the best rank and the
+/// Standard competition ranks 1…k, best first
+/// (docs/overview.md#evaluation-ranking-and-applications): equal values share the best rank and the
 /// next rank skips (1, 1, 3, 4); a missing value ranks best (it ties with other missing ones).
 std::vector<int> competition_ranks(const std::vector<std::optional<double>>& values,
                                    bool higher_better);

@@ -58,8 +58,9 @@ struct FieldStats {
   Interval frac_ci;            ///< 95 % Wilson score interval of frac
 };
 
-/// The statistics of one (environment, strategy) pair (SPEC 6, thesis Tables 5.1–5.4). The
-/// thesis's criteria (c_…, a_…, e_…) are the summaries of the columns keyed "c", "a" and "e".
+/// The statistics of one (environment, strategy) pair
+/// (docs/overview.md#evaluation-ranking-and-applications, thesis Tables 5.1–5.4). The thesis's
+/// criteria (c_…, a_…, e_…) are the summaries of the columns keyed "c", "a" and "e".
 struct PairStats {
   std::string environment;
   std::string strategy;

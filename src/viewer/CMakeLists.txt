@@ -1,4 +1,4 @@
-# The viewer (SPEC 2.4, issue 6). Two layers: scout_viewer_model is plain code that needs no
+# The viewer (docs/overview.md#the-step-loop). Two layers: scout_viewer_model is plain code that needs no
 # window (viewport maths, overlays, key map, speed control, colour maps, the scene drawn on an
 # abstract Canvas, PNG encoding) and is unit-tested; scout_viewer adds GLFW, OpenGL 3.3 core
 # and Dear ImGui. Depends on core and io; neither knows it exists.

@@ -88,10 +88,10 @@ class RateMeter {
   double rtf_ = 0.0, fps_ = 0.0;
 };
 
-/// The viewer's control of one test (SPEC 2.4, seed requirement 17): the Simulation, the step
-/// accumulator, pause, single step, speed, restart and next test. It never draws and never
-/// changes the simulation other than by stepping it, so a seed gives the trajectory of a
-/// headless run whatever the frame pacing or speed.
+/// The viewer's control of one test (docs/overview.md#the-step-loop, thesis requirement 17): the
+/// Simulation, the step accumulator, pause, single step, speed, restart and next test. It never
+/// draws and never changes the simulation other than by stepping it, so a seed gives the trajectory
+/// of a headless run whatever the frame pacing or speed.
 class SimController {
  public:
   /// Clock used by Speed::max to bound a frame's work, seconds on any monotonic scale.
@@ -112,7 +112,7 @@ class SimController {
   void single_step();
   /// The same test from its start (same seed); keeps pause, speed and the stop step.
   void restart();
-  /// The next test: test index + 1, its own seed (SPEC 2.11).
+  /// The next test: test index + 1, its own seed (docs/overview.md#seeds-and-determinism).
   void next_test();
   void set_speed(Speed s) { speed_ = s; }
   Speed speed() const { return speed_; }

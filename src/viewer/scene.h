@@ -26,7 +26,7 @@ void draw_world(const SimController& controller, const OverlaySet& overlays,
                 const SceneCache& cache, Canvas& canvas);
 
 /// The cells the collision query sums for the next forward step of the strategy's size from the
-/// believed pose (SPEC 2.7): overlay(after) \ overlay(before).
+/// believed pose (docs/overview.md#collision-query): overlay(after) \ overlay(before).
 std::vector<CellIndex> collision_cells(const Simulation& sim);
 
 /// The debug panel's lines: test and seed, time and step, true pose, belief, variances,

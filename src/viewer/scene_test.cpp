@@ -104,7 +104,7 @@ TEST_F(Scene, CollisionCellsSumToTheCollisionQuery) {
     const GridModel& grid = c.sim().behaviour().grid();
     double sum = 0;
     for (CellIndex cell : cells) sum += grid.value(cell.i, cell.j);
-    // The behaviour's own query (SPEC 2.7) over the same move: min(1, Σ p).
+    // The behaviour's own query (docs/overview.md#collision-query) over the same move: min(1, Σ p).
     const double query = c.sim().behaviour().collision(Command::forward(forward));
     EXPECT_NEAR(std::min(1.0, sum), query, 1e-12);
     // No duplicates, and none of them under the footprint now.

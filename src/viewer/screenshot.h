@@ -10,8 +10,8 @@ namespace scout::viewer {
 /// rows run from the bottom of the image, as glReadPixels returns them.
 std::string encode_png(std::span<const std::uint8_t> rgba, int width, int height, bool bottom_up);
 
-/// Writes `png` to `path` atomically (whole or not at all, SPEC 8); throws io::InputError naming
-/// the path when it cannot.
+/// Writes `png` to `path` atomically (whole or not at all, docs/overview.md#reliability); throws
+/// io::InputError naming the path when it cannot.
 void write_png(const std::string& path, const std::string& png);
 
 }  // namespace scout::viewer

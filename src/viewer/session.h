@@ -15,8 +15,8 @@ class ViewerSession {
   ViewerSession(SimController controller, OverlaySet overlays, double world_width,
                 double world_height, Vec2 lower_left = {});
 
-  /// Carries out one action (SPEC's controls: pause, step, speed, restart, next test, overlay
-  /// toggles, zoom, pan, screenshot, quit).
+  /// Carries out one action (docs/viewer.md's controls: pause, step, speed, restart, next test,
+  /// overlay toggles, zoom, pan, screenshot, quit).
   void apply(const KeyBinding& binding);
   /// The action bound to `key`, if any (see binding_for_key).
   void press(int key);

@@ -13,15 +13,17 @@
 
 namespace scout {
 
-/// One sample of the map's feedback (SPEC 2.10), taken once per simulated second.
+/// One sample of the map's feedback (docs/overview.md#metrics-of-a-run), taken once per simulated
+/// second.
 struct MapSample {
   double time = 0.0;  ///< Seconds.
   double completeness = 0.0;
   double accuracy = 0.0;
 };
 
-/// The robot's mind (SPEC 2.5–2.7, seed 3.4): its belief about where it is and the grid map it
-/// builds from its measurements, kept consistent with each other through beacon fixes.
+/// The robot's mind (docs/overview.md#localisation, thesis 3.4): its belief about where it is and
+/// the grid map it builds from its measurements, kept consistent with each other through beacon
+/// fixes.
 class Behaviour {
  public:
   Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid);
@@ -43,8 +45,8 @@ class Behaviour {
   const Localisation& localisation() const { return localisation_; }
   const GridModel& grid() const { return grid_; }
 
-  /// The collision query (SPEC 2.7, eqs. 3.12–3.13) for a move from the believed pose:
-  /// min(1, Σ p over the cells the footprint would newly cover). 0 for `none`.
+  /// The collision query (docs/overview.md#collision-query, eqs. 3.12–3.13) for a move from the
+  /// believed pose: min(1, Σ p over the cells the footprint would newly cover). 0 for `none`.
   double collision(const Command& move) const;
 
   /// Reserves room for `steps` more steps of records.

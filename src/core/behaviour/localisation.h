@@ -16,13 +16,14 @@ struct Estimate {
   double var = 0.0;
 };
 
-/// Fuses two independent estimates of one quantity (seed eqs. 3.3–3.6):
+/// Fuses two independent estimates of one quantity (thesis eqs. 3.3–3.6):
 ///   μ = σ₂²/(σ₁²+σ₂²)·μ₁ + σ₁²/(σ₁²+σ₂²)·μ₂,   1/σ² = 1/σ₁² + 1/σ₂²,
 /// computed as σ² = σ₁²σ₂²/(σ₁²+σ₂²) so that a zero variance is exact (a certain input wins and
 /// the result is certain). Two certain inputs give their midpoint with variance 0.
 Estimate fuse(Estimate a, Estimate b);
 
-/// What the robot believes at the end of one step (SPEC 2.5), kept for smoothing and mapping.
+/// What the robot believes at the end of one step (docs/overview.md#localisation), kept for
+/// smoothing and mapping.
 struct BeliefRecord {
   std::uint64_t step = 0;       ///< 0 for the start state.
   Vec2 position;                ///< Believed position; the fused one after smoothing.
@@ -39,10 +40,10 @@ struct BeliefRecord {
   std::optional<Vec2> measured_point() const;
 };
 
-/// Dead reckoning with beacon fixes and backward smoothing (SPEC 2.5, seed 3.4.1). The robot does
-/// not know its noise: a translation of requested length r moves the belief by r along θ̂ and
-/// adds η·r to both variances; a turn adds ±a to θ̂; a move that collided (the bump is sensed)
-/// changes nothing. All state is here; the class has no other inputs.
+/// Dead reckoning with beacon fixes and backward smoothing (docs/overview.md#localisation,
+/// thesis 3.4.1). The robot does not know its noise: a translation of requested length r moves the
+/// belief by r along θ̂ and adds η·r to both variances; a turn adds ±a to θ̂; a move that collided
+/// (the bump is sensed) changes nothing. All state is here; the class has no other inputs.
 class Localisation {
  public:
   /// Starts at the true start pose with zero variance; `eta` is the translation noise η.

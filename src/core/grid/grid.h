@@ -11,7 +11,7 @@
 
 namespace scout {
 
-/// The grid model's parameters (SPEC 2.6), validated by the config loader.
+/// The grid model's parameters (docs/overview.md#grid), validated by the config loader.
 struct GridParams {
   double start_gran = 2.0;  ///< Initial cell size, units.
   double min_gran = 0.5;    ///< Smallest cell size, units.
@@ -25,7 +25,7 @@ struct MappedPoint {
   double var_y = 0.0;
 };
 
-/// A new estimate for an already mapped point (after smoothing, SPEC 2.5).
+/// A new estimate for an already mapped point (after smoothing, docs/overview.md#localisation).
 struct PointUpdate {
   std::size_t id = 0;  ///< As returned by GridModel::map_point.
   Vec2 mean;
@@ -40,8 +40,8 @@ struct CellIndex {
   friend constexpr bool operator==(CellIndex, CellIndex) = default;
 };
 
-/// The probabilistic occupancy grid of SPEC 2.6 (seed 3.4.2) and its collision query (SPEC 2.7,
-/// seed 3.4.3).
+/// The probabilistic occupancy grid of docs/overview.md#grid (thesis 3.4.2) and its collision query
+/// (docs/overview.md#collision-query, thesis 3.4.3).
 ///
 /// Square cells of size g on a lattice anchored at the world origin hold p ∈ [0, 1]. A point
 /// with mean μ and variances σ² raises every cell meeting its box μ ± 3σ to at least Px·Py, the
@@ -52,8 +52,8 @@ struct CellIndex {
 /// Cells live in 8 × 8 tiles allocated when a box first meets them, so memory follows the mapped
 /// area and growth never moves cells. update_points undoes a log of the cells changed since the
 /// previous update and replays the points mapped since (the smoothing case), or else recomputes
-/// the cells whose maximum a changed point held from a per-tile index of boxes. docs/grid.md has
-/// the details and the numerical choices.
+/// the cells whose maximum a changed point held from a per-tile index of boxes. docs/model.md (grid
+/// model) has the details and the numerical choices.
 ///
 /// Not thread-safe for concurrent mutation (each run owns its grid); the const queries,
 /// collision included, use no scratch state and may run concurrently with each other.
@@ -70,7 +70,8 @@ class GridModel {
 
   /// Replaces the estimates of existing points (distinct ids) and restores the invariant,
   /// touching only cells under their old and new boxes. Never rescales. Fastest when the
-  /// changed points are those mapped since the previous call (a smoothing run, SPEC 2.5).
+  /// changed points are those mapped since the previous call (a smoothing run,
+  /// docs/overview.md#localisation).
   void update_points(std::span<const PointUpdate> updates);
 
   /// The current cell size g, units.
@@ -87,7 +88,8 @@ class GridModel {
 
   /// p of cell (i, j); 0 for any cell no point's box meets.
   double value(int i, int j) const;
-  /// The logical extent's values, row-major from row j0 (lowest y), columns() per row (SPEC 5.2).
+  /// The logical extent's values, row-major from row j0 (lowest y), columns() per row
+  /// (docs/formats.md#map-export).
   void copy_values(std::vector<double>& out) const;
 
   /// The current points, indexed by id.

@@ -75,10 +75,10 @@ class GridModelProbe {
 namespace {
 
 // ---------------------------------------------------------------------------------------------
-// The reference: SPEC 2.6 written out per cell, independently of GridModel. Each point's cells
-// are found by scanning candidate indices with the closed-box rule (cell [i·g, (i+1)·g) meets
-// [lo, hi] iff i·g ≤ hi and (i+1)·g > lo), each cell's mass is evaluated on its own with two
-// std::erfc calls per axis, Φ((b − μ)/σ) = ½·erfc((μ − b)/√(2σ²)), and the cell keeps the
+// The reference: docs/overview.md#grid written out per cell, independently of GridModel. Each
+// point's cells are found by scanning candidate indices with the closed-box rule (cell [i·g,
+// (i+1)·g) meets [lo, hi] iff i·g ≤ hi and (i+1)·g > lo), each cell's mass is evaluated on its own
+// with two std::erfc calls per axis, Φ((b − μ)/σ) = ½·erfc((μ − b)/√(2σ²)), and the cell keeps the
 // maximum over points. GridModel evaluates ½·erfc with its own polynomials (within 2.5e-16), so
 // the values agree within kTolerance; the extent and the set of non-zero cells agree exactly.
 // Exactness of the incremental machinery is checked against a fresh GridModel instead: bit for
@@ -529,8 +529,8 @@ TEST(Grid, InvariantUnderRandomSequencesOfMapsGrowthRescalesAndUpdates) {
   // After every few operations the grid must equal the per-cell reference of its current points
   // at its current cell size (see expect_matches), and a fresh GridModel built from the same
   // points at that size bit for bit. Updates are smoothing runs (every point mapped since the
-  // previous update, as SPEC 2.5 produces them, sometimes without the first few), contiguous
-  // runs of recent ids reaching further back, and random subsets of all ids.
+  // previous update, as docs/overview.md#localisation produces them, sometimes without the first
+  // few), contiguous runs of recent ids reaching further back, and random subsets of all ids.
   constexpr int kSeeds = 16;
   int rescaled = 0, grew_far = 0, smoothings = 0, others = 0;
   for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {

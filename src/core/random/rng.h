@@ -7,8 +7,9 @@
 
 namespace scout {
 
-/// The independent random streams of one run (SPEC 2.2): motion noise, strategy decisions and
-/// sensor noise never share a generator, so a change in one leaves the others' draws unchanged.
+/// The independent random streams of one run (docs/overview.md#robot-and-noise): motion noise,
+/// strategy decisions and sensor noise never share a generator, so a change in one leaves the
+/// others' draws unchanged.
 enum class Stream : std::uint64_t { motion = 1, strategy = 2, sensor = 3 };
 
 /// A seeded PCG32 generator with portable conversions: uniform doubles and Box–Muller normals
@@ -31,7 +32,7 @@ class Rng {
   /// Uniform on (lo, hi].
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
-  /// A standard normal sample by the Box–Muller transform (seed 2.2). Each pair of uniforms
+  /// A standard normal sample by the Box–Muller transform (thesis 2.2). Each pair of uniforms
   /// (u1, u2) yields √(−2 ln u1)·cos(2πu2), returned now, and √(−2 ln u1)·sin(2πu2), returned
   /// by the next call.
   double gaussian();
@@ -48,9 +49,9 @@ std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash = 0xcbf29ce4842
 /// The SplitMix64 finaliser: a bijective 64-bit mix.
 std::uint64_t splitmix64(std::uint64_t x);
 
-/// The seed of one test (SPEC 2.11): SplitMix64 of FNV-1a over the base seed (8 bytes, little
-/// endian), the environment name, a NUL, the strategy name, a NUL, and the test index (8 bytes,
-/// little endian).
+/// The seed of one test (docs/overview.md#seeds-and-determinism): SplitMix64 of FNV-1a over the
+/// base seed (8 bytes, little endian), the environment name, a NUL, the strategy name, a NUL, and
+/// the test index (8 bytes, little endian).
 std::uint64_t test_seed(std::uint64_t base_seed, std::string_view environment,
                         std::string_view strategy, std::uint64_t test_index);
 

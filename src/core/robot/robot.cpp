@@ -53,7 +53,7 @@ std::array<Vec2, 4> footprint(Vec2 c, Vec2 f, double width, double height) {
 
 namespace {
 /// A draw from N(r, η·r): r + √(η·r)·z. The variance is proportional to r, so n moves of r/n
-/// have the same distribution as one move of r (SPEC 2.2).
+/// have the same distribution as one move of r (docs/overview.md#robot-and-noise).
 double noisy(double requested, double eta, Rng& rng) {
   const double z = rng.gaussian();
   return requested + std::sqrt(eta * requested) * z;

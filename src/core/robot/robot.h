@@ -9,7 +9,8 @@
 
 namespace scout {
 
-/// Static properties of the robot (SPEC 2.2), validated by the config loader.
+/// Static properties of the robot (docs/overview.md#robot-and-noise), validated by the config
+/// loader.
 struct RobotParams {
   double width = 2.0;          ///< Footprint extent along the heading (front to back), units.
   double height = 1.5;         ///< Footprint extent across the heading (side to side), units.

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "core/sensor/rotating_beam.h"
 #include "core/geometry/vec2.h"
 #include "core/grid/grid.h"
 #include "core/robot/robot.h"
+#include "core/sensor/rotating_beam.h"
 #include "core/strategy/strategy.h"
 #include "core/world/obstacle_bitmap.h"
 
@@ -21,9 +21,9 @@ struct ObstacleSpec {
   bool beacon = false;
 };
 
-/// The environment as configured (SPEC 2.1; a map world: docs/config.md).
+/// The environment as configured (docs/overview.md#environment; a map world: docs/config.md).
 struct EnvironmentSpec {
-  std::string name;  ///< Enters the test seed (SPEC 2.11).
+  std::string name;  ///< Enters the test seed (docs/overview.md#seeds-and-determinism).
   double width = 50.0;
   double height = 50.0;
   /// The extent's lower-left corner: (0, 0) for a polygon world, the map's origin for a map.
@@ -46,11 +46,13 @@ struct ScenarioSpec {
   GridParams grid;
   std::string strategy = "random-walk";  ///< Canonical registered name.
   StrategyParams strategy_params;        ///< Resolved, defaults filled in.
-  double collision_threshold = 0.0;      ///< A move is blocked above this (SPEC 2.7).
-  double step_rate = 60.0;               ///< Steps per simulated second.
-  double runtime = 120.0;                ///< Simulated seconds per test.
-  /// Stuck detection (SPEC 2.9): a test exits early once the true position has stayed within
-  /// `stuck_distance` units (nullopt: the robot's width) for `stuck_time` seconds.
+  double collision_threshold =
+      0.0;                  ///< A move is blocked above this (docs/overview.md#collision-query).
+  double step_rate = 60.0;  ///< Steps per simulated second.
+  double runtime = 120.0;   ///< Simulated seconds per test.
+  /// Stuck detection (docs/overview.md#stuck-detection-and-early-exit): a test exits early once the
+  /// true position has stayed within `stuck_distance` units (nullopt: the robot's width) for
+  /// `stuck_time` seconds.
   std::optional<double> stuck_distance;
   double stuck_time = 10.0;
   std::uint64_t base_seed = 1;

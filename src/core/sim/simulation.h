@@ -8,9 +8,9 @@
 
 #include "core/behaviour/behaviour.h"
 #include "core/robot/robot.h"
-#include "core/sim/run_record.h"
 #include "core/sensor/rotating_beam.h"
 #include "core/sensor/sensor.h"
+#include "core/sim/run_record.h"
 #include "core/sim/scenario.h"
 #include "core/sim/stuck.h"
 #include "core/strategy/strategy.h"
@@ -37,7 +37,7 @@ struct StepRecord {
   double var_x = 0.0;  ///< Belief variances after the step, units².
   double var_y = 0.0;
   bool fix = false;           ///< The beam hit a beacon: belief fixed and the path smoothed.
-  double completeness = 0.0;  ///< The grid's feedback after the step (SPEC 2.6).
+  double completeness = 0.0;  ///< The grid's feedback after the step (docs/overview.md#grid).
   double accuracy = 0.0;
 };
 
@@ -49,7 +49,8 @@ class Simulation {
   Simulation(std::shared_ptr<const ScenarioSpec> spec, std::shared_ptr<const Environment> env,
              std::uint64_t seed);
 
-  /// Advances one step (SPEC 2.4: decide, execute, detect, record) and describes it.
+  /// Advances one step (docs/overview.md#the-step-loop: decide, execute, detect, record) and
+  /// describes it.
   const StepRecord& step();
   /// Whether the test is over: the configured runtime simulated, or the robot stuck.
   bool finished() const { return metrics_.early_exit || last_.step >= total_steps_; }
@@ -70,7 +71,7 @@ class Simulation {
   std::span<const Beam> beams() const { return beams_; }
   /// The stuck detector's state (its anchor), for display.
   const StuckDetector& stuck() const { return stuck_; }
-  /// Completeness and accuracy at each whole simulated second (SPEC 2.10).
+  /// Completeness and accuracy at each whole simulated second (docs/overview.md#metrics-of-a-run).
   const std::vector<MapSample>& samples() const { return samples_; }
   const ScenarioSpec& spec() const { return *spec_; }
 

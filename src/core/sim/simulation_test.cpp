@@ -186,9 +186,9 @@ TEST(Simulation, InvalidSpecsAreRejectedByAlwaysOnChecks) {
 namespace scout {
 namespace {
 
-// The wiring of SPEC 2.4 step 4: after a run with many fixes, every record's measured point, as
-// re-derived from its current (smoothed) position, is exactly the grid's point for it, and the
-// grid equals a fresh one built from those points.
+// The wiring of docs/overview.md#the-step-loop: after a run with many fixes, every record's
+// measured point, as re-derived from its current (smoothed) position, is exactly the grid's point
+// for it, and the grid equals a fresh one built from those points.
 TEST(Simulation, GridHoldsEveryRecordsCurrentPoint) {
   const auto spec = small_world();
   const auto env = build_environment(spec->environment);

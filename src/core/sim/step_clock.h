@@ -6,8 +6,8 @@
 namespace scout {
 
 /// Turns real frame time into a whole number of fixed simulation steps (the accumulator of
-/// SPEC 2.4). The trajectory depends only on how many steps run, so any frame pacing or speed
-/// multiplier gives the same states; only when they appear on screen changes.
+/// docs/overview.md#the-step-loop). The trajectory depends only on how many steps run, so any frame
+/// pacing or speed multiplier gives the same states; only when they appear on screen changes.
 class StepClock {
  public:
   explicit StepClock(double dt) : dt_(dt) {}

@@ -6,9 +6,10 @@
 
 namespace scout {
 
-/// Stuck detection (SPEC 2.9): the robot is stuck once its true position has stayed within
-/// `distance` of an anchor for `window` steps. The anchor is the start position, moved to the
-/// current position whenever the robot gets `distance` or more away from it. O(1) per step.
+/// Stuck detection (docs/overview.md#stuck-detection-and-early-exit): the robot is stuck once its
+/// true position has stayed within `distance` of an anchor for `window` steps. The anchor is the
+/// start position, moved to the current position whenever the robot gets `distance` or more away
+/// from it. O(1) per step.
 ///
 /// Equivalently: stuck at step k when every position since the anchor's step k − window lies
 /// strictly inside the disc of radius `distance` around the anchor. A robot that keeps leaving

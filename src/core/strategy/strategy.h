@@ -22,9 +22,9 @@ class Behaviour;
 
 namespace scout {
 
-/// The read-only view of the behaviour a strategy decides from (SPEC 2.8): the robot's static
-/// properties, the step, the bump sensor and the behaviour (belief, variances, grid, collision
-/// query; core/behaviour/behaviour.h). It never shows the true pose or the world.
+/// The read-only view of the behaviour a strategy decides from (docs/overview.md#strategies): the
+/// robot's static properties, the step, the bump sensor and the behaviour (belief, variances, grid,
+/// collision query; core/behaviour/behaviour.h). It never shows the true pose or the world.
 struct StrategyView {
   const RobotParams& robot;
   double dt = 0.0;         ///< Seconds per step.
@@ -37,7 +37,8 @@ struct StrategyView {
   double max_move() const { return robot.move_rate * dt; }
   /// The largest turn one step may request, radians.
   double max_turn() const { return robot.turn_rate * dt; }
-  /// Whether the collision query (SPEC 2.7) says `move`, from the believed pose, is blocked.
+  /// Whether the collision query (docs/overview.md#collision-query) says `move`, from the believed
+  /// pose, is blocked.
   bool blocked(const Command& move) const;
 };
 

@@ -56,9 +56,9 @@ class Environment {
                              double max_distance = std::numeric_limits<double>::infinity()) const;
 
   /// True when a convex footprint leaves the extent or its interior overlaps an obstacle's
-  /// interior (SPEC 2.2; touching is not a collision). Only obstacles whose bounding boxes share
-  /// a bin with the footprint's are tested (overlapping boxes are necessary); the map's pixels
-  /// through PixelCollider, exactly.
+  /// interior (docs/overview.md#robot-and-noise; touching is not a collision). Only obstacles whose
+  /// bounding boxes share a bin with the footprint's are tested (overlapping boxes are necessary);
+  /// the map's pixels through PixelCollider, exactly.
   bool collides(std::span<const Vec2> footprint) const;
   /// True when a convex footprint's interior overlaps one of the map's obstacle pixels (false
   /// in a polygon world).
