@@ -18,6 +18,7 @@
 #include "core/sim/parameters.h"
 #include "core/sim/simulation.h"
 #include "io/map_yaml.h"
+#include "io/strategy_reader.h"
 #include "io/values.h"
 #include "io/xml.h"
 
@@ -327,48 +328,13 @@ class EnvironmentReader {
 
 /// The strategy and its tunables from <behaviour>.
 void read_strategy(ScenarioSpec& scenario, const XmlElement& behaviour, const std::string& file) {
-  const XmlElement element = required_child(file, behaviour, "strategy");
-  const std::string text = element.text();
-  const std::string_view key = trim_xml_space(text);
-  const StrategyInfo* info = find_strategy(key);
-  if (info == nullptr) {
-    throw InputError(file, element.line(),
-                     "unknown strategy " + quote(key) + "; known strategies: " + strategy_names());
-  }
-  StrategyParams params = default_params(*info);
-  std::set<std::string, std::less<>> given;
-  long last_line = element.line();
+  StrategyReader reader(required_child(file, behaviour, "strategy"), file);
   for (const XmlElement& p : behaviour.children()) {
-    if (p.name() != "param") continue;
-    const Field name_field = required_attribute(file, p, "name");
-    const std::string name(trim_xml_space(name_field.text));
-    const auto declared = std::find_if(info->params.begin(), info->params.end(),
-                                       [&](const StrategyParam& d) { return d.name == name; });
-    if (declared == info->params.end()) {
-      const std::string list = parameter_names(*info);
-      throw InputError(file, name_field.line,
-                       "strategy " + info->name + " has no parameter " + quote(name) +
-                           (list.empty() ? "; it has no parameters" : "; its parameters: " + list));
-    }
-    if (!given.insert(name).second) {
-      throw InputError(file, name_field.line, "parameter " + name + " is given twice");
-    }
-    Field value = required_attribute(file, p, "value");
-    value.label = "parameter " + name;
-    const std::optional<double> v = parse_finite(value.text);
-    if (!v || *v < declared->min || *v > declared->max) {
-      value.fail(range_expectation(declared->min, false, declared->max));
-    }
-    params[name] = *v;
-    last_line = p.line();
+    if (p.name() == "param") reader.add(p);
   }
-  if (info->check) {
-    if (const std::optional<std::string> why = info->check(params)) {
-      throw InputError(file, last_line, "strategy " + info->name + ": " + *why);
-    }
-  }
-  scenario.strategy = info->name;
-  scenario.strategy_params = std::move(params);
+  StrategyChoice choice = reader.finish();
+  scenario.strategy = std::move(choice.name);
+  scenario.strategy_params = std::move(choice.params);
 }
 
 /// Where each scenario parameter was read, for the messages of validate()'s defects.

@@ -13,6 +13,7 @@
 #include "core/sim/parameters.h"
 #include "core/sim/simulation.h"
 #include "io/config.h"
+#include "io/strategy_reader.h"
 #include "io/values.h"
 #include "io/xml.h"
 #include "io/xml_text.h"
@@ -23,72 +24,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A strategy parameter's value: a finite number in [lo, hi].
-double number_in(const std::string& file, long line, const std::string& label,
-                 const std::string& text, double lo, double hi) {
-  const std::optional<double> v = parse_finite(text);
-  if (!v || !(*v >= lo) || *v > hi) {
-    throw InputError(file, line,
-                     label + " must be " + range_expectation(lo, false, hi) + ", got " +
-                         quote(trim_xml_space(text)));
-  }
-  return *v;
-}
-
 /// The strategies of <strategies>: each <strategy> followed by its <param>s.
 std::vector<SuiteStrategy> read_strategies(const XmlElement& list, const std::string& file) {
   std::vector<SuiteStrategy> out;
-  const StrategyInfo* info = nullptr;
-  std::set<std::string, std::less<>> given;
-  long last_line = 0;
+  std::optional<StrategyReader> reader;
   const auto finish = [&] {
-    if (info == nullptr) return;
-    if (info->check) {
-      if (const std::optional<std::string> why = info->check(out.back().params)) {
-        throw InputError(file, last_line, "strategy " + info->name + ": " + *why);
-      }
-    }
+    if (!reader) return;
+    StrategyChoice choice = reader->finish();
+    out.push_back({std::move(choice.name), std::move(choice.params)});
   };
   for (const XmlElement& e : list.children()) {
     if (e.name() == "strategy") {
       finish();
-      const std::string text = e.text();
-      const std::string_view key = trim_xml_space(text);
-      info = find_strategy(key);
-      if (info == nullptr) {
-        throw InputError(
-            file, e.line(),
-            "unknown strategy " + quote(key) + "; known strategies: " + strategy_names());
-      }
+      reader.emplace(e, file);
       for (const SuiteStrategy& s : out) {
-        if (s.name == info->name) {
-          throw InputError(file, e.line(), "strategy " + info->name + " is listed twice");
+        if (s.name == reader->info().name) {
+          throw InputError(file, e.line(), "strategy " + s.name + " is listed twice");
         }
       }
-      out.push_back({info->name, default_params(*info)});
-      given.clear();
-      last_line = e.line();
-      continue;
+    } else {
+      reader->add(e);  // a <param>: the DTD allows nothing else, and only after a <strategy>
     }
-    // A <param> (the DTD allows nothing else, and only after a <strategy>).
-    const std::string name(trim_xml_space(e.attribute("name").value_or("")));
-    const long name_line = e.attribute_line("name");
-    const auto declared = std::find_if(info->params.begin(), info->params.end(),
-                                       [&](const StrategyParam& d) { return d.name == name; });
-    if (declared == info->params.end()) {
-      const std::string names = parameter_names(*info);
-      throw InputError(
-          file, name_line,
-          "strategy " + info->name + " has no parameter " + quote(name) +
-              (names.empty() ? "; it has no parameters" : "; its parameters: " + names));
-    }
-    if (!given.insert(name).second) {
-      throw InputError(file, name_line, "parameter " + name + " is given twice");
-    }
-    out.back().params[name] =
-        number_in(file, e.attribute_line("value"), "parameter " + name,
-                  e.attribute("value").value_or(""), declared->min, declared->max);
-    last_line = e.line();
   }
   finish();
   return out;

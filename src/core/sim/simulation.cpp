@@ -51,9 +51,7 @@ std::shared_ptr<const ScenarioSpec> checked(std::shared_ptr<const ScenarioSpec> 
 std::unique_ptr<Strategy> make_strategy(const ScenarioSpec& spec) {
   const StrategyInfo* info = find_strategy(spec.strategy);
   SCOUT_CHECK(info != nullptr);
-  StrategyParams params = default_params(*info);
-  for (const auto& [name, value] : spec.strategy_params) params[name] = value;
-  return info->make(params);
+  return info->make(resolve_params(*info, spec.strategy_params));
 }
 }  // namespace
 

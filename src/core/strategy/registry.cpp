@@ -42,6 +42,12 @@ StrategyParams default_params(const StrategyInfo& info) {
   return p;
 }
 
+StrategyParams resolve_params(const StrategyInfo& info, const StrategyParams& given) {
+  StrategyParams p = default_params(info);
+  for (const auto& [name, value] : given) p[name] = value;
+  return p;
+}
+
 std::string strategy_names() {
   std::string out;
   for (const StrategyInfo& s : registry()) {

@@ -92,6 +92,10 @@ const StrategyInfo* find_strategy(std::string_view name_or_number);
 
 /// The declared defaults of a strategy's parameters.
 StrategyParams default_params(const StrategyInfo& info);
+/// `given` with every parameter it lacks at its default: the one place a strategy's defaults are
+/// merged (the config and suite loaders start from default_params, a scenario built in code may
+/// give only some).
+StrategyParams resolve_params(const StrategyInfo& info, const StrategyParams& given);
 
 /// "wall-following (1), …, random-walk": every registered strategy, for messages.
 std::string strategy_names();
