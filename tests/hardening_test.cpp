@@ -175,5 +175,36 @@ TEST(Hardening, CommandLineIntegersAreDecimalWithExactRanges) {
   EXPECT_NE(eight.out, ten.out);
 }
 
+TEST(Hardening, SlurmEscapesPercentRefusesABadTimeAndWarnsOfIdleTasks) {
+  TempDir dir;
+  const std::string suite = source_path("configs/seed-suite.xml");
+  const std::string dbs = dir.file("100%done");
+  const auto o = run_scout(
+      {"slurm", suite, "--array", "20", "--tests", "1", "--db-dir", dbs, "--time", "1-12:30:00"});
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  // '%' starts a replacement in a Slurm filename pattern: a literal one is "%%".
+  EXPECT_NE(o.out.find("#SBATCH --output=" + dir.file("100%%done") + "/slurm-%A_%a.out\n"),
+            std::string::npos)
+      << o.out;
+  EXPECT_NE(o.out.find("#SBATCH --time=1-12:30:00\n"), std::string::npos);
+  // 4 strategies × 3 environments × 1 test = 12 tests for 20 tasks.
+  EXPECT_EQ(o.err,
+            "scout slurm: warning: --array 20 is more than the suite's 12 tests; tasks 12 to 19 "
+            "will have nothing to do\n");
+  for (const std::string time : {"nonsense", "1:2:3:4", "-5", "1-", "12:"}) {
+    const auto bad = run_scout({"slurm", suite, "--array", "2", "--db-dir", dbs, "--time", time});
+    EXPECT_EQ(bad.exit_code, 2) << time;
+    EXPECT_EQ(bad.err,
+              "scout: error: --time must be a Slurm time limit (minutes, M:S, H:M:S, D-H, "
+              "D-H:M, D-H:M:S or UNLIMITED), got \"" +
+                  time + "\"\n");
+  }
+  for (const std::string time : {"30", "90:00", "2:00:00", "3-0", "3-4:05", "UNLIMITED"}) {
+    EXPECT_EQ(
+        run_scout({"slurm", suite, "--array", "2", "--db-dir", dbs, "--time", time}).exit_code, 0)
+        << time;
+  }
+}
+
 }  // namespace
 }  // namespace scout

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <regex>
 #include <string>
 #include <system_error>
 
@@ -62,6 +63,21 @@ bool plain_word(const std::string& s) {
   return true;
 }
 
+/// Whether `s` is a Slurm time limit: minutes, minutes:seconds, hours:minutes:seconds,
+/// days-hours, days-hours:minutes, days-hours:minutes:seconds, or UNLIMITED / INFINITE.
+bool slurm_time(const std::string& s) {
+  static const std::regex kTime(
+      R"(^([0-9]{1,9}(:[0-9]{1,2}){0,2}|[0-9]{1,6}-[0-9]{1,2}(:[0-9]{1,2}){0,2}|UNLIMITED|INFINITE)$)");
+  return std::regex_match(s, kTime);
+}
+
+/// `path` for a Slurm filename pattern, where '%' starts a replacement: each written as "%%".
+std::string slurm_pattern_literal(const std::string& path) {
+  std::string out;
+  for (const char c : path) out += c == '%' ? std::string("%%") : std::string(1, c);
+  return out;
+}
+
 int slurm_command(const SlurmOptions& opt) {
   if (opt.array < 1 || opt.array > 1'000'000) usage_error("--array must be 1 to 1000000");
   if (opt.jobs && (*opt.jobs < 1 || *opt.jobs > 1024)) usage_error("--jobs must be 1 to 1024");
@@ -69,12 +85,27 @@ int slurm_command(const SlurmOptions& opt) {
     usage_error("--tests must be an integer from 1 to " + std::to_string(io::kMaxTests));
   }
   const std::vector<io::Setting> settings = io::parse_settings(opt.sets, opt.runtime);
-  if (!opt.time.empty() && !plain_word(opt.time)) usage_error("--time must be a Slurm time limit");
+  if (!opt.time.empty() && !slurm_time(opt.time)) {
+    usage_error(
+        "--time must be a Slurm time limit (minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S or "
+        "UNLIMITED), got " +
+        io::quote(opt.time));
+  }
   if (!opt.partition.empty() && !plain_word(opt.partition)) {
     usage_error("--partition must be a partition name");
   }
   io::Suite suite = io::load_suite_or_config(opt.suite);  // refuse a bad suite now
   io::apply_settings(suite, settings);
+  const std::uint64_t tests = opt.tests ? std::uint64_t(suite.environments.size()) *
+                                              suite.strategies.size() * std::uint64_t(*opt.tests)
+                                        : suite.total_tests();
+  if (std::uint64_t(opt.array) > tests) {
+    std::fprintf(stderr,
+                 "scout slurm: warning: --array %d is more than the suite's %llu test%s; tasks "
+                 "%llu to %d will have nothing to do\n",
+                 opt.array, static_cast<unsigned long long>(tests), tests == 1 ? "" : "s",
+                 static_cast<unsigned long long>(tests), opt.array - 1);
+  }
   const std::string suite_path = script_path("suite", opt.suite);
   const std::string scout = self_path();
   const std::string dir = script_path("--db-dir", opt.db_dir);
@@ -105,7 +136,7 @@ int slurm_command(const SlurmOptions& opt) {
   std::printf("#SBATCH --array=0-%d\n", opt.array - 1);
   std::printf("#SBATCH --ntasks=1\n");
   std::printf("#SBATCH --cpus-per-task=%d\n", jobs);
-  std::printf("#SBATCH --output=%s/slurm-%%A_%%a.out\n", dir.c_str());
+  std::printf("#SBATCH --output=%s/slurm-%%A_%%a.out\n", slurm_pattern_literal(dir).c_str());
   if (!opt.time.empty()) std::printf("#SBATCH --time=%s\n", opt.time.c_str());
   if (!opt.partition.empty()) std::printf("#SBATCH --partition=%s\n", opt.partition.c_str());
   std::printf("set -euo pipefail\n");
