@@ -206,7 +206,6 @@ TEST(BatchCli, RefusesAMismatchedOrForeignDatabase) {
 
   // merge: another configuration, duplicates, a missing input; the output is never written.
   ASSERT_EQ(run_scout({"batch", suite, "--db", dir.file("b.db"), "--runtime", "11"}).exit_code, 0);
-  write_file(dir.file("out.db"), "previous");
   expect_one_line_error(
       run_scout({"merge", dir.file("out.db"), dir.file("a.db"), dir.file("b.db")}),
       dir.file("b.db") + ": results of another configuration");
@@ -215,6 +214,11 @@ TEST(BatchCli, RefusesAMismatchedOrForeignDatabase) {
       "duplicate row (environment seed-one, strategy random-walk, test 0)");
   expect_one_line_error(run_scout({"merge", dir.file("out.db"), dir.file("none.db")}),
                         dir.file("none.db") + ": no such results database");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out.db")));
+  // An existing output is never replaced (merge --into adds to a database).
+  write_file(dir.file("out.db"), "previous");
+  expect_one_line_error(run_scout({"merge", dir.file("out.db"), dir.file("a.db")}),
+                        dir.file("out.db") + " exists: merge would replace it");
   EXPECT_EQ(read_file(dir.file("out.db")), "previous");
   for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
     EXPECT_EQ(entry.path().filename().string().find(".merge-"), std::string::npos);

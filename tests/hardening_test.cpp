@@ -206,5 +206,42 @@ TEST(Hardening, SlurmEscapesPercentRefusesABadTimeAndWarnsOfIdleTasks) {
   }
 }
 
+TEST(Hardening, MergeNeverReplacesAnExistingDatabaseUnlessAskedToAddToIt) {
+  TempDir dir;
+  const std::string config = source_path("configs/example.xml");
+  std::vector<std::string> shards;
+  for (int k = 0; k < 4; ++k) {
+    std::string name = "s";
+    name += std::to_string(k);
+    name += ".db";
+    shards.push_back(dir.file(name));
+    ASSERT_EQ(run_scout({"batch", config, "--db", shards.back(), "--tests", "8", "--runtime", "1",
+                         "--shard", std::to_string(k) + "/4", "--jobs", "1"})
+                  .exit_code,
+              0);
+  }
+  const std::string out = dir.file("all.db");
+  const auto first = run_scout({"merge", out, shards[0], shards[1]});
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(first.out, out + ": 4 rows from 2 databases\n");
+  const std::string before = testing::read_file(out);
+  // A second merge of the other shards into the same name used to replace it (4 of 8 rows).
+  const auto again = run_scout({"merge", out, shards[2], shards[3]});
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_EQ(again.err, "scout: error: " + out +
+                           " exists: merge would replace it; add --into to add the inputs to it, "
+                           "or name a new database\n");
+  EXPECT_EQ(testing::read_file(out), before);
+  const auto into = run_scout({"merge", "--into", out, shards[2], shards[3]});
+  ASSERT_EQ(into.exit_code, 0) << into.err;
+  EXPECT_EQ(into.out, out + ": 8 rows from 3 databases\n");
+  // A shard already in it is a duplicate: refused, the database as it was.
+  const std::string merged = testing::read_file(out);
+  const auto twice = run_scout({"merge", "--into", out, shards[0]});
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.err.find("duplicate row"), std::string::npos) << twice.err;
+  EXPECT_EQ(testing::read_file(out), merged);
+}
+
 }  // namespace
 }  // namespace scout
