@@ -243,5 +243,23 @@ TEST(Hardening, MergeNeverReplacesAnExistingDatabaseUnlessAskedToAddToIt) {
   EXPECT_EQ(testing::read_file(out), merged);
 }
 
+TEST(Hardening, BatchRefusesADamagedDatabase) {
+  TempDir dir;
+  const std::string db = dir.file("runs.db");
+  const std::string config = source_path("configs/example.xml");
+  ASSERT_EQ(
+      run_scout({"batch", config, "--db", db, "--tests", "300", "--runtime", "0.5"}).exit_code, 0);
+  std::string bytes = testing::read_file(db);
+  ASSERT_GT(bytes.size(), 6u * 4096u);
+  // Garbage over the middle of the file, past the header and the schema's first page.
+  for (std::size_t k = 3 * 4096 + 16; k < 5 * 4096; ++k) bytes[k] = static_cast<char>(k * 37);
+  testing::write_file(db, bytes);
+  const auto o = run_scout({"batch", config, "--db", db, "--tests", "300", "--runtime", "0.5"});
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.err.rfind("scout: error: " + db + ": the database is damaged (", 0), 0u) << o.err;
+  EXPECT_NE(o.err.find("); restore it, or start a new one with another --db\n"), std::string::npos)
+      << o.err;
+}
+
 }  // namespace
 }  // namespace scout

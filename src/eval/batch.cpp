@@ -356,6 +356,11 @@ int available_cores() {
 void prepare_database(const io::Suite& suite, const std::string& db_path) {
   const Meta want = suite_meta(suite);
   ResultsDb db(db_path, ResultsDb::Mode::create);
+  // Garbage in the middle of the file can leave the rows readable enough to look done.
+  if (const std::optional<std::string> damage = db.damage()) {
+    throw DbError(db_path, "the database is damaged (" + *damage +
+                               "); restore it, or start a new one with another --db");
+  }
   const Meta have = db.meta();
   if (have.empty()) {
     if (db.count() != 0) throw DbError(db_path, "the database has rows but no meta table entries");

@@ -462,6 +462,18 @@ std::int64_t ResultsDb::count() {
   return s.int64(0);
 }
 
+std::optional<std::string> ResultsDb::damage() {
+  try {
+    Statement s(db_, path_, "PRAGMA quick_check(1)");
+    if (!s.step()) return "the integrity check returned nothing";
+    const std::string first = s.text(0);
+    if (first == "ok") return std::nullopt;
+    return first;
+  } catch (const DbError& e) {
+    return std::string(e.what());
+  }
+}
+
 std::optional<std::string> meta_mismatch(const Meta& have, const Meta& want) {
   std::string diff;
   for (const char* key : kIdentityKeys) {

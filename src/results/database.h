@@ -98,6 +98,8 @@ class ResultsDb {
   /// The distinct non-NULL suite names of `runs`, sorted.
   std::vector<std::string> suites();
   std::int64_t count();
+  /// SQLite's quick integrity check: nullopt when the file is sound, else its first finding.
+  std::optional<std::string> damage();
   /// Runs one SQL statement without results.
   void exec(const char* sql);
 
