@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <set>
 
-#include "stats/ranking.h"
-#include "stats/significance.h"
 #include "io/atomic_file.h"
 #include "io/error.h"
 #include "report/plots.h"
 #include "report/rank_output.h"
 #include "report/stats_csv.h"
+#include "stats/ranking.h"
+#include "stats/significance.h"
 
 namespace scout::report {
 namespace {
@@ -96,8 +96,10 @@ std::string leads_table(const std::vector<stats::PairStats>& group, const stats:
       verdict = "— (one strategy)";
     } else if (l.tied) {
       verdict = "no: tied for first";
+    } else if (!l.untestable.empty()) {
+      verdict = "not testable: " + l.untestable;
     } else if (!l.p) {
-      verdict = "untested: fewer than 2 values in a sample";
+      verdict = "untested";
     } else {
       verdict = l.significant ? "**yes**" : "no";
     }
@@ -221,7 +223,9 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
       "early (— when none did) and e_frac the fraction that did, with a 95 % Wilson interval. "
       "The lead of the best strategy over the runner-up is tested with Welch's t-test (means, "
       "e_mean on the exit times), the Brown–Forsythe test (variances) and Fisher's exact test "
-      "(e_frac). The numbers are also in [stats.csv](stats.csv) and "
+      "(e_frac). A test whose assumptions fail is reported as not testable: " +
+      std::string(stats::kTestRequirements) +
+      ". The numbers are also in [stats.csv](stats.csv) and "
       "[stats-combined.csv](stats-combined.csv); `docs/statistics.md` defines them.\n\n";
   for (std::size_t i = 0; i < environments.size(); ++i) {
     const std::vector<stats::PairStats> group = of_environment(per_env, environments[i]);

@@ -102,6 +102,38 @@ TEST(StatsRanking, IncompleteTableIsABug) {
   EXPECT_THROW(rank(stats), InvariantError);
 }
 
+TEST(StatsSignificance, TwoTestsPerPairAreNotTestableForVariances) {
+  // With two values per sample the deviations from the median are equal, so Brown–Forsythe's
+  // within-group spread is zero and it used to report p = 0 for any difference.
+  const std::vector<Outcome> rows = {{"e", "a", 0, 0.40, 0.5, false, 0.0},
+                                     {"e", "a", 1, 0.60, 0.5, false, 0.0},
+                                     {"e", "b", 0, 0.59, 0.5, false, 0.0},
+                                     {"e", "b", 1, 0.61, 0.5, false, 0.0}};
+  const std::vector<Lead> l = leads(summarise(runs_of(rows)), runs_of(rows));
+  ASSERT_EQ(l.size(), 6u);
+  EXPECT_EQ(l[1].test, "Brown–Forsythe");
+  EXPECT_EQ(l[1].best, "b");  // lower variance is better
+  EXPECT_FALSE(l[1].p.has_value());
+  EXPECT_FALSE(l[1].significant);
+  EXPECT_EQ(l[1].untestable, "fewer than 3 values in a sample");
+  // The means: Welch's t-test has what it needs (2 values each, not constant).
+  EXPECT_TRUE(l[0].untestable.empty());
+  EXPECT_TRUE(l[0].p.has_value());
+}
+
+TEST(StatsSignificance, ConstantSamplesAreNotTestable) {
+  std::vector<Outcome> rows;
+  for (int i = 0; i < 5; ++i) {
+    rows.push_back({"e", "a", i, 0.7, 0.5, false, 0.0});
+    rows.push_back({"e", "b", i, 0.3, 0.5, false, 0.0});
+  }
+  const std::vector<Lead> l = leads(summarise(runs_of(rows)), runs_of(rows));
+  EXPECT_EQ(l[0].best, "a");
+  EXPECT_EQ(l[0].untestable, "both samples constant");
+  EXPECT_FALSE(l[0].p.has_value());
+  EXPECT_FALSE(l[0].significant);
+}
+
 TEST(StatsSignificance, ClearLeadIsSignificantTieIsNot) {
   std::vector<Outcome> rows;
   for (int i = 0; i < 30; ++i) {

@@ -1,6 +1,7 @@
 #include "stats/significance.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "core/check.h"
@@ -26,6 +27,27 @@ std::vector<double> column(const Runs& runs, const std::vector<RunRow>& rows, Cr
     }
   }
   return out;
+}
+
+/// Whether every value of `v` is the same.
+bool constant(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [&](double x) { return x == v.front(); });
+}
+
+/// |x − median(x)| for each value.
+std::vector<double> deviations(std::vector<double> v) {
+  std::vector<double> s = v;
+  std::sort(s.begin(), s.end());
+  const std::size_t n = s.size();
+  const double m = n % 2 == 1 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
+  for (double& x : v) x = std::fabs(x - m);
+  return v;
+}
+
+/// Whether the Brown–Forsythe test's within-group spread is non-zero: not every sample's
+/// deviations from its median constant.
+bool deviations_spread(const std::vector<double>& x, const std::vector<double>& y) {
+  return !constant(deviations(x)) || !constant(deviations(y));
 }
 
 }  // namespace
@@ -70,16 +92,24 @@ std::vector<Lead> leads(const std::vector<PairStats>& stats, const Runs& runs) {
       case Criterion::c_mean:
       case Criterion::a_mean:
       case Criterion::e_mean:
-        if (xb.size() >= 2 && xs.size() >= 2) {
-          lead.test = "Welch t";
+        lead.test = "Welch t";
+        if (xb.size() < 2 || xs.size() < 2) {
+          lead.untestable = "fewer than 2 values in a sample";
+        } else if (constant(xb) && constant(xs)) {
+          lead.untestable = "both samples constant";
+        } else {
           result = welch_t_test(xb, xs);
           lead.p_mann_whitney = mann_whitney_test(xb, xs).p;
         }
         break;
       case Criterion::c_var:
       case Criterion::a_var:
-        if (xb.size() >= 2 && xs.size() >= 2) {
-          lead.test = "Brown–Forsythe";
+        lead.test = "Brown–Forsythe";
+        if (xb.size() < 3 || xs.size() < 3) {
+          lead.untestable = "fewer than 3 values in a sample";
+        } else if (!deviations_spread(xb, xs)) {
+          lead.untestable = "no spread in the deviations from the median";
+        } else {
           result = brown_forsythe_test(xb, xs);
         }
         break;

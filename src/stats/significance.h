@@ -22,7 +22,19 @@ struct Lead {
   /// same samples, a check that does not assume normality; none otherwise or when untested.
   std::optional<double> p_mann_whitney;
   bool significant = false;  ///< p < alpha
+  /// Why the difference was not tested although there is a lead (e.g. "fewer than 3 values in a
+  /// sample"); empty when it was tested, tied, or there is no runner-up.
+  std::string untestable;
 };
+
+/// What each test needs to say anything (the report prints it): Welch's t-test ≥ 2 values in
+/// each sample and not both samples constant; the Brown–Forsythe test ≥ 3 values in each (with 2
+/// the deviations from the median are equal by construction, so its within-group spread is 0)
+/// and some spread of those deviations; Fisher's exact test ≥ 1 test in each.
+inline constexpr const char* kTestRequirements =
+    "Welch t needs at least 2 values in each sample and not both samples constant; "
+    "Brown–Forsythe at least 3 values in each and some spread of their deviations from the "
+    "median; Fisher's exact test at least 1 test in each";
 
 /// The significance level of the report.
 inline constexpr double kAlpha = 0.05;
