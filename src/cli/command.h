@@ -22,8 +22,8 @@ struct Subcommand {
   throw io::InputError("", 0, message);
 }
 
-/// A CLI11 transform that checks an option's value is a decimal integer in [lo, hi], the way the config
-/// loader reads integers (io::parse_int64): no sign tricks, octal or hex ("010" is ten, "0x10"
+/// A CLI11 transform that checks an option's value is a decimal integer in [lo, hi], the way the
+/// config loader reads them (io::parse_uint64): no sign tricks, octal or hex ("010" is ten, "0x10"
 /// and "-1" for a count are refused), exact range. It rewrites the value in canonical form so
 /// CLI11's own conversion cannot read it differently.
 inline CLI::Validator decimal(std::uint64_t lo, std::uint64_t hi) {
