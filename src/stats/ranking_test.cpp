@@ -3,37 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "core/check.h"
+#include "stats/outcomes_for_tests.h"
 #include "stats/significance.h"
 
 namespace scout::stats {
 namespace {
 
-/// One test's thesis outcome, as the tests write it.
-struct Outcome {
-  std::string environment;
-  std::string strategy;
-  int test = 0;
-  double completeness = 0.0;
-  double accuracy = 0.0;
-  bool early_exit = false;
-  double exit_time = 0.0;
-};
-
-/// The statistics' input of `outcomes`: completeness, accuracy and the censored exit time.
-Runs runs_of(const std::vector<Outcome>& outcomes) {
-  Runs runs;
-  runs.columns = {{"completeness", "c", Summary::mean_ci},
-                  {"accuracy", "a", Summary::mean_ci},
-                  {"exit_time", "e", Summary::censored_time}};
-  for (const Outcome& o : outcomes) {
-    runs.rows.push_back({o.environment,
-                         o.strategy,
-                         o.test,
-                         {o.completeness, o.accuracy,
-                          o.early_exit ? std::optional<double>(o.exit_time) : std::nullopt}});
-  }
-  return runs;
-}
+using testing::Outcome;
+using testing::runs_of;
 
 using Values = std::vector<std::optional<double>>;
 
