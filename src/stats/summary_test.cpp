@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+
 #include "stats/outcomes_for_tests.h"
 
 namespace scout::stats {
