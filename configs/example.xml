@@ -1,12 +1,14 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!DOCTYPE root [
-<!ELEMENT root (tests, seed?, stepRate?, stuckDistance?, stuckTime?, environment, robot,
-  behaviour, display, results?)>
+<!ELEMENT root (tests, seed?, stepRate?, stuckDistance?, stuckTime?, truthCell?,
+  mapThreshold?, environment, robot, behaviour, display, results?)>
 <!ELEMENT tests (#PCDATA)>
 <!ELEMENT seed (#PCDATA)>
 <!ELEMENT stepRate (#PCDATA)>
 <!ELEMENT stuckDistance (#PCDATA)>
 <!ELEMENT stuckTime (#PCDATA)>
+<!ELEMENT truthCell (#PCDATA)>
+<!ELEMENT mapThreshold (#PCDATA)>
 <!ELEMENT results (#PCDATA)>
 <!ELEMENT environment (start?, polygon*)>
 <!ATTLIST environment

@@ -26,6 +26,8 @@ constexpr const char* kTemplate = R"(<?xml version="1.0"?>
   <stepRate>{stepRate}</stepRate>
   <stuckDistance>{stuckDistance}</stuckDistance>
   <stuckTime>{stuckTime}</stuckTime>
+  <truthCell>{truthCell}</truthCell>
+  <mapThreshold>{mapThreshold}</mapThreshold>
   <environment width="50" height="50"/>
   <robot width="{robot.width}" height="{robot.height}">
     <start><vertex x="{robot.start.x}" y="{robot.start.y}" angle="{robot.start.angle}"/></start>
@@ -67,6 +69,8 @@ const std::map<std::string, std::string> kValid = {
     {"runtime", "120"},
     {"stuckDistance", "2"},
     {"stuckTime", "10"},
+    {"truthCell", "0.5"},
+    {"mapThreshold", "0.6"},
 };
 
 /// Each parameter's bounds as docs/config.md states them: lower, lower open, upper.
@@ -96,6 +100,8 @@ const std::map<std::string, Bounds> kDocumented = {
     {"runtime", {0, true, 1e9}},
     {"stuckDistance", {0, true, 1e6}},
     {"stuckTime", {0, true, 1e9}},
+    {"truthCell", {0, true, 1e6}},
+    {"mapThreshold", {0, false, 1}},
 };
 
 /// "{name}", the placeholder of a parameter in kTemplate (appended, as GCC 12 warns falsely on
@@ -228,7 +234,7 @@ TEST(ParameterTable, SetRefusesUnknownNamesLikeTheSuite) {
       "robot.start.x, robot.start.y, robot.start.angle, robot.lidarRate, "
       "robot.detector.maxRange, robot.detector.rangeNoise, behaviour.grid.startGran, "
       "behaviour.grid.minGran, behaviour.grid.split, behaviour.collisionThreshold, stepRate, "
-      "runtime, stuckDistance, stuckTime";
+      "runtime, stuckDistance, stuckTime, truthCell, mapThreshold";
   EXPECT_EQ(o.err, "scout: error: --set cannot set \"robot.speed\"; it sets " + names + "\n");
   const std::string suite = dir.file("suite.xml");
   write_file(suite,

@@ -48,11 +48,13 @@ TEST(RunRecord, JsonIsByteIdenticalToTheReleaseBeforeTheSchema) {
   // Printed by that release's `scout run configs/example.xml --test 0 --json`.
   const Outcome o = run_scout({"run", source_path("configs/example.xml"), "--test", "0", "--json"});
   ASSERT_EQ(o.exit_code, 0) << o.err;
-  EXPECT_EQ(o.out,
-            R"({"completeness":0.2922008547008547,"accuracy":0.2280100566192543,)"
-            R"("early_exit":false,"exit_time":null,"sim_time":120,"steps":7200,"collisions":163,)"
-            R"("path_length":266.47755455742094,"seed":3894889780386334183})"
-            "\n");
+  // The keys of that release, byte for byte, then the ground truth's (version 2).
+  const std::string then =
+      R"({"completeness":0.2922008547008547,"accuracy":0.2280100566192543,)"
+      R"("early_exit":false,"exit_time":null,"sim_time":120,"steps":7200,"collisions":163,)"
+      R"("path_length":266.47755455742094,"seed":3894889780386334183)";
+  EXPECT_EQ(o.out.substr(0, then.size()), then);
+  EXPECT_EQ(o.out.substr(then.size(), 13), R"(,"coverage":0)");
 }
 
 TEST(RunRecord, TheOldDatabaseIsReported) {
@@ -103,7 +105,7 @@ TEST(RunRecord, ANewerDatabaseIsRefusedWithOneLine) {
   }
   const std::string why =
       "newer.db: the database has schema version 9, newer than this Scout "
-      "knows (1): use a newer Scout";
+      "knows (2): use a newer Scout";
   expect_one_line_error(run_scout({"report", db, "--out", dir.file("report")}), why);
   EXPECT_FALSE(std::filesystem::exists(dir.file("report")));
   expect_one_line_error(run_scout({"batch", source_path("configs/example.xml"), "--db", db,

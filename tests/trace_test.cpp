@@ -75,8 +75,9 @@ TEST(Trace, EveryLineMatchesTheSpecAndTheGeometry) {
     rings.push_back(w.vertices);
   }
   const std::set<std::string> step_keys{
-      "step",  "t",      "pose", "cmd", "requested",    "actual",  "collided",
-      "lidar", "belief", "var",  "fix", "completeness", "accuracy"};
+      "step",  "t",      "pose", "cmd", "requested",    "actual",   "collided",
+      "lidar", "belief", "var",  "fix", "completeness", "accuracy", "coverage"};
+  double coverage = 0.0;
   double x = spec.start.position.x, y = spec.start.position.y;
   double heading = radians_to_degrees(spec.start.heading);
   int collided = 0;
@@ -85,6 +86,10 @@ TEST(Trace, EveryLineMatchesTheSpecAndTheGeometry) {
     ASSERT_EQ(keys(l), step_keys) << l;
     ASSERT_EQ(keys(l["lidar"]), (std::set<std::string>{"angle", "range", "beacon"}));
     EXPECT_EQ(l["step"].get<std::uint64_t>(), k);
+    // Coverage only grows (cells once observed stay so) and is a fraction.
+    EXPECT_GE(l["coverage"].get<double>(), coverage);
+    coverage = l["coverage"].get<double>();
+    EXPECT_LE(coverage, 1.0);
     EXPECT_DOUBLE_EQ(l["t"].get<double>(), static_cast<double>(k) / 60.0);
     const std::string cmd = l["cmd"];
     ASSERT_TRUE(cmd == "forward" || cmd == "backward" || cmd == "left" || cmd == "right" ||
@@ -144,6 +149,22 @@ TEST(Trace, SameSeedGivesByteIdenticalTraces) {
   EXPECT_NE(a, testing::read_file(dir.file("c")));
 }
 
+// The trace as it was before the ground truth (docs/truth.md) added each step's "coverage" key
+// (its last), so that the golden hashes below keep pinning the model's bits; the coverage itself
+// is checked against an exact pass over the beams (src/core/sim/truth_run_test.cpp).
+std::string without_coverage(const std::string& trace) {
+  std::string out;
+  std::istringstream in(trace);
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::size_t at = line.rfind(R"(,"coverage":)");
+    if (at != std::string::npos && line.back() == '}') line = line.substr(0, at) + "}";
+    out += line;
+    out += '\n';
+  }
+  return out;
+}
+
 // A golden hash of a fixed scenario's trace: it pins the model's bits across builds. The Release
 // and the Debug (sanitizer) builds of CI both run this test against the same constant. When a
 // deliberate model change alters it, update the constant in the same commit and say why.
@@ -153,7 +174,7 @@ TEST(Trace, GoldenHashOfAFixedScenario) {
                                      "--headless", "--runtime", "60", "--seed", "2011", "--test",
                                      "0", "--trace", dir.file("g")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string trace = testing::read_file(dir.file("g"));
+  const std::string trace = without_coverage(testing::read_file(dir.file("g")));
   EXPECT_EQ(fnv1a64(trace), 0x5ab79ce2cbd66f40ULL) << std::hex << fnv1a64(trace);
 }
 
@@ -176,7 +197,10 @@ TEST(Trace, GoldenHashOfEachStrategy) {
     const auto env = build_environment(spec->environment);
     Simulation sim(spec, env, test_seed(spec->base_seed, spec->environment.name, name, 0));
     std::uint64_t hash = fnv1a64(io::trace_header(*spec, sim.seed()));
-    while (!sim.finished()) hash = fnv1a64(io::trace_line(sim.step()), hash);
+    while (!sim.finished()) {
+      const std::string line = without_coverage(io::trace_line(sim.step()) + "\n");
+      hash = fnv1a64(line.substr(0, line.size() - 1), hash);
+    }
     EXPECT_EQ(hash, want) << name << ": 0x" << std::hex << hash;
   }
 }

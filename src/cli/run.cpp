@@ -65,6 +65,7 @@ int run_command(const RunOptions& opt) {
 
   const auto shared_spec = std::make_shared<const ScenarioSpec>(spec);
   const auto env = build_environment(spec.environment);
+  const auto truth = build_truth(spec, *env);
   std::unique_ptr<io::AtomicFile> trace;
   if (!opt.trace.empty()) trace = std::make_unique<io::AtomicFile>(opt.trace);
 
@@ -77,7 +78,7 @@ int run_command(const RunOptions& opt) {
   for (int test = first; test <= last; ++test) {
     const std::uint64_t seed = test_seed(spec.base_seed, spec.environment.name, spec.strategy,
                                          static_cast<std::uint64_t>(test));
-    Simulation sim(shared_spec, env, seed);
+    Simulation sim(shared_spec, env, seed, truth);
     const auto start = std::chrono::steady_clock::now();
     std::string line;
     if (trace) {
@@ -105,12 +106,13 @@ int run_command(const RunOptions& opt) {
       char exit[64] = "";
       if (m.early_exit) std::snprintf(exit, sizeof exit, ", stuck at %.3f s", m.exit_time);
       std::printf(
-          "test %d: seed %llu, completeness %.4f, accuracy %.4f%s, %llu steps, %llu collisions,"
-          " %llu fixes, path %.3f units, %.4f s wall (%.0f× real time)\n",
-          test, static_cast<unsigned long long>(seed), m.completeness, m.accuracy, exit,
-          static_cast<unsigned long long>(m.steps), static_cast<unsigned long long>(m.collisions),
-          static_cast<unsigned long long>(m.fixes), m.path_length, wall,
-          wall > 0 ? m.sim_time / wall : 0.0);
+          "test %d: seed %llu, completeness %.4f, accuracy %.4f%s, coverage %.4f, ate %.3f units,"
+          " %llu steps, %llu collisions, %llu fixes, path %.3f units, %.4f s wall (%.0f× real"
+          " time)\n",
+          test, static_cast<unsigned long long>(seed), m.completeness, m.accuracy, exit, m.coverage,
+          m.ate, static_cast<unsigned long long>(m.steps),
+          static_cast<unsigned long long>(m.collisions), static_cast<unsigned long long>(m.fixes),
+          m.path_length, wall, wall > 0 ? m.sim_time / wall : 0.0);
     }
     if (!opt.map_out.empty()) io::write_map(opt.map_out, sim);
     std::fflush(stdout);

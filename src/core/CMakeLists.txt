@@ -19,8 +19,8 @@ scout_library(scout_core_grid core/grid DEPS scout_core_geometry)
 scout_library(scout_core_behaviour core/behaviour
               DEPS scout_core_grid scout_core_robot scout_core_sensor)
 scout_library(scout_core_strategy core/strategy DEPS scout_core_behaviour scout_core_draw)
-scout_library(scout_core_sim core/sim DEPS scout_core_strategy)
 scout_library(scout_core_truth core/truth DEPS scout_core_world)
+scout_library(scout_core_sim core/sim DEPS scout_core_strategy scout_core_truth)
 
 # Everything of the core, for the layers above it.
 add_library(scout_core INTERFACE)

@@ -387,9 +387,11 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
   std::vector<std::shared_ptr<const Environment>> environments;
   for (const EnvironmentSpec& e : suite.environments) environments.push_back(build_environment(e));
   std::vector<std::shared_ptr<const ScenarioSpec>> scenarios;
+  std::vector<std::shared_ptr<const TruthGrid>> truths;  // built once, copied by each test
   for (std::size_t e = 0; e < suite.environments.size(); ++e) {
     for (std::size_t s = 0; s < suite.strategies.size(); ++s) {
       scenarios.push_back(std::make_shared<const ScenarioSpec>(suite.scenario(e, s)));
+      truths.push_back(build_truth(*scenarios.back(), *environments[e]));
     }
   }
 
@@ -420,9 +422,11 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
                           static_cast<std::uint64_t>(item->test));
             const auto t0 = Clock::now();
             Simulation sim(scenarios[item->pair],
-                           environments[item->pair / suite.strategies.size()], seed);
+                           environments[item->pair / suite.strategies.size()], seed,
+                           truths[item->pair]);
             while (!sim.finished()) sim.step();
             RunRow row = record_of(sim.metrics());
+            row.series = sim.samples();
             row.suite = suite.name;
             row.environment = spec.environment.name;
             row.strategy = spec.strategy;

@@ -14,13 +14,15 @@ namespace {
 // (their declared layers: trackerV, quadrantsV, seekV, …) come from the registry, between the
 // viewer's world overlays and debugV.
 constexpr std::string_view kHead =
-    R"dtd(<!ELEMENT root (tests, seed?, stepRate?, stuckDistance?, stuckTime?, environment, robot,
-  behaviour, display, results?)>
+    R"dtd(<!ELEMENT root (tests, seed?, stepRate?, stuckDistance?, stuckTime?, truthCell?,
+  mapThreshold?, environment, robot, behaviour, display, results?)>
 <!ELEMENT tests (#PCDATA)>
 <!ELEMENT seed (#PCDATA)>
 <!ELEMENT stepRate (#PCDATA)>
 <!ELEMENT stuckDistance (#PCDATA)>
 <!ELEMENT stuckTime (#PCDATA)>
+<!ELEMENT truthCell (#PCDATA)>
+<!ELEMENT mapThreshold (#PCDATA)>
 <!ELEMENT results (#PCDATA)>
 <!ELEMENT environment (start?, polygon*)>
 <!ATTLIST environment

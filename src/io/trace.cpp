@@ -72,6 +72,8 @@ std::string trace_line(const StepRecord& r) {
   append_number(s, r.completeness);
   s += R"(,"accuracy":)";
   append_number(s, r.accuracy);
+  s += R"(,"coverage":)";
+  append_number(s, r.coverage);
   s += '}';
   return s;
 }

@@ -205,8 +205,13 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
             {"Mean time of the early exits", "environment", "mean exit time (s)"}, times);
   written.insert(written.end(), {"exit-times.svg", "exit-times.png"});
 
-  write_file(dir / "stats.csv", format_stats_csv(per_env));
-  write_file(dir / "stats-combined.csv", format_stats_csv(combined));
+  // The columns of the criteria the input has (an older database has fewer).
+  RunSchema schema;
+  for (const RunField& f : run_schema()) {
+    if (f.summary == Summary::none || input.runs.column(f.key)) schema.push_back(f);
+  }
+  write_file(dir / "stats.csv", format_stats_csv(per_env, schema));
+  write_file(dir / "stats-combined.csv", format_stats_csv(combined, schema));
   written.insert(written.end(), {"stats.csv", "stats-combined.csv"});
 
   std::string md = "# Scout evaluation report\n\n";

@@ -57,7 +57,8 @@ stats::Runs read_runs(const std::string& path, const RunSchema& schema) {
   results::ResultsDb db(path, results::ResultsDb::Mode::read_only, schema);
   const std::vector<RunRecord> records = db.rows(fields);
   if (records.empty()) throw io::InputError(path, 0, "the runs table has no rows");
-  return stats_input(records, schema);
+  // A database of an older version has only its version's criteria (docs/evaluation.md).
+  return stats_input(records, schema_up_to(schema, db.version()));
 }
 
 std::vector<std::string> read_suites(const std::string& path) {

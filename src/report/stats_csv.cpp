@@ -150,10 +150,11 @@ std::string format_stats_csv(const std::vector<stats::PairStats>& stats, const R
 
 std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std::string& path,
                                               const RunSchema& schema) {
-  const std::vector<const RunField*> fields = summarised(schema);
+  // A table written by an older Scout, or holding only the thesis's columns (version 1, as its
+  // published tables), has the columns of the fields up to its version.
+  std::vector<const RunField*> fields = summarised(schema);
   const std::string header = stats_header(schema);
-  std::size_t width = 3;
-  for (const RunField* f : fields) width += columns_of(*f).size();
+  std::size_t width = 0;
   std::istringstream in(text);
   std::string line;
   long n = 0;
@@ -165,10 +166,20 @@ std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     if (!seen_header) {
-      if (line != header) {
+      for (int version = schema_version(schema); version >= 1 && !seen_header; --version) {
+        RunSchema upto;
+        for (const RunField& f : schema) {
+          if (f.since <= version) upto.push_back(f);
+        }
+        if (line != stats_header(upto)) continue;
+        std::erase_if(fields, [&](const RunField* f) { return f->since > version; });
+        seen_header = true;
+      }
+      if (!seen_header) {
         throw io::InputError(path, n, "expected the header \"" + header + "\"");
       }
-      seen_header = true;
+      width = 3;
+      for (const RunField* f : fields) width += columns_of(*f).size();
       continue;
     }
     const std::vector<std::string> f = split(line, path, n);

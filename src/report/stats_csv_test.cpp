@@ -10,9 +10,10 @@
 namespace scout::report {
 namespace {
 
-/// Scout's schema and a test-only metric, summarised as a mean under key "t": twice the path.
+/// Scout's schema of version 1 (the thesis's criteria) and a test-only metric, summarised as a
+/// mean under key "t": twice the path.
 RunSchema extended() {
-  RunSchema schema = run_schema();
+  RunSchema schema = schema_up_to(run_schema(), 1);
   RunField f;
   f.name = std::string("test_metric");
   f.type = FieldType::real;
@@ -28,8 +29,8 @@ RunSchema extended() {
 
 RunRecord record(std::int64_t test, double completeness, double path, bool early) {
   RunRecord r;
-  r.environment = "e";
-  r.strategy = "x";
+  r.environment = std::string("e");
+  r.strategy = std::string("x");
   r.test = test;
   r.completeness = completeness;
   r.accuracy = 0.5;
@@ -40,7 +41,13 @@ RunRecord record(std::int64_t test, double completeness, double path, bool early
 }
 
 TEST(StatsCsv, TheHeaderOfTheThesisTables) {
-  EXPECT_EQ(stats_header(), "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac");
+  EXPECT_EQ(stats_header(schema_up_to(run_schema(), 1)),
+            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac");
+  // Version 2 adds the ground truth's criteria (docs/truth.md).
+  EXPECT_EQ(stats_header(),
+            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,coverage_mean,"
+            "coverage_var,t50_mean,t50_frac,t90_mean,t90_frac,t99_mean,t99_frac,ate_mean,ate_var,"
+            "ates_mean,ates_var,f1_mean,f1_var");
 }
 
 TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {

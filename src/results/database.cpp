@@ -15,11 +15,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The tables beside `runs`: meta, and (since version 2) each test's per-second series.
 constexpr const char* kMetaDdl = R"sql(
 CREATE TABLE IF NOT EXISTS meta (
   key TEXT PRIMARY KEY NOT NULL,
   value TEXT NOT NULL
 );
+CREATE TABLE IF NOT EXISTS series (
+  environment TEXT NOT NULL,
+  strategy TEXT NOT NULL,
+  test INTEGER NOT NULL,
+  time REAL NOT NULL,
+  completeness REAL NOT NULL,
+  accuracy REAL NOT NULL,
+  coverage REAL NOT NULL,
+  PRIMARY KEY (environment, strategy, test, time)
+) WITHOUT ROWID;
 )sql";
 
 [[noreturn]] void fail(sqlite3* db, const std::string& file, const std::string& doing) {
@@ -44,7 +55,7 @@ const char* sql_type(FieldType t) {
 std::string column_definition(const RunField& f, bool added_later) {
   std::string s = f.name + " " + sql_type(f.type);
   // A column added to existing rows must accept NULL for them.
-  if (!f.nullable && !added_later) s += " NOT NULL";
+  if (!f.nullable && !added_later && f.since <= 1) s += " NOT NULL";
   if (f.type == FieldType::boolean) s += " CHECK (" + f.name + " IN (0, 1))";
   return s;
 }
@@ -96,6 +107,8 @@ FieldValue read_value(const Statement& s, int c, const RunField& f, const std::s
     if (f.nullable || f.type == FieldType::text) {
       return f.type == FieldType::text && !f.nullable ? FieldValue(std::string()) : FieldValue();
     }
+    // A column added by a migration is NULL in the rows written before it: unknown.
+    if (f.since > 1) return FieldValue();
   }
   switch (f.type) {
     case FieldType::text:
@@ -388,11 +401,54 @@ void ResultsDb::insert(const std::vector<RunRecord>& rows) {
       s.step();
       s.reset();
     }
+    Statement series(db_, path_,
+                     "INSERT INTO series (environment, strategy, test, time, completeness, "
+                     "accuracy, coverage) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+    for (const RunRecord& r : rows) {
+      for (const MapSample& m : r.series) {
+        series.bind(1, r.environment);
+        series.bind(2, r.strategy);
+        series.bind(3, r.test);
+        series.bind(4, m.time);
+        series.bind(5, m.completeness);
+        series.bind(6, m.accuracy);
+        series.bind(7, m.coverage);
+        series.step();
+        series.reset();
+      }
+    }
     exec("COMMIT");
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
+}
+
+std::vector<SeriesRow> ResultsDb::series() {
+  std::vector<SeriesRow> out;
+  {
+    Statement has(db_, path_,
+                  "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'series'");
+    has.step();
+    if (has.int64(0) == 0) return out;
+  }
+  Statement s(db_, path_,
+              "SELECT environment, strategy, test, time, completeness, accuracy, coverage FROM "
+              "series ORDER BY environment, strategy, test, time");
+  while (s.step()) {
+    SeriesRow r{s.text(0), s.text(1), s.int64(2), {s.real(3), s.real(4), s.real(5), s.real(6)}};
+    const MapSample& m = r.sample;
+    const auto fraction = [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; };
+    if (!std::isfinite(m.time) || m.time < 0.0 || !fraction(m.completeness) ||
+        !fraction(m.accuracy) || !fraction(m.coverage)) {
+      throw DbError(path_, "series row (" + r.environment + ", " + r.strategy + ", test " +
+                               std::to_string(r.test) +
+                               "): time must be a non-negative number and completeness, "
+                               "accuracy and coverage numbers in [0, 1]");
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 std::vector<RunRecord> ResultsDb::rows(const std::vector<std::string>& fields) {
@@ -551,6 +607,17 @@ std::int64_t merge_databases(const std::string& output, const std::vector<std::s
               "INSERT INTO main.runs (" + columns + ") SELECT " + columns + " FROM input.runs";
           Statement insert(out.handle(), in, copy.c_str());
           insert.step();
+          // The series, when the input has them (a database before version 2 has none).
+          Statement has(out.handle(), in,
+                        "SELECT count(*) FROM input.sqlite_master WHERE type = 'table' AND "
+                        "name = 'series'");
+          has.step();
+          if (has.int64(0) == 1) {
+            Statement series(out.handle(), in,
+                             "INSERT INTO main.series SELECT environment, strategy, test, time, "
+                             "completeness, accuracy, coverage FROM input.series");
+            series.step();
+          }
         }
         out.exec("COMMIT");
         out.exec("DETACH DATABASE input");

@@ -63,6 +63,14 @@ std::string runs_ddl(const RunSchema& schema = run_schema());
 /// that it does).
 std::string schema_markdown(const RunSchema& schema = run_schema());
 
+/// One sample of one test's series (the `series` table, docs/formats.md).
+struct SeriesRow {
+  std::string environment;
+  std::string strategy;
+  std::int64_t test = 0;
+  MapSample sample;
+};
+
 /// One connection to a results database. Not thread-safe: each thread opens its own.
 class ResultsDb {
  public:
@@ -95,6 +103,9 @@ class ResultsDb {
   /// of the right type, bounds, booleans 0 or 1, a field NULL exactly when its present_iff flag
   /// is 0) and throws DbError "runs row (ENV, STRATEGY, test N): what is wrong" otherwise.
   std::vector<RunRecord> rows(const std::vector<std::string>& fields = {});
+  /// Every row of the `series` table, ordered by (environment, strategy, test, time), checked
+  /// (times non-negative, fractions in [0, 1]); none for a database before version 2.
+  std::vector<SeriesRow> series();
   /// The distinct non-NULL suite names of `runs`, sorted.
   std::vector<std::string> suites();
   std::int64_t count();

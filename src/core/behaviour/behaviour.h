@@ -13,14 +13,6 @@
 
 namespace scout {
 
-/// One sample of the map's feedback (docs/overview.md#metrics-of-a-run), taken once per simulated
-/// second.
-struct MapSample {
-  double time = 0.0;  ///< Seconds.
-  double completeness = 0.0;
-  double accuracy = 0.0;
-};
-
 /// The robot's mind (docs/overview.md#localisation, thesis 3.4): its belief about where it is and
 /// the grid map it builds from its measurements, kept consistent with each other through beacon
 /// fixes.

@@ -10,7 +10,11 @@ LidarReading measure(const Environment& env, const DetectorParams& params, Vec2 
   LidarReading r;
   r.angle = absolute_angle;
   const auto hit = env.cast(origin, direction(absolute_angle), params.max_range);
-  if (!hit) return r;
+  if (!hit) {
+    r.reach = params.max_range;
+    return r;
+  }
+  r.reach = hit->distance;
   double d = hit->distance;
   if (params.range_noise > 0.0)
     d = std::max(0.0, d + std::sqrt(params.range_noise) * sensor.gaussian());
@@ -36,11 +40,11 @@ void RotatingBeam::sense(const Environment& env, const Pose& truth, double dt, S
   phase = wrap_two_pi(phase + params_.lidar_rate * dt);
   const LidarReading r =
       measure(env, params_, truth.position, wrap_two_pi(truth.heading + phase), random);
-  out.push_back({truth.position, r.angle, phase, r.range, r.beacon});
+  out.push_back({truth.position, r.angle, phase, r.range, r.beacon, r.reach});
 }
 
 LidarReading reading_of(const Beam& beam) {
-  return {beam.angle, beam.range, beam.beacon};
+  return {beam.angle, beam.range, beam.beacon, beam.reach};
 }
 
 }  // namespace scout

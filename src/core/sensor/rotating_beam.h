@@ -26,6 +26,8 @@ struct LidarReading {
   double angle = 0.0;           ///< True absolute beam angle θ + φ, radians in [0, 2π).
   std::optional<double> range;  ///< Measured distance; nullopt beyond max_range.
   bool beacon = false;          ///< The nearest hit belongs to a beacon.
+  /// The exact distance to the hit, or max_range when nothing was in range (Beam::reach).
+  double reach = 0.0;
 };
 
 /// Measures along `absolute_angle` from `origin`. Walls guarantee a hit for an origin inside the

@@ -18,6 +18,9 @@ struct Beam {
                                 ///< what the robot knows of where its beam pointed.
   std::optional<double> range;  ///< Measured distance; nullopt when nothing was in range.
   bool beacon = false;          ///< The nearest hit belongs to a beacon.
+  /// How far the beam truly went: the exact distance to its hit, or its maximum range when it
+  /// hit nothing (the segment the ground truth observes, docs/truth.md).
+  double reach = 0.0;
 };
 
 /// The mutable part of a sensor in one run (e.g. the single beam's phase φ), kept in the run's

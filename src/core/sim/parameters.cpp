@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "core/sim/simulation.h"
+#include "core/truth/truth_grid.h"
 
 namespace scout {
 
@@ -123,6 +124,16 @@ const std::array kParameters = {
               [](const Spec& s) -> std::optional<double> { return s.stuck_time; },
               [](Spec& s, double v) { s.stuck_time = v; },
               "How long the robot must stay within stuckDistance to end a test."},
+    Parameter{"truthCell", "truthCell", "units", Conversion::none, 0, kMaxMagnitude, true,
+              std::nullopt, "the map's resolution, else 0.1", "truth_cell", false, "",
+              [](const Spec& s) { return s.truth_cell; },
+              [](Spec& s, double v) { s.truth_cell = v; },
+              "Cell side of the ground truth's grid (coverage); at most 2²⁴ cells."},
+    Parameter{"mapThreshold", "mapThreshold", "", Conversion::none, 0, 1, false, 0.5, "",
+              "map_threshold", false, "",
+              [](const Spec& s) -> std::optional<double> { return s.map_threshold; },
+              [](Spec& s, double v) { s.map_threshold = v; },
+              "map_f1 counts a grid cell with p at least this as claimed occupied."},
 };
 // clang-format on
 
@@ -262,6 +273,15 @@ std::vector<ParameterDefect> validate(const ScenarioSpec& spec, const Environmen
                              format_number(g.min_gran) + "\"",
                          false, true));
   }
+  if (!TruthGrid::cell_count(env.width, env.height, truth_cell_of(spec))) {
+    out.push_back(defect("truthCell",
+                         "must be large enough that the ground truth's grid over the " +
+                             format_number(env.width) + " × " + format_number(env.height) +
+                             " environment has at most " + format_number(TruthGrid::kMaxCells) +
+                             " cells, got \"" + format_number(truth_cell_of(spec)) + "\"",
+                         false, true));
+  }
+  if (!out.empty()) return out;
   std::shared_ptr<const Environment> fresh;
   if (built == nullptr) {
     fresh = build_environment(env);

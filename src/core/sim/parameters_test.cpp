@@ -37,6 +37,8 @@ constexpr Documented kDocumented[] = {
     {"runtime", 0, true, 1e9},
     {"stuckDistance", 0, true, 1e6},
     {"stuckTime", 0, true, 1e9},
+    {"truthCell", 0, true, 1e6},
+    {"mapThreshold", 0, false, 1},
 };
 
 /// The example config's scenario (configs/example.xml), written out by hand.

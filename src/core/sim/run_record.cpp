@@ -33,6 +33,35 @@ RunField bounded(RunField f, std::optional<double> min, std::optional<double> ma
   return f;
 }
 
+RunField added_in(RunField f, int version) {
+  f.since = version;
+  return f;
+}
+
+/// A first-passage time of the coverage (docs/truth.md): NULL when never reached.
+RunField passage_time(const char* name, std::optional<double> RunMetrics::*m, const char* doc) {
+  return RunField{
+      .name = name,
+      .type = FieldType::real,
+      .unit = "s",
+      .nullable = true,
+      .summary = Summary::censored_time,
+      .key = name,
+      .json = true,
+      .since = 2,
+      .min = 0.0,
+      .max = std::nullopt,
+      .present_iff = "",
+      .present_doc = "",
+      .doc = doc,
+      .get = [m](const RunRecord& r) { return r.*m ? FieldValue(*(r.*m)) : FieldValue(); },
+      .set =
+          [m](RunRecord& r, const FieldValue& v) {
+            if (const double* x = std::get_if<double>(&v)) r.*m = *x;
+          },
+  };
+}
+
 RunField no_json(RunField f) {
   f.json = false;
   return f;
@@ -88,6 +117,38 @@ RunSchema make_schema() {
              "the test's seed (stored as the signed 64-bit integer with the same bits)"),
       no_json(member("wall_seconds", real, "s", &RunRecord::wall_seconds,
                      "wall-clock time of the test")),
+      // Ground truth (docs/truth.md), version 2.
+      added_in(summarised(bounded(member("coverage", real, "", &RunRecord::coverage,
+                                         "fraction of the reachable truth cells observed"),
+                                  0.0, 1.0),
+                          Summary::mean_ci, "coverage"),
+               2),
+      passage_time("t50", &RunMetrics::t50, "first time coverage reached 0.5; NULL when never"),
+      passage_time("t90", &RunMetrics::t90, "first time coverage reached 0.9; NULL when never"),
+      passage_time("t99", &RunMetrics::t99, "first time coverage reached 0.99; NULL when never"),
+      added_in(summarised(bounded(member("ate", real, "units", &RunRecord::ate,
+                                         "RMS error of the online belief against the truth"),
+                                  0.0, std::nullopt),
+                          Summary::mean_ci, "ate"),
+               2),
+      added_in(summarised(bounded(member("ate_smoothed", real, "units", &RunRecord::ate_smoothed,
+                                         "RMS error of the final, smoothed beliefs"),
+                                  0.0, std::nullopt),
+                          Summary::mean_ci, "ates"),
+               2),
+      added_in(summarised(bounded(member("map_f1", real, "", &RunRecord::map_f1,
+                                         "F1 of the grid's obstacle claims against the truth"),
+                                  0.0, 1.0),
+                          Summary::mean_ci, "f1"),
+               2),
+      added_in(bounded(member("map_precision", real, "", &RunRecord::map_precision,
+                              "precision of the grid's obstacle claims"),
+                       0.0, 1.0),
+               2),
+      added_in(bounded(member("map_recall", real, "", &RunRecord::map_recall,
+                              "recall of the grid's obstacle claims"),
+                       0.0, 1.0),
+               2),
   };
 }
 
@@ -102,6 +163,14 @@ int schema_version(const RunSchema& schema) {
   int version = 1;
   for (const RunField& f : schema) version = std::max(version, f.since);
   return version;
+}
+
+RunSchema schema_up_to(const RunSchema& schema, int version) {
+  RunSchema out;
+  for (const RunField& f : schema) {
+    if (f.since <= version) out.push_back(f);
+  }
+  return out;
 }
 
 const RunField* find_field(const RunSchema& schema, std::string_view name) {

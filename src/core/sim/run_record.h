@@ -25,6 +25,25 @@ struct RunMetrics {
   std::uint64_t fixes = 0;  ///< Beacon fixes.
   bool early_exit = false;  ///< The robot was declared stuck and the test ended.
   double exit_time = 0.0;   ///< When it was declared, seconds (meaningful when early_exit).
+  // Ground truth (docs/truth.md), final once the test is over.
+  double coverage = 0.0;      ///< Observed / reachable truth cells.
+  std::optional<double> t50;  ///< First time coverage ≥ 0.5, seconds; nullopt when never.
+  std::optional<double> t90;
+  std::optional<double> t99;
+  double ate = 0.0;           ///< RMS error of the online belief, units.
+  double ate_smoothed = 0.0;  ///< RMS error of the final (smoothed) beliefs, units.
+  double map_f1 = 0.0;        ///< The thesis grid's obstacle claims against the truth.
+  double map_precision = 0.0;
+  double map_recall = 0.0;
+};
+
+/// One sample of a run's series, taken once per simulated second: the map's feedback
+/// (docs/overview.md#metrics-of-a-run) and the ground truth's coverage (docs/truth.md).
+struct MapSample {
+  double time = 0.0;  ///< Seconds.
+  double completeness = 0.0;
+  double accuracy = 0.0;
+  double coverage = 0.0;
 };
 
 /// One test's record: which test it was, its metrics, and how long it took.
@@ -36,6 +55,8 @@ struct RunRecord : RunMetrics {
   std::uint64_t seed = 0;
   double runtime = 0.0;  ///< Configured seconds per test.
   double wall_seconds = 0.0;
+  /// The per-second series (the results database's `series` table; not a field of the schema).
+  std::vector<MapSample> series;
 };
 
 /// How a field is stored: SQLite INTEGER (integer, unsigned, boolean), REAL or TEXT.
@@ -81,6 +102,9 @@ const RunSchema& run_schema();
 
 /// The highest `since` of `schema`: the database version it writes.
 int schema_version(const RunSchema& schema);
+
+/// The fields of `schema` a database of `version` has (since ≤ version), in order.
+RunSchema schema_up_to(const RunSchema& schema, int version);
 
 /// The field called `name`, or nullptr.
 const RunField* find_field(const RunSchema& schema, std::string_view name);

@@ -37,6 +37,13 @@ struct EnvironmentSpec {
   std::optional<Pose> start;
 };
 
+/// The ground truth's cell side in a polygon world when the config does not give one, units.
+inline constexpr double kDefaultTruthCell = 0.1;
+
+/// The ground truth's cell side for `spec` (docs/truth.md).
+struct ScenarioSpec;
+double truth_cell_of(const ScenarioSpec& spec);
+
 /// Everything a run needs, in plain validated values (internal units: radians).
 struct ScenarioSpec {
   EnvironmentSpec environment;
@@ -55,6 +62,11 @@ struct ScenarioSpec {
   /// `stuck_time` seconds.
   std::optional<double> stuck_distance;
   double stuck_time = 10.0;
+  /// The ground truth's cell side (docs/truth.md); nullopt: the map's resolution in a map world,
+  /// else kDefaultTruthCell.
+  std::optional<double> truth_cell;
+  /// A thesis-grid cell with p at least this is claimed occupied by map_f1 (docs/truth.md).
+  double map_threshold = 0.5;
   std::uint64_t base_seed = 1;
 };
 

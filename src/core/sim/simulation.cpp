@@ -5,6 +5,7 @@
 
 #include "core/check.h"
 #include "core/sim/parameters.h"
+#include "core/truth/map_score.h"
 
 namespace scout {
 
@@ -38,6 +39,17 @@ std::optional<std::string> start_pose_defect(const Environment& env, const Robot
   return std::nullopt;
 }
 
+double truth_cell_of(const ScenarioSpec& spec) {
+  if (spec.truth_cell) return *spec.truth_cell;
+  if (spec.environment.map) return spec.environment.map->resolution;
+  return kDefaultTruthCell;
+}
+
+std::shared_ptr<const TruthGrid> build_truth(const ScenarioSpec& spec, const Environment& env) {
+  return std::make_shared<const TruthGrid>(env, env.lower_left(), env.width(), env.height(),
+                                           truth_cell_of(spec), spec.start.position);
+}
+
 namespace {
 /// The spec, after the checks every later member initialiser relies on. The environment is the
 /// one built from it, so the start pose is checked without building it again for every test.
@@ -56,7 +68,8 @@ std::unique_ptr<Strategy> make_strategy(const ScenarioSpec& spec) {
 }  // namespace
 
 Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
-                       std::shared_ptr<const Environment> env, std::uint64_t seed)
+                       std::shared_ptr<const Environment> env, std::uint64_t seed,
+                       std::shared_ptr<const TruthGrid> truth)
     : spec_(checked(std::move(spec), env.get())),
       env_(std::move(env)),
       seed_(seed),
@@ -73,7 +86,9 @@ Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
       behaviour_(spec_->robot, spec_->start, spec_->grid),
       stuck_(spec_->start.position, spec_->stuck_distance.value_or(spec_->robot.width),
              static_cast<std::uint64_t>(
-                 std::clamp(std::round(spec_->stuck_time * spec_->step_rate), 1.0, 0x1p53))) {
+                 std::clamp(std::round(spec_->stuck_time * spec_->step_rate), 1.0, 0x1p53))),
+      truth_(truth ? *truth : *build_truth(*spec_, *env_)) {
+  SCOUT_CHECK(truth_.observed_count() == 0);
   last_.pose = pose_;
   last_.belief = pose_;
   // Room for the records of a typical run up front (capped: a run of hours grows as it goes).
@@ -105,6 +120,10 @@ const StepRecord& Simulation::step() {
   sensor_->sense(*env_, pose_, dt_, *sensor_state_, sensor_rng_, beams_);
   if (!beams_.empty()) r.lidar = reading_of(beams_.front());
   r.pose = pose_;
+  for (const Beam& b : beams_) {
+    truth_.observe(b.origin, b.origin + b.reach * direction(b.angle));
+  }
+  r.coverage = truth_.coverage();
 
   // 4. The behaviour: belief, beacon fix and smoothing, mapping.
   behaviour_.update(r.step, c, r.motion, beams_, pose_);
@@ -118,6 +137,11 @@ const StepRecord& Simulation::step() {
 
   // 5. Metrics, the per-second feedback sample when this step reaches a whole second, the stuck
   // check.
+  ate_.add(r.belief.position, pose_.position);
+  pending_truth_.push_back(pose_.position);
+  if (r.fix) settle_smoothed(r.step);  // the fix makes every belief up to it final
+  coverage_.record(r.time, truth_.observed_count(), truth_.reachable_count());
+
   if (r.fix) ++metrics_.fixes;
   metrics_.completeness = r.completeness;
   metrics_.accuracy = r.accuracy;
@@ -125,7 +149,8 @@ const StepRecord& Simulation::step() {
     return static_cast<std::uint64_t>(std::floor(static_cast<double>(k) * dt_ + 1e-9));
   };
   if (second(r.step) > second(r.step - 1)) {
-    samples_.push_back({static_cast<double>(second(r.step)), r.completeness, r.accuracy});
+    samples_.push_back(
+        {static_cast<double>(second(r.step)), r.completeness, r.accuracy, r.coverage});
   }
   metrics_.steps = r.step;
   metrics_.sim_time = r.time;
@@ -136,7 +161,44 @@ const StepRecord& Simulation::step() {
     metrics_.exit_time = r.time;
   }
   last_ = r;
+  if (finished()) finish_truth();
   return last_;
+}
+
+void Simulation::settle_smoothed(std::uint64_t up_to) {
+  const std::span<const BeliefRecord> records = behaviour_.localisation().records();
+  // Records are one per step, contiguous: the record of step s is at s − records.front().step.
+  const std::uint64_t base = records.front().step;
+  for (std::uint64_t s = pending_first_; s <= up_to; ++s) {
+    ate_smoothed_.add(records[s - base].position, pending_truth_[s - pending_first_]);
+  }
+  pending_truth_.erase(
+      pending_truth_.begin(),
+      pending_truth_.begin() + static_cast<std::ptrdiff_t>(up_to + 1 - pending_first_));
+  pending_first_ = up_to + 1;
+}
+
+void Simulation::finish_truth() {
+  settle_smoothed(last_.step);
+  metrics_.coverage = truth_.coverage();
+  metrics_.t50 = coverage_.t50();
+  metrics_.t90 = coverage_.t90();
+  metrics_.t99 = coverage_.t99();
+  metrics_.ate = ate_.rms();
+  metrics_.ate_smoothed = ate_smoothed_.rms();
+  const GridModel& grid = behaviour_.grid();
+  std::vector<double> p;
+  grid.copy_values(p);
+  const MapView view{{grid.i0() * grid.cell_size(), grid.j0() * grid.cell_size()},
+                     grid.cell_size(),
+                     grid.columns(),
+                     grid.rows(),
+                     p};
+  const MapScore score = score_map(*env_, env_->lower_left(), env_->width(), env_->height(), view,
+                                   spec_->map_threshold);
+  metrics_.map_f1 = score.f1;
+  metrics_.map_precision = score.precision;
+  metrics_.map_recall = score.recall;
 }
 
 }  // namespace scout

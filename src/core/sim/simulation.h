@@ -14,6 +14,9 @@
 #include "core/sim/scenario.h"
 #include "core/sim/stuck.h"
 #include "core/strategy/strategy.h"
+#include "core/truth/ate.h"
+#include "core/truth/coverage_series.h"
+#include "core/truth/truth_grid.h"
 #include "core/world/environment.h"
 
 namespace scout {
@@ -24,6 +27,11 @@ std::shared_ptr<const Environment> build_environment(const EnvironmentSpec& spec
 /// Why the footprint at `start` is not a free start pose, or nullopt when it is.
 std::optional<std::string> start_pose_defect(const Environment& env, const RobotParams& robot,
                                              const Pose& start);
+
+/// The ground truth's grid of a validated scenario in `env` (built from spec.environment), before
+/// any observation (docs/truth.md). Building it costs a pass over its cells; a batch builds it
+/// once per configuration and environment and gives it to every test.
+std::shared_ptr<const TruthGrid> build_truth(const ScenarioSpec& spec, const Environment& env);
 
 /// Everything that happened in one step, describing the state after it (the trace's line).
 struct StepRecord {
@@ -39,15 +47,17 @@ struct StepRecord {
   bool fix = false;           ///< The beam hit a beacon: belief fixed and the path smoothed.
   double completeness = 0.0;  ///< The grid's feedback after the step (docs/overview.md#grid).
   double accuracy = 0.0;
+  double coverage = 0.0;  ///< Observed / reachable truth cells after the step (docs/truth.md).
 };
 
 /// One test: the mutable state of a run (true pose, beam phase, random streams, strategy state,
 /// step counter, metrics) over a shared immutable environment. Advanced one fixed step at a time.
 class Simulation {
  public:
-  /// A test of `spec` in `env` (built from spec.environment) with the given test seed.
+  /// A test of `spec` in `env` (built from spec.environment) with the given test seed; `truth`
+  /// is build_truth(*spec, *env), built here when null.
   Simulation(std::shared_ptr<const ScenarioSpec> spec, std::shared_ptr<const Environment> env,
-             std::uint64_t seed);
+             std::uint64_t seed, std::shared_ptr<const TruthGrid> truth = nullptr);
 
   /// Advances one step (docs/overview.md#the-step-loop: decide, execute, detect, record) and
   /// describes it.
@@ -71,8 +81,11 @@ class Simulation {
   std::span<const Beam> beams() const { return beams_; }
   /// The stuck detector's state (its anchor), for display.
   const StuckDetector& stuck() const { return stuck_; }
-  /// Completeness and accuracy at each whole simulated second (docs/overview.md#metrics-of-a-run).
+  /// Completeness, accuracy and coverage at each whole simulated second
+  /// (docs/overview.md#metrics-of-a-run, docs/truth.md).
   const std::vector<MapSample>& samples() const { return samples_; }
+  /// The ground truth's grid: which cells are reachable and which some beam has observed.
+  const TruthGrid& truth() const { return truth_; }
   const ScenarioSpec& spec() const { return *spec_; }
 
  private:
@@ -94,6 +107,19 @@ class Simulation {
   StepRecord last_;
   RunMetrics metrics_;
   std::vector<MapSample> samples_;
+  TruthGrid truth_;
+  CoverageSeries coverage_;
+  AteAccumulator ate_;
+  // ate_smoothed: the steps whose beliefs are final (up to the last fix) are summed as they
+  // become so; the true positions of the later ones wait here, from step pending_first_.
+  AteAccumulator ate_smoothed_;
+  std::vector<Vec2> pending_truth_;
+  std::uint64_t pending_first_ = 1;
+
+  /// Adds the beliefs of steps pending_first_ … up_to, as they stand, to ate_smoothed_.
+  void settle_smoothed(std::uint64_t up_to);
+  /// The metrics known only at the end: final coverage, passage times, errors, map score.
+  void finish_truth();
 };
 
 }  // namespace scout

@@ -47,6 +47,18 @@ MapScore score_map(const Environment& env, Vec2 extent_origin, double width, dou
     }
   }
 
+  if (env.map() != nullptr) {
+    for (int j = 0; j < map.rows; ++j) {
+      for (int i = 0; i < map.columns; ++i) {
+        char& occ = occupied[static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i)];
+        if (occ) continue;
+        const Aabb box = cell_box(i, j);
+        const std::array<Vec2, 4> square{
+            {box.min, {box.max.x, box.min.y}, box.max, {box.min.x, box.max.y}}};
+        occ = env.overlaps_map(square) ? 1 : 0;
+      }
+    }
+  }
   const Aabb extent{extent_origin, {extent_origin.x + width, extent_origin.y + height}};
   MapScore s;
   for (int j = 0; j < map.rows; ++j) {

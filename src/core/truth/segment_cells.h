@@ -48,10 +48,18 @@ int first_true(int lo, int hi, int guess, Pred&& pred) {
   return hi + 1;
 }
 
+/// A skip callback that never skips.
+struct NoSkip {
+  bool operator()(int, int, int, int) const { return false; }
+};
+
 /// The walk of for_each_interior_run along the columns, for a segment with a.x ≤ b.x (and
-/// a.y ≤ b.y when a.x = b.x), calling run(i, j_first, j_past) in the lattice's own frame.
-template <class Run>
-void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run) {
+/// a.y ≤ b.y when a.x = b.x), calling run(i, j_first, j_past) in the lattice's own frame. With
+/// chunk > 0 the columns are taken in chunks that end on multiples of `chunk`; before a chunk
+/// [i0, i1) the walk asks skip(i0, i1, j_lo, j_hi) with rows [j_lo, j_hi] a superset of those the
+/// segment meets there, and leaves the chunk's runs out when it answers true.
+template <class Run, class Skip>
+void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int chunk) {
   const double inv = 1.0 / l.cell;
   const int last_column = l.columns - 1;
   const int last_row = l.rows - 1;
@@ -94,7 +102,27 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run) {
   // line at the column's left edge; each column's right end is the next one's left end.
   double left_y = l.edge_x(i_first) <= a.x ? a.y : line_y(l.edge_x(i_first));
   int left_row = row_inside(left_y);
+  // The end of the current chunk; chunk ≤ 0 makes the whole walk one chunk that is never asked.
+  int chunk_past = chunk > 0 ? i_first : i_past;
   for (int i = i_first; i < i_past; ++i) {
+    if (i == chunk_past) {
+      chunk_past = std::min(i_past, (i / chunk + 1) * chunk);
+      // The segment's y over the chunk lies between its y at the chunk's two ends, each within
+      // `tolerance` of the rounded value; a row of margin absorbs the rounding of the division.
+      const double end_y = l.edge_x(chunk_past) >= b.x ? b.y : line_y(l.edge_x(chunk_past));
+      const double lo = std::min(left_y, end_y) - tolerance;
+      const double hi = std::max(left_y, end_y) + tolerance;
+      const int j_lo = clamp_index((lo - l.origin.y) * inv - 1.0, 0, last_row);
+      const int j_hi = clamp_index((hi - l.origin.y) * inv + 1.0, 0, last_row);
+      if (skip(i, chunk_past, j_lo, j_hi)) {
+        i = chunk_past - 1;
+        if (chunk_past < i_past) {
+          left_y = line_y(l.edge_x(chunk_past));
+          left_row = row_inside(left_y);
+        }
+        continue;
+      }
+    }
     // Over the column the segment spans x in [max(edge, a.x), min(edge, b.x)], and y between
     // the line's y at those two ends: an end point's y (exact) or the line's y at a lattice edge,
     // compared with a row edge by the exact orientation (a point lies above the line, to the
@@ -153,22 +181,36 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run) {
 /// The walk steps along the axis the segment spans fewer lattice lines of: along x it reports
 /// one column run per column crossed, along y one row run per row. The cost is one span
 /// computation per run plus whatever the callbacks do.
-template <class ColumnRun, class RowRun>
+///
+/// With chunk > 0 the walk first asks, for each chunk of columns (or rows) ending on a multiple of
+/// `chunk`, column_skip(i0, i1, j_lo, j_hi) (or row_skip(j0, j1, i_lo, i_hi)) with a range of
+/// rows (columns) that holds every run of the chunk; when it answers true the chunk's runs are
+/// not reported. A caller that knows nothing is left to do there saves the walk of the chunk.
+template <class ColumnRun, class RowRun, class ColumnSkip, class RowSkip>
 void for_each_interior_run(const Lattice& l, Vec2 a, Vec2 b, ColumnRun&& column_run,
-                           RowRun&& row_run) {
+                           RowRun&& row_run, ColumnSkip&& column_skip, RowSkip&& row_skip,
+                           int chunk) {
   if (l.columns <= 0 || l.rows <= 0) return;
   const auto ordered = [](Vec2& p, Vec2& q) {
     if (q.x < p.x || (q.x == p.x && q.y < p.y)) std::swap(p, q);
   };
   if (std::abs(b.x - a.x) <= std::abs(b.y - a.y)) {
     ordered(a, b);
-    segment_cells_detail::walk_columns(l, a, b, column_run);
+    segment_cells_detail::walk_columns(l, a, b, column_run, column_skip, chunk);
     return;
   }
   // Mostly horizontal: walk the rows, as the columns of the transposed lattice.
   Vec2 ta{a.y, a.x}, tb{b.y, b.x};
   ordered(ta, tb);
-  segment_cells_detail::walk_columns(l.transposed(), ta, tb, row_run);
+  segment_cells_detail::walk_columns(l.transposed(), ta, tb, row_run, row_skip, chunk);
+}
+
+/// for_each_interior_run without skipping.
+template <class ColumnRun, class RowRun>
+void for_each_interior_run(const Lattice& l, Vec2 a, Vec2 b, ColumnRun&& column_run,
+                           RowRun&& row_run) {
+  for_each_interior_run(l, a, b, column_run, row_run, segment_cells_detail::NoSkip{},
+                        segment_cells_detail::NoSkip{}, 0);
 }
 
 /// Calls visit(i, j) once for every cell of the lattice whose open interior the closed segment

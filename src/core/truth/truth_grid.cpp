@@ -21,7 +21,39 @@ std::size_t cells_along(double extent, double cell, std::size_t limit) {
   return n <= limit ? n : 0;
 }
 
+/// The pixel columns (or rows) whose closed range holds coordinate v: one, or the two beside an
+/// edge v lies on exactly. Returns the first and how many (0 when outside the bitmap).
+std::pair<int, int> pixels_holding(double v, int count, double (*edge)(const ObstacleBitmap&, int),
+                                   const ObstacleBitmap& map, double origin) {
+  const double estimate = std::floor((v - origin) / map.resolution);
+  int k = static_cast<int>(std::clamp(estimate, -1.0, static_cast<double>(count)));
+  while (k >= 0 && edge(map, k) > v) --k;
+  while (k < count && edge(map, k + 1) <= v) ++k;
+  // Now edge(k) ≤ v < edge(k + 1) (k may be −1 or count: outside).
+  if (k >= 0 && k < count && edge(map, k) == v) return {k - 1, 2};
+  if (k == count && edge(map, count) == v) return {count - 1, 2};
+  if (k < 0 || k >= count) return {0, 0};
+  return {k, 1};
+}
+
 }  // namespace
+
+bool strictly_inside_pixels(const ObstacleBitmap& map, Vec2 p) {
+  const auto [i0, ni] = pixels_holding(
+      p.x, map.columns, [](const ObstacleBitmap& m, int i) { return m.x_edge(i); }, map,
+      map.origin.x);
+  const auto [b0, nb] = pixels_holding(
+      p.y, map.rows, [](const ObstacleBitmap& m, int b) { return m.y_edge(b); }, map, map.origin.y);
+  if (ni == 0 || nb == 0) return false;
+  // Inside the union's interior exactly when every pixel whose closed square holds p is an
+  // obstacle (a pixel outside the bitmap is free).
+  for (int i = i0; i < i0 + ni; ++i) {
+    for (int b = b0; b < b0 + nb; ++b) {
+      if (!map.at(i, b)) return false;
+    }
+  }
+  return true;
+}
 
 std::optional<std::size_t> TruthGrid::cell_count(double width, double height, double cell) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
@@ -76,6 +108,14 @@ TruthGrid::TruthGrid(const Environment& env, Vec2 origin, double width, double h
       }
     }
   }
+  if (const ObstacleBitmap* map = env.map()) {
+    for (int j = 0; j < rows(); ++j) {
+      for (int i = 0; i < columns(); ++i) {
+        std::uint8_t& f = flags_[index(i, j)];
+        if (f != 0 && strictly_inside_pixels(*map, {centre_x(i), centre_y(j)})) f = 0;
+      }
+    }
+  }
   for (std::uint8_t f : flags_) free_ += f;
 
   // Reachable: a flood fill over 4-neighbours from the start's cell (clamped into the lattice).
@@ -86,7 +126,7 @@ TruthGrid::TruthGrid(const Environment& env, Vec2 origin, double width, double h
   const int si = start_index(start.x, origin.x, columns());
   const int sj = start_index(start.y, origin.y, rows());
   if ((flags_[index(si, sj)] & kFree) == 0) {
-    reset_done();
+    reset_left();
     return;
   }
   std::vector<std::size_t> stack{index(si, sj)};
@@ -108,74 +148,88 @@ TruthGrid::TruthGrid(const Environment& env, Vec2 origin, double width, double h
     if (j > 0) visit(k - nx);
     if (j + 1 < ny) visit(k + nx);
   }
-  reset_done();
+  reset_left();
 }
 
-void TruthGrid::reset_done() {
-  const std::size_t cells = flags_.size();
-  done_by_row_.assign((cells + 63) / 64, 0);
-  done_by_column_.assign((cells + 63) / 64, 0);
-  const auto nx = static_cast<std::size_t>(columns());
-  const auto ny = static_cast<std::size_t>(rows());
-  for (std::size_t k = 0; k < cells; ++k) {
-    if ((flags_[k] & kReachable) != 0) continue;
-    const std::size_t c = (k % nx) * ny + k / nx;
-    done_by_row_[k / 64] |= std::uint64_t{1} << (k % 64);
-    done_by_column_[c / 64] |= std::uint64_t{1} << (c % 64);
-  }
+namespace {
+/// The bits of a block's mask (bit 8·row + column) in columns [c0, c1] and rows [r0, r1], all
+/// within 0..7.
+std::uint64_t block_mask(int c0, int c1, int r0, int r1) {
+  const std::uint64_t columns = ((std::uint64_t{2} << c1) - 1) & ~((std::uint64_t{1} << c0) - 1);
+  const std::uint64_t rows =
+      (r1 == 7 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * r1 + 8)) - 1) &
+      ~((std::uint64_t{1} << (8 * r0)) - 1);
+  return rows & (columns * 0x0101010101010101u);
 }
+}  // namespace
 
-template <class OtherOf>
-std::size_t TruthGrid::mark_run(std::vector<std::uint64_t>& done, std::size_t first,
-                                std::size_t past, std::vector<std::uint64_t>& other_done,
-                                OtherOf&& other_of) {
-  std::size_t added = 0;
-  for (std::size_t w = first / 64; w * 64 < past; ++w) {
-    const std::size_t lo = std::max(first, w * 64) - w * 64;
-    const std::size_t hi = std::min(past, w * 64 + 64) - w * 64;
-    const std::uint64_t mask = (hi == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << hi) - 1) &
-                               ~((std::uint64_t{1} << lo) - 1);
-    std::uint64_t fresh = mask & ~done[w];
-    if (fresh == 0) continue;
-    done[w] |= fresh;
-    added += static_cast<std::size_t>(std::popcount(fresh));
-    while (fresh != 0) {
-      const std::size_t bit = w * 64 + static_cast<std::size_t>(std::countr_zero(fresh));
-      fresh &= fresh - 1;
-      const std::size_t other = other_of(bit);
-      other_done[other / 64] |= std::uint64_t{1} << (other % 64);
+void TruthGrid::reset_left() {
+  block_columns_ = (columns() + kBlock - 1) / kBlock;
+  const int block_rows = (rows() + kBlock - 1) / kBlock;
+  left_.assign(static_cast<std::size_t>(block_columns_) * static_cast<std::size_t>(block_rows), 0);
+  for (int j = 0; j < rows(); ++j) {
+    for (int i = 0; i < columns(); ++i) {
+      if (reachable(i, j)) left_[block_of(i, j)] |= bit_of(i, j);
     }
   }
-  return added;
+}
+
+std::size_t TruthGrid::take(std::size_t b, int c0, int c1, int r0, int r1) {
+  const std::uint64_t taken = left_[b] & block_mask(c0, c1, r0, r1);
+  left_[b] &= ~taken;
+  return static_cast<std::size_t>(std::popcount(taken));
+}
+
+bool TruthGrid::band_done(int i0, int i1, int j_lo, int j_hi) const {
+  const int bi = i0 / kBlock;
+  const int c0 = i0 - bi * kBlock, c1 = i1 - 1 - bi * kBlock;
+  for (int bj = j_lo / kBlock; bj <= j_hi / kBlock; ++bj) {
+    const int r0 = std::max(j_lo - bj * kBlock, 0), r1 = std::min(j_hi - bj * kBlock, kBlock - 1);
+    if ((left_[block_of(i0, bj * kBlock)] & block_mask(c0, c1, r0, r1)) != 0) return false;
+  }
+  return true;
+}
+
+bool TruthGrid::band_done_transposed(int j0, int j1, int i_lo, int i_hi) const {
+  const int bj = j0 / kBlock;
+  const int r0 = j0 - bj * kBlock, r1 = j1 - 1 - bj * kBlock;
+  for (int bi = i_lo / kBlock; bi <= i_hi / kBlock; ++bi) {
+    const int c0 = std::max(i_lo - bi * kBlock, 0), c1 = std::min(i_hi - bi * kBlock, kBlock - 1);
+    if ((left_[block_of(bi * kBlock, j0)] & block_mask(c0, c1, r0, r1)) != 0) return false;
+  }
+  return true;
 }
 
 std::size_t TruthGrid::observe(Vec2 from, Vec2 to) {
-  const auto nx = static_cast<std::size_t>(columns());
-  const auto ny = static_cast<std::size_t>(rows());
   std::size_t added = 0;
   for_each_interior_run(
       lattice_, from, to,
       [&](int i, int j_first, int j_past) {
-        const auto column = static_cast<std::size_t>(i);
-        const std::size_t base = column * ny;
-        added += mark_run(done_by_column_, base + static_cast<std::size_t>(j_first),
-                          base + static_cast<std::size_t>(j_past), done_by_row_,
-                          [&](std::size_t bit) { return (bit - base) * nx + column; });
+        const int c = i % kBlock;
+        for (int bj = j_first / kBlock; bj <= (j_past - 1) / kBlock; ++bj) {
+          const int r0 = std::max(j_first - bj * kBlock, 0);
+          const int r1 = std::min(j_past - 1 - bj * kBlock, kBlock - 1);
+          added += take(block_of(i, bj * kBlock), c, c, r0, r1);
+        }
       },
       [&](int j, int i_first, int i_past) {
-        const auto row = static_cast<std::size_t>(j);
-        const std::size_t base = row * nx;
-        added += mark_run(done_by_row_, base + static_cast<std::size_t>(i_first),
-                          base + static_cast<std::size_t>(i_past), done_by_column_,
-                          [&](std::size_t bit) { return (bit - base) * ny + row; });
-      });
+        const int r = j % kBlock;
+        for (int bi = i_first / kBlock; bi <= (i_past - 1) / kBlock; ++bi) {
+          const int c0 = std::max(i_first - bi * kBlock, 0);
+          const int c1 = std::min(i_past - 1 - bi * kBlock, kBlock - 1);
+          added += take(block_of(bi * kBlock, j), c0, c1, r, r);
+        }
+      },
+      [&](int i0, int i1, int j_lo, int j_hi) { return band_done(i0, i1, j_lo, j_hi); },
+      [&](int j0, int j1, int i_lo, int i_hi) { return band_done_transposed(j0, j1, i_lo, i_hi); },
+      kBlock);
   observed_ += added;
   return added;
 }
 
 void TruthGrid::clear_observed() {
   observed_ = 0;
-  reset_done();
+  reset_left();
 }
 
 }  // namespace scout

@@ -11,6 +11,10 @@
 
 namespace scout {
 
+/// True when `p` lies in the interior of the union of the map's obstacle pixels (closed squares):
+/// every pixel whose closed square holds p is an obstacle. Exact.
+bool strictly_inside_pixels(const ObstacleBitmap& map, Vec2 p);
+
 /// The ground-truth grid of docs/truth.md: square cells of side c over the environment's extent,
 /// which cells are free, which are reachable from the start, and which of those some beam has
 /// observed, with the counters that make coverage O(1).
@@ -49,8 +53,7 @@ class TruthGrid {
   bool reachable(int i, int j) const { return (flags_[index(i, j)] & kReachable) != 0; }
   /// True when cell (i, j), inside the lattice, is reachable and observed.
   bool observed(int i, int j) const {
-    const std::size_t k = index(i, j);
-    return (flags_[k] & kReachable) != 0 && ((done_by_row_[k / 64] >> (k % 64)) & 1) != 0;
+    return reachable(i, j) && (left_[block_of(i, j)] & bit_of(i, j)) == 0;
   }
 
   std::size_t free_count() const { return free_; }
@@ -63,8 +66,9 @@ class TruthGrid {
 
   /// Marks every reachable cell whose interior the closed segment [from, to] (finite end points)
   /// meets (exactly, as for_each_interior_cell) and returns how many were not observed before. The
-  /// cost is that of the walk, one span and a word or two of bits per column (or row) it crosses,
-  /// plus a constant per newly observed cell.
+  /// cost is that of the walk, one span and a word or two per column (or row) it crosses, except
+  /// that a chunk of 8 columns (rows) whose band of cells holds nothing left to observe costs one
+  /// span and a word test per block: a beam through explored space costs a fraction of its walk.
   std::size_t observe(Vec2 from, Vec2 to);
 
   /// Forgets every observation (the flags and counter), keeping free and reachable.
@@ -76,21 +80,32 @@ class TruthGrid {
 
   Lattice lattice_;
   std::vector<std::uint8_t> flags_;  ///< kFree | kReachable, row-major from the lowest row.
-  // "Nothing left to observe" (not reachable, or observed) as bits, row-major (bit j·nx + i) and
-  // column-major (bit i·ny + j), so that a run of cells along either axis is a run of bits; a
-  // reachable cell is observed when its bit is set.
-  std::vector<std::uint64_t> done_by_row_;
-  std::vector<std::uint64_t> done_by_column_;
+  // The cells left to observe (reachable, not yet observed) as bits, one 64-bit word per block
+  // of 8 × 8 cells (blocks row-major; bit 8·(j mod 8) + (i mod 8) within a block), so that a run
+  // of cells along either axis, and a chunk's band of cells, is a word or two of masks.
+  static constexpr int kBlock = 8;
+  int block_columns_ = 0;
+  std::vector<std::uint64_t> left_;
   std::size_t free_ = 0;
   std::size_t reachable_ = 0;
   std::size_t observed_ = 0;
 
-  /// Sets bits [first, past) of `done` (the layout where they are a run) and, for each newly set
-  /// one, the bit other_of(bit) of `other_done`; returns how many were new.
-  template <class OtherOf>
-  static std::size_t mark_run(std::vector<std::uint64_t>& done, std::size_t first, std::size_t past,
-                              std::vector<std::uint64_t>& other_done, OtherOf&& other_of);
-  void reset_done();
+  std::size_t block_of(int i, int j) const {
+    return static_cast<std::size_t>(j / kBlock) * static_cast<std::size_t>(block_columns_) +
+           static_cast<std::size_t>(i / kBlock);
+  }
+  static std::uint64_t bit_of(int i, int j) {
+    return std::uint64_t{1} << ((j % kBlock) * kBlock + i % kBlock);
+  }
+  /// Clears the bits of columns [c0, c1] and rows [r0, r1] (within 0..7) of block b; returns how
+  /// many were set.
+  std::size_t take(std::size_t b, int c0, int c1, int r0, int r1);
+  /// True when no cell of columns [i0, i1) (within one block column) and rows [j_lo, j_hi] is
+  /// left to observe.
+  bool band_done(int i0, int i1, int j_lo, int j_hi) const;
+  /// The same for rows [j0, j1) (within one block row) and columns [i_lo, i_hi].
+  bool band_done_transposed(int j0, int j1, int i_lo, int i_hi) const;
+  void reset_left();
 
   std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(lattice_.columns) +
