@@ -22,6 +22,21 @@ std::vector<Polygon> wall_polygons(Vec2 lo, Vec2 hi) {
 }
 
 namespace {
+/// Up to this many configured obstacles, a map world's cast tests their bounding boxes before
+/// walking the edge grid (whose set-up costs more than a few box tests).
+constexpr std::size_t kBoxTestObstacles = 8;
+
+/// Whether origin + t·dir, t in [0, t_stop], may touch `grown`, a box grown by a margin far
+/// above the rounding of this slab test, so that it never misses a touch of the box itself.
+/// `dir` has no zero component.
+bool may_touch(const Aabb& grown, Vec2 origin, Vec2 inv, double t_stop) {
+  const double ax = (grown.min.x - origin.x) * inv.x, bx = (grown.max.x - origin.x) * inv.x;
+  const double ay = (grown.min.y - origin.y) * inv.y, by = (grown.max.y - origin.y) * inv.y;
+  const double enter = std::max({std::min(ax, bx), std::min(ay, by), 0.0});
+  const double leave = std::min({std::max(ax, bx), std::max(ay, by), t_stop});
+  return enter <= leave;
+}
+
 std::vector<Polygon> with_walls(std::vector<Polygon> obstacles, Vec2 lo, double w, double h) {
   SCOUT_CHECK(std::isfinite(w) && std::isfinite(h) && w > 0 && h > 0);
   SCOUT_CHECK(std::isfinite(lo.x) && std::isfinite(lo.y));
@@ -49,6 +64,15 @@ Environment::Environment(Vec2 lower_left, double width, double height,
     SCOUT_CHECK(map_->origin == lower_left_ && map_->width() == width_ &&
                 map_->height() == height_);
     map_collider_.emplace(*map_);
+    map_caster_.emplace(*map_);
+    if (configured_obstacles() <= kBoxTestObstacles) {
+      for (std::size_t k = 0; k < configured_obstacles(); ++k) {
+        const Aabb& b = obstacles_[k].bounds;
+        const double margin = 1e-9 * (1.0 + std::max({std::abs(b.min.x), std::abs(b.min.y),
+                                                      std::abs(b.max.x), std::abs(b.max.y)}));
+        grown_bounds_.push_back({b.min - Vec2{margin, margin}, b.max + Vec2{margin, margin}});
+      }
+    }
   }
   build_bins();
 }
@@ -116,14 +140,26 @@ std::optional<RayHit> Environment::cast(Vec2 origin, Vec2 dir, double max_distan
   const double t_wall = std::min(tx, ty);
   // The grid's box is the extent, so the origin is inside it.
   const double t_stop = std::min(t_wall, max_distance);
-  std::optional<RayHit> hit = edges_.walk(origin, dir, inv, 0.0, t_stop);
-  if (map_ != nullptr) {
-    // The map's pixels by a walk over the bitmap (faster than its outline in the edge grid,
-    // bench/map_bench.cpp); a polygon hit at the same distance wins (it may be a beacon).
-    const double bound = hit ? hit->distance : t_stop;
-    const std::optional<double> t = pixel_ray(*map_, origin, dir, inv, bound);
-    if (t && (!hit || *t < hit->distance)) return RayHit{*t, kMapObstacle, false};
+  if (map_caster_) {
+    // The map's pixels first (a walk over the bitmap is faster than its outline in the edge
+    // grid, bench/map_bench.cpp), then the polygons only up to the map's hit: a polygon hit at
+    // the same distance wins (it may be a beacon). The margin keeps a polygon edge exactly at
+    // that distance inside the walk's bound whatever the rounding of its test.
+    const std::optional<double> t = map_caster_->cast(origin, dir, inv, t_stop);
+    if (t) {
+      const double bound = *t + 1e-9 * (1.0 + *t);
+      const RayHit map_hit{*t, kMapObstacle, false};
+      if (grown_bounds_.size() == configured_obstacles() && dir.x != 0.0 && dir.y != 0.0 &&
+          std::none_of(grown_bounds_.begin(), grown_bounds_.end(),
+                       [&](const Aabb& b) { return may_touch(b, origin, inv, bound); })) {
+        return map_hit;
+      }
+      const std::optional<RayHit> hit = edges_.walk(origin, dir, inv, 0.0, bound);
+      if (hit && hit->distance <= *t) return hit;
+      return map_hit;
+    }
   }
+  const std::optional<RayHit> hit = edges_.walk(origin, dir, inv, 0.0, t_stop);
   if (hit) return hit;
   if (t_wall > max_distance) return std::nullopt;
   // Walls are stored last: bottom, top, left, right.

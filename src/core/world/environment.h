@@ -72,6 +72,10 @@ class Environment {
   std::vector<Polygon> obstacles_;
   std::shared_ptr<const ObstacleBitmap> map_;
   std::optional<PixelCollider> map_collider_;
+  std::optional<PixelCaster> map_caster_;
+  /// In a map world with a few configured obstacles, their bounding boxes grown by a margin:
+  /// a ray none of them meets before the map's hit skips the edge grid.
+  std::vector<Aabb> grown_bounds_;
   EdgeGrid edges_;
   // Bins over the extent, each listing (CSR) the configured obstacles whose bounding box
   // touches it.

@@ -163,3 +163,147 @@ bool PixelCollider::overlaps(std::span<const Vec2> convex, const Aabb& bounds) c
 }
 
 }  // namespace scout
+
+namespace scout {
+
+PixelCaster::PixelCaster(const ObstacleBitmap& bitmap)
+    : bitmap_(&bitmap),
+      columns_(bitmap.columns),
+      rows_(bitmap.rows),
+      stride_(static_cast<std::ptrdiff_t>(bitmap.columns) + 2),
+      inv_resolution_(1.0 / bitmap.resolution) {
+  SCOUT_CHECK(columns_ > 0 && rows_ > 0 && std::isfinite(bitmap.resolution) &&
+              bitmap.resolution > 0);
+  SCOUT_CHECK(bitmap.obstacle.size() ==
+              static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_));
+  cells_.assign(static_cast<std::size_t>(stride_) * (static_cast<std::size_t>(rows_) + 2),
+                kOutside);
+  for (int b = 0; b < rows_; ++b) {
+    for (int i = 0; i < columns_; ++i) cells_[index(i, b)] = bitmap.at(i, b) ? kObstacle : kFree;
+  }
+  // How far the summed row (column) position may be from the true line's, in pixels, plus how
+  // far pixel_ray's crossing times may be from the true ones, as a distance across the line:
+  // each coordinate origin + k·r, its difference to the ray's origin and the times round by a
+  // few units u = 2⁻⁵³ of the largest coordinate M, at most 20·u·M/r in all; the position
+  // starts within a few u·M/r and each of at most (columns + 4) sums adds u·(rows + 4) (or the
+  // other way round). Doubled, with room to spare.
+  const double largest =
+      std::max({std::abs(bitmap.origin.x), std::abs(bitmap.origin.y),
+                std::abs(bitmap.x_edge(columns_)), std::abs(bitmap.y_edge(rows_))});
+  const double u = std::ldexp(1.0, -53);
+  near_edge_ =
+      2.0 * u *
+      (40.0 * (largest + 1.0) * inv_resolution_ +
+       2.0 * (static_cast<double>(columns_) + 4.0) * (static_cast<double>(rows_) + 4.0) + 16.0);
+}
+
+std::optional<double> PixelCaster::cast(Vec2 o, Vec2 d, Vec2 inv, double t_stop) const {
+  // Along a row or column there is nothing to choose: pixel_ray as it is.
+  if (d.x == 0.0 || d.y == 0.0) return pixel_ray(*bitmap_, o, d, inv, t_stop);
+  const ObstacleBitmap& m = *bitmap_;
+  // pixel_ray's start.
+  const int i0 =
+      std::clamp(static_cast<int>((o.x - m.origin.x) * inv_resolution_), 0, columns_ - 1);
+  const int b0 = std::clamp(static_cast<int>((o.y - m.origin.y) * inv_resolution_), 0, rows_ - 1);
+  // Column by column along the major axis u (row by row when the ray is steeper than 45°), the
+  // other axis v: with |dv/du| ≤ 1 the ray is in one or two pixels of each column, the rows it
+  // is in when it enters and leaves. v is summed in pixels (plus 2, so truncation is floor down
+  // to row −1, the frame). Where it leaves a column more than near_edge_ from a row edge, the
+  // pixel walk leaves it in the same row (its exact times order the crossings as the line
+  // does), so both pixels are its pixels, and whole columns pass with no comparison of times.
+  // At the first column with an obstacle or the frame in it, near a pixel corner, or near
+  // t_stop, the walk goes on pixel by pixel from that column's first pixel, which it is in.
+  const bool x_major = std::abs(d.x) >= std::abs(d.y);
+  const double du = x_major ? d.x : d.y, dv = x_major ? d.y : d.x;
+  const double pu =
+      x_major ? (o.x - m.origin.x) * inv_resolution_ : (o.y - m.origin.y) * inv_resolution_;
+  const double pv =
+      x_major ? (o.y - m.origin.y) * inv_resolution_ : (o.x - m.origin.x) * inv_resolution_;
+  const int su = du > 0.0 ? 1 : -1, sv = dv > 0.0 ? 1 : -1;
+  const int u0 = x_major ? i0 : b0, v0 = x_major ? b0 : i0;
+  const std::ptrdiff_t step_u = x_major ? su : su * stride_;
+  const std::ptrdiff_t per_v = x_major ? stride_ : 1;
+  const double slope = dv / std::abs(du);
+  const double exit_u = static_cast<double>(u0 + (su > 0 ? 1 : 0));
+  double v = pv + 2.0 + std::abs(exit_u - pu) * slope;
+  // Columns whose exit lies half a pixel or more before t_stop (t_stop may be infinite).
+  const int n_u = x_major ? columns_ : rows_;
+  const double u_stop =
+      std::clamp(pu + static_cast<double>(su) * t_stop * std::abs(du) * inv_resolution_, -4.0,
+                 static_cast<double>(n_u) + 4.0);
+  // Going up: the last k with k + 1 ≤ u_stop − 0.5, floor(u_stop − 1.5); going down, the last
+  // k ≥ u_stop + 0.5: floor(u_stop + 0.5) + 1, one fewer when u_stop + 0.5 is a whole number.
+  // Truncation is floor for the values shifted by 8, all positive.
+  const int last = su > 0 ? static_cast<int>(u_stop - 1.5 + 8.0) - 8
+                          : static_cast<int>(u_stop + 0.5 + 8.0) - 7;
+  int columns_left = su > 0 ? last - u0 + 1 : u0 - last + 1;
+  int k = u0, row = v0;
+  const std::uint8_t* cell = cells_.data() + index(i0, b0);
+  // The first column's exit row is one step from the start's at most; otherwise (rounding at a
+  // row edge) the pixel walk decides from the start.
+  const int first_dv = static_cast<int>(v) - 2 - v0;
+  if (first_dv != 0 && first_dv != sv) columns_left = 0;
+  bool near = false;
+  for (; columns_left > 0; --columns_left) {
+    const int out_shifted = static_cast<int>(v);
+    const double frac = v - static_cast<double>(out_shifted);
+    const std::uint8_t* out = cell + (out_shifted - 2 - row) * per_v;
+    near = std::abs(frac - 0.5) > 0.5 - near_edge_;
+    if ((*cell | *out) != 0 || near) {
+      if (near) break;
+      // The obstacle or the frame is in this column, which the ray enters at its first pixel
+      // and leaves in its last: the pixel walk's first nonzero pixel is the one.
+      if (*cell == kOutside) return std::nullopt;
+      if (*cell == kObstacle) return entry_time(o, inv, x_major, k, su, u0);
+      if (*out == kOutside) return std::nullopt;
+      const int edge = row + (sv > 0 ? 1 : 0);
+      return x_major ? (m.y_edge(edge) - o.y) * inv.y : (m.x_edge(edge) - o.x) * inv.x;
+    }
+    row = out_shifted - 2;
+    cell = out + step_u;
+    k += su;
+    v += slope;
+  }
+  const int i = x_major ? k : row, b = x_major ? row : k;
+  return walk(o, d, inv, t_stop, i, b, entry_time(o, inv, x_major, k, su, u0));
+}
+
+double PixelCaster::entry_time(Vec2 o, Vec2 inv, bool x_major, int k, int su, int u0) const {
+  if (k == u0) return 0.0;
+  const int edge = k + (su > 0 ? 0 : 1);
+  return x_major ? (bitmap_->x_edge(edge) - o.x) * inv.x : (bitmap_->y_edge(edge) - o.y) * inv.y;
+}
+std::optional<double> PixelCaster::walk(Vec2 o, Vec2 d, Vec2 inv, double t_stop, int i, int b,
+                                        double t) const {
+  // pixel_ray's steps on the framed pixels, from pixel (i, b) entered at time t.
+  const ObstacleBitmap& m = *bitmap_;
+  const int si = d.x > 0.0 ? 1 : -1, sb = d.y > 0.0 ? 1 : -1;
+  const int next_i = d.x > 0.0 ? 1 : 0, next_b = d.y > 0.0 ? 1 : 0;
+  const std::ptrdiff_t step_b = sb * stride_;
+  const std::uint8_t* cell = cells_.data() + index(i, b);
+  for (;;) {
+    if (*cell == kOutside) return std::nullopt;
+    if (*cell == kObstacle) return t;
+    const double tx = (m.x_edge(i + next_i) - o.x) * inv.x;
+    const double ty = (m.y_edge(b + next_b) - o.y) * inv.y;
+    if (tx < ty) {
+      t = tx;
+      i += si;
+      cell += si;
+    } else if (ty < tx) {
+      t = ty;
+      b += sb;
+      cell += step_b;
+    } else {
+      t = tx;
+      if (t > t_stop) return std::nullopt;
+      if (cell[si] == kObstacle || cell[step_b] == kObstacle) return t;
+      i += si;
+      b += sb;
+      cell += si + step_b;
+    }
+    if (t > t_stop) return std::nullopt;
+  }
+}
+
+}  // namespace scout

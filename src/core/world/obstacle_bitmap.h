@@ -57,6 +57,45 @@ std::vector<Segment> pixel_outline(const ObstacleBitmap& bitmap);
 std::optional<double> pixel_ray(const ObstacleBitmap& bitmap, Vec2 origin, Vec2 dir, Vec2 inv_dir,
                                 double t_stop);
 
+/// pixel_ray, column by column: a ray at most 45° from the x axis (else row by row) is in one
+/// or two pixels of each column it crosses, found from its y summed column by column, so open
+/// space costs two lookups per column and no comparison of crossing times; where the ray leaves
+/// a column close to a pixel corner (closer than the sum can drift, bounded from the map's size
+/// and coordinates), and in the column of the hit, it walks pixel by pixel as pixel_ray does. It
+/// returns the number pixel_ray returns. `bitmap` must outlive it.
+class PixelCaster {
+ public:
+  explicit PixelCaster(const ObstacleBitmap& bitmap);
+
+  /// pixel_ray(bitmap, origin, dir, inv_dir, t_stop), faster (bench/map_bench.cpp).
+  std::optional<double> cast(Vec2 origin, Vec2 dir, Vec2 inv_dir, double t_stop) const;
+
+ private:
+  static constexpr std::uint8_t kFree = 0;
+  static constexpr std::uint8_t kObstacle = 1;
+  static constexpr std::uint8_t kOutside = 2;
+
+  const ObstacleBitmap* bitmap_;
+  int columns_;
+  int rows_;
+  std::ptrdiff_t stride_;  ///< columns + 2.
+  double inv_resolution_;  ///< 1/r, as pixel_ray computes it.
+  /// How close to a pixel edge, in pixels, a summed position must not come.
+  double near_edge_;
+  /// The pixels in a frame of kOutside one pixel wide, row-major from the bottom row.
+  std::vector<std::uint8_t> cells_;
+
+  std::size_t index(int i, int b) const {
+    return static_cast<std::size_t>((static_cast<std::ptrdiff_t>(b) + 1) * stride_ + i + 1);
+  }
+  /// When the ray enters column (row, when not x_major) k of the walk from column u0 in
+  /// direction su: 0 for the first.
+  double entry_time(Vec2 origin, Vec2 inv_dir, bool x_major, int k, int su, int u0) const;
+  /// pixel_ray's walk from pixel (i, b), which the ray entered at time t.
+  std::optional<double> walk(Vec2 origin, Vec2 dir, Vec2 inv_dir, double t_stop, int i, int b,
+                             double t) const;
+};
+
 /// An exact collision query against a bitmap's obstacle union: per row, a prefix count of
 /// obstacle pixels, so a footprint costs one lookup per pixel row it spans.
 class PixelCollider {

@@ -233,6 +233,150 @@ TEST(MapEnvironment, GrazingAndCornerRaysEqualBruteForce) {
   EXPECT_GT(checked, 4000);
 }
 
+/// Casts `count` rays with each of the origins and directions the generators give through both
+/// PixelCaster and pixel_ray, a fifth of them with a random t_stop up to `t_stop_scale`: they
+/// must return the same number (or both none). Returns how many hit.
+template <class Origin, class Direction>
+int expect_caster_equals_pixel_walk(const ObstacleBitmap& m, Rng& rng, int count, Origin origin,
+                                    Direction dir, double t_stop_scale = 1e9) {
+  const PixelCaster caster(m);
+  int hits = 0;
+  for (int q = 0; q < count; ++q) {
+    const Vec2 o = origin();
+    const Vec2 d = dir();
+    const Vec2 inv{1.0 / d.x, 1.0 / d.y};
+    const double t_stop = rng.uniform(0, 1) < 0.2 ? rng.uniform(0, t_stop_scale) : 1e9;
+    const std::optional<double> walked = pixel_ray(m, o, d, inv, t_stop);
+    const std::optional<double> jumped = caster.cast(o, d, inv, t_stop);
+    EXPECT_EQ(walked.has_value(), jumped.has_value())
+        << "ray " << q << " from " << o.x << "," << o.y << " dir " << d.x << "," << d.y;
+    if (walked && jumped) {
+      EXPECT_EQ(*walked, *jumped) << "ray " << q << " from " << o.x << "," << o.y << " dir " << d.x
+                                  << "," << d.y;
+      ++hits;
+    }
+    if (::testing::Test::HasFailure()) return hits;
+  }
+  return hits;
+}
+
+/// A free pixel of `m` picked at random.
+std::array<int, 2> free_pixel(const ObstacleBitmap& m, Rng& rng) {
+  for (;;) {
+    const int i = static_cast<int>(rng.next_u32() % static_cast<unsigned>(m.columns));
+    const int b = static_cast<int>(rng.next_u32() % static_cast<unsigned>(m.rows));
+    if (!m.at(i, b)) return {i, b};
+  }
+}
+
+TEST(PixelCaster, RandomRaysEqualThePixelWalkAndBruteForce) {
+  Rng rng(16, Stream::sensor);
+  int hits = 0;
+  for (int map = 0; map < 30; ++map) {
+    // Sparse and dense maps (long runs of free columns, and hits in the first few); a
+    // resolution that is not a power of two.
+    const int w = 20 + static_cast<int>(rng.next_u32() % 150);
+    const int h = 20 + static_cast<int>(rng.next_u32() % 150);
+    const double r = 0.05 + 0.1 * rng.uniform(0, 1);
+    const ObstacleBitmap m =
+        random_bitmap(rng, w, h, r, {rng.uniform(-20, 20), rng.uniform(-20, 20)},
+                      map % 2 == 0 ? rng.uniform(0.0, 0.01) : 0.1);
+    hits += expect_caster_equals_pixel_walk(
+        m, rng, 500,
+        [&] {
+          const auto [i, b] = free_pixel(m, rng);
+          return Vec2{m.x_edge(i) + rng.uniform(0, 1) * r, m.y_edge(b) + rng.uniform(0, 1) * r};
+        },
+        [&] { return direction(rng.uniform(0, 2 * kPi)); }, m.width());
+    if (HasFailure()) return;
+  }
+  EXPECT_GT(hits, 4000);
+  // And against every pixel square, on maps small enough for the brute force.
+  for (int map = 0; map < 10; ++map) {
+    const auto m = shared(random_bitmap(rng, 60, 50, 0.1, {-10, -10}, 0.005));
+    const PixelCaster caster(*m);
+    for (int q = 0; q < 300; ++q) {
+      const auto [i, b] = free_pixel(*m, rng);
+      const Vec2 o{m->x_edge(i) + rng.uniform(0, 1) * 0.1, m->y_edge(b) + rng.uniform(0, 1) * 0.1};
+      const Vec2 d = direction(rng.uniform(0, 2 * kPi));
+      const std::optional<double> t = caster.cast(o, d, {1 / d.x, 1 / d.y}, 1e9);
+      const double expected = brute_force_ray(*m, o, d);
+      // A miss is the exit from the extent.
+      ASSERT_NEAR(t.value_or(expected), expected, 1e-9) << "map " << map << " ray " << q;
+    }
+  }
+}
+
+/// Rays that meet the column walk's boundaries exactly: from pixel corners and from points on
+/// pixel edges, along pixel edge lines, at 45° (where x and y are equally major) and at slopes 2
+/// and 1/2 through lattice corners (a dyadic resolution and origin make every crossing time
+/// exact, so the ties the pixel walk resolves at corners occur, in columns and in rows).
+TEST(PixelCaster, RaysAlongEdgesAndThroughCornersEqualThePixelWalk) {
+  Rng rng(17, Stream::sensor);
+  const double s = std::sqrt(0.2);  // (2, 1)·s is a unit vector whose 1/x is exactly 1/(2y)
+  const double h = std::sqrt(0.5);
+  const std::vector<Vec2> dirs = {{1, 0},     {-1, 0},     {0, 1},      {0, -1},
+                                  {h, h},     {-h, h},     {h, -h},     {-h, -h},
+                                  {2 * s, s}, {-2 * s, s}, {2 * s, -s}, {-2 * s, -s},
+                                  {s, 2 * s}, {-s, 2 * s}, {s, -2 * s}, {-s, -2 * s}};
+  int hits = 0;
+  for (int map = 0; map < 30; ++map) {
+    const int w = 10 + static_cast<int>(rng.next_u32() % 120);
+    const int hh = 10 + static_cast<int>(rng.next_u32() % 120);
+    const ObstacleBitmap m =
+        random_bitmap(rng, w, hh, 0.25, {-16, 8}, map % 3 == 0 ? 0.0 : rng.uniform(0.0, 0.02));
+    std::size_t next_dir = 0;
+    hits += expect_caster_equals_pixel_walk(
+        m, rng, 800,
+        [&] {
+          // A free pixel's lower-left corner, a point on its bottom or left edge, or its centre.
+          const auto [i, b] = free_pixel(m, rng);
+          const int kind = static_cast<int>(rng.next_u32() % 4);
+          return Vec2{m.x_edge(i) + (kind == 2   ? 0.125
+                                     : kind == 3 ? 0.125
+                                                 : 0.0),
+                      m.y_edge(b) + (kind == 1   ? 0.0625
+                                     : kind == 3 ? 0.125
+                                                 : 0.0)};
+        },
+        [&] { return dirs[next_dir++ % dirs.size()]; }, m.width());
+    if (HasFailure()) return;
+  }
+  EXPECT_GT(hits, 7000);
+}
+
+/// Pixels tiny against the coordinates: the summed position's drift bound grows to a tenth of a
+/// pixel, and the column walk must still agree wherever it does not defer to the pixel walk.
+TEST(PixelCaster, EqualsThePixelWalkWhenPixelsAreTinyAgainstTheCoordinates) {
+  Rng rng(18, Stream::sensor);
+  const ObstacleBitmap m = random_bitmap(rng, 80, 80, 1e-7, {1e6, -1e6}, 0.01);
+  expect_caster_equals_pixel_walk(
+      m, rng, 500,
+      [&] {
+        const auto [i, b] = free_pixel(m, rng);
+        return Vec2{m.x_edge(i) + rng.uniform(0, 1) * 1e-7, m.y_edge(b) + rng.uniform(0, 1) * 1e-7};
+      },
+      [&] { return direction(rng.uniform(0, 2 * kPi)); });
+}
+
+/// One-pixel-wide maps, and maps longer than the walk's sums are summed over usually.
+TEST(PixelCaster, EqualsThePixelWalkOnStripsAndLongMaps) {
+  Rng rng(19, Stream::sensor);
+  for (const auto [w, h] :
+       {std::array<int, 2>{1, 300}, {300, 1}, {2, 3000}, {3000, 2}, {2000, 40}}) {
+    const ObstacleBitmap m = random_bitmap(rng, w, h, 0.05, {-7.3, 2.1}, 0.002);
+    expect_caster_equals_pixel_walk(
+        m, rng, 2000,
+        [&] {
+          const auto [i, b] = free_pixel(m, rng);
+          return Vec2{m.x_edge(i) + rng.uniform(0, 1) * 0.05,
+                      m.y_edge(b) + rng.uniform(0, 1) * 0.05};
+        },
+        [&] { return direction(rng.uniform(0, 2 * kPi)); }, m.width());
+    if (HasFailure()) return;
+  }
+}
+
 TEST(MapEnvironment, CollisionsEqualBruteForceOverEveryPixel) {
   Rng rng(13, Stream::motion);
   int collisions = 0, free = 0;
