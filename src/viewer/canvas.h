@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -38,9 +40,32 @@ inline constexpr Rgba kAccuracy{230, 110, 20, 255};
 /// [0, 1].
 Rgba probability_shade(double p);
 
-/// What the scene draws on: the core's draw interface (core/draw/draw.h), which the viewer's
-/// ImGui canvas implements and tests record.
-using Canvas = DebugDraw;
+/// Side of the largest map tile in pixels: within the texture size every OpenGL 3.3 driver
+/// supports.
+inline constexpr int kMapTileSide = 4096;
+
+/// Part of a map world's obstacle pixels as an image, for the viewer to upload as a texture
+/// once: at most kMapTileSide × kMapTileSide pixels and the world rectangle they cover, in the
+/// map's frame.
+struct MapTile {
+  int columns = 0;
+  int rows = 0;
+  Vec2 lo;  ///< The world rectangle's lower-left corner.
+  Vec2 hi;  ///< Its upper-right corner.
+  /// columns · rows RGBA pixels, top row first as an image is stored: opaque white on an
+  /// obstacle pixel, transparent elsewhere.
+  std::vector<std::uint8_t> rgba;
+};
+
+/// What the scene draws on: the core's draw interface (core/draw/draw.h), which the strategies
+/// draw their overlays through, and a map's tiles. The viewer's ImGui canvas implements it and
+/// tests record it (recording_canvas.h).
+class Canvas : public DebugDraw {
+ public:
+  /// Map tile `index` (of SceneCache::map_tiles) stretched over its world rectangle, its white
+  /// drawn in `colour`, each of its pixels a sharp-edged square however far it is zoomed.
+  virtual void map_tile(std::size_t index, const MapTile& tile, Rgba colour) = 0;
+};
 
 /// Splits a simple polygon (either orientation, ≥ 3 vertices) into triangles by ear clipping,
 /// O(n²). The triangles cover the polygon exactly: their areas sum to its area.

@@ -74,35 +74,26 @@ SceneCache::SceneCache(const Environment& env) {
   for (const Polygon& p : env.obstacles()) triangles.push_back(triangulate(p.vertices));
   const ObstacleBitmap* map = env.map();
   if (map == nullptr) return;
-  // Runs [i0, i1) of each row b; a run open since row b0 grows upwards while the next row has
-  // exactly the same run.
-  struct Run {
-    int i0, i1, b0;
-  };
-  std::vector<Run> open, next;
-  const auto close = [&](const Run& r, int b_end) {
-    map_rects.push_back(
-        {Vec2{map->x_edge(r.i0), map->y_edge(r.b0)}, Vec2{map->x_edge(r.i1), map->y_edge(b_end)}});
-  };
-  for (int b = 0; b <= map->rows; ++b) {
-    next.clear();
-    std::size_t k = 0;
-    for (int i = 0; b < map->rows && i < map->columns;) {
-      if (!map->at(i, b)) {
-        ++i;
-        continue;
+  for (int b0 = 0; b0 < map->rows; b0 += kMapTileSide) {
+    for (int i0 = 0; i0 < map->columns; i0 += kMapTileSide) {
+      MapTile tile;
+      tile.columns = std::min(kMapTileSide, map->columns - i0);
+      tile.rows = std::min(kMapTileSide, map->rows - b0);
+      tile.lo = {map->x_edge(i0), map->y_edge(b0)};
+      tile.hi = {map->x_edge(i0 + tile.columns), map->y_edge(b0 + tile.rows)};
+      tile.rgba.resize(4 * static_cast<std::size_t>(tile.columns) *
+                       static_cast<std::size_t>(tile.rows));
+      std::uint8_t* out = tile.rgba.data();
+      // Image row y (from the top) is bitmap row b0 + rows − 1 − y.
+      for (int y = 0; y < tile.rows; ++y) {
+        for (int x = 0; x < tile.columns; ++x, out += 4) {
+          const std::uint8_t on = map->at(i0 + x, b0 + tile.rows - 1 - y) ? 255 : 0;
+          out[0] = out[1] = out[2] = 255;
+          out[3] = on;
+        }
       }
-      const int i0 = i;
-      while (i < map->columns && map->at(i, b)) ++i;
-      while (k < open.size() && open[k].i0 < i0) close(open[k++], b);
-      if (k < open.size() && open[k].i0 == i0 && open[k].i1 == i) {
-        next.push_back(open[k++]);
-      } else {
-        next.push_back({i0, i, b});
-      }
+      map_tiles.push_back(std::move(tile));
     }
-    while (k < open.size()) close(open[k++], b);
-    std::swap(open, next);
   }
 }
 
@@ -138,7 +129,9 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
   if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::map);
 
   if (on.on(Overlay::obstacles)) {
-    for (const auto& r : cache.map_rects) canvas.fill_rect(r[0], r[1], palette::kObstacle);
+    for (std::size_t k = 0; k < cache.map_tiles.size(); ++k) {
+      canvas.map_tile(k, cache.map_tiles[k], palette::kObstacle);
+    }
   }
   const auto obstacles = env.obstacles();
   for (std::size_t k = 0; k < obstacles.size(); ++k) {

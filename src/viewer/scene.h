@@ -14,9 +14,9 @@ namespace scout::viewer {
 struct SceneCache {
   /// Per obstacle (Environment::obstacles() order), its triangles.
   std::vector<std::vector<std::array<Vec2, 3>>> triangles;
-  /// A map world's obstacle pixels as rectangles [lo, hi]: each row's runs, merged with the
-  /// identical runs of the rows above (empty in a polygon world).
-  std::vector<std::array<Vec2, 2>> map_rects;
+  /// A map world's obstacle pixels as images, the bitmap cut into tiles of at most
+  /// kMapTileSide pixels a side, left to right and bottom to top (empty in a polygon world).
+  std::vector<MapTile> map_tiles;
   explicit SceneCache(const Environment& env);
 };
 

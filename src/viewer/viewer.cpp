@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -38,13 +39,49 @@ ImU32 to_imgui(Rgba c) {
   return IM_COL32(c.r, c.g, c.b, c.a);
 }
 
+/// The OpenGL textures of a scene's map tiles, each uploaded when first drawn; deleted with this
+/// object, which must go before the window's context does.
+class MapTextures {
+ public:
+  MapTextures() = default;
+  MapTextures(const MapTextures&) = delete;
+  MapTextures& operator=(const MapTextures&) = delete;
+  ~MapTextures() {
+    if (!ids_.empty()) glDeleteTextures(static_cast<GLsizei>(ids_.size()), ids_.data());
+  }
+
+  /// The texture of tile `index`. Sampled nearest when magnified, so each map pixel stays a
+  /// sharp square; linearly when minified, so a one-pixel wall fades rather than vanishes.
+  GLuint get(std::size_t index, const MapTile& tile) {
+    if (index >= ids_.size()) ids_.resize(index + 1, 0);
+    if (ids_[index] == 0) {
+      glGenTextures(1, &ids_[index]);
+      glBindTexture(GL_TEXTURE_2D, ids_[index]);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, tile.columns, tile.rows, 0, GL_RGBA,
+                   GL_UNSIGNED_BYTE, tile.rgba.data());
+    }
+    return ids_[index];
+  }
+
+ private:
+  std::vector<GLuint> ids_;
+};
+
 /// The Canvas on an ImGui draw list, through a world→pixel map.
 class ImGuiCanvas final : public Canvas {
  public:
-  /// Draws on `list` through `map` into a display of width × height pixels.
-  ImGuiCanvas(ImDrawList* list, const WorldToPixel& map, int width, int height)
+  /// Draws on `list` through `map` into a display of width × height pixels, map tiles with
+  /// `textures`.
+  ImGuiCanvas(ImDrawList* list, const WorldToPixel& map, int width, int height,
+              MapTextures& textures)
       : list_(list),
         map_(map),
+        textures_(textures),
         width_(width),
         height_(height),
         dotted_(static_cast<std::size_t>(std::max(width, 0)) *
@@ -114,10 +151,20 @@ class ImGuiCanvas final : public Canvas {
                          to_imgui(palette::kLabelBox), 3.0f);
     list_->AddText(lo, to_imgui(colour), s.data(), s.data() + s.size());
   }
+  void map_tile(std::size_t index, const MapTile& tile, Rgba colour) override {
+    // The image's top row at the tile's top edge: the image is stored top row first.
+    const Vec2 a = map_.to_pixel({tile.lo.x, tile.hi.y}), b = map_.to_pixel({tile.hi.x, tile.lo.y});
+    const auto texture = static_cast<std::intptr_t>(textures_.get(index, tile));
+    list_->AddImage(reinterpret_cast<ImTextureID>(texture),
+                    ImVec2(static_cast<float>(a.x), static_cast<float>(a.y)),
+                    ImVec2(static_cast<float>(b.x), static_cast<float>(b.y)), ImVec2(0, 0),
+                    ImVec2(1, 1), to_imgui(colour));
+  }
 
  private:
   ImDrawList* list_;
   const WorldToPixel& map_;
+  MapTextures& textures_;
   int width_, height_;
   std::vector<bool> dotted_;  ///< Pixels holding a small square already this frame.
   std::vector<ImVec2> buffer_;
@@ -438,6 +485,7 @@ int run_viewer(const ViewerOptions& options) {
                         world_w, world_h, lower_left);
   SimController& controller = session.controller();
   const SceneCache cache(*env);
+  MapTextures map_textures;  // after the window: deleted while its context still exists
   PanelPlacer debug_panel(10, false, 0, true), graph_panel(10, true, kGraphHeight, false);
   int screenshots = 0;
   controller.set_speed(options.speed);
@@ -507,7 +555,7 @@ int run_viewer(const ViewerOptions& options) {
     bg->AddRectFilled(v0, v1, to_imgui(palette::kBackground));
     const WorldToPixel map(viewport, world_w, world_h, session.camera(), lower_left);
     ImGuiCanvas canvas(bg, map, static_cast<int>(io.DisplaySize.x),
-                       static_cast<int>(io.DisplaySize.y));
+                       static_cast<int>(io.DisplaySize.y), map_textures);
     draw_world(controller, session.overlays(), cache, canvas);
     bg->PopClipRect();
     const PixelRect robot = robot_box(controller.sim(), map);
