@@ -76,4 +76,39 @@ std::string source_path(const std::string& relative) {
   return std::string(SCOUT_SOURCE_DIR) + "/" + relative;
 }
 
+std::string write_frame_map(const TempDir& dir) {
+  std::string pgm = "P5\n20 20\n255\n";
+  for (int j = 0; j < 20; ++j) {
+    for (int i = 0; i < 20; ++i) {
+      const bool obstacle = (j == 0 && i == 3) || (j == 12 && i == 15);
+      pgm += obstacle ? '\0' : static_cast<char>(254);
+    }
+  }
+  write_file(dir.file("frame.pgm"), pgm);
+  write_file(dir.file("frame.yaml"),
+             "image: frame.pgm\nresolution: 1.0\norigin: [-10.0, -10.0, 0.0]\nnegate: 0\n"
+             "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  write_file(dir.file("frame.xml"), R"(<?xml version="1.0" encoding="UTF-8"?>
+<root>
+  <tests>1</tests>
+  <environment file="frame.yaml" start="0 0 0"/>
+  <robot width="0.5" height="0.5">
+    <moveRate>1</moveRate>
+    <turnRate>90</turnRate>
+    <lidarRate>90</lidarRate>
+    <noise>0.01</noise>
+  </robot>
+  <behaviour>
+    <grid><startGran>1</startGran><minGran>0.25</minGran><split>0.5</split></grid>
+    <strategy>random-walk</strategy>
+  </behaviour>
+  <display width="400" height="400">
+    <default><robotV/><obstaclesV/></default>
+    <runtime>20</runtime>
+  </display>
+</root>
+)");
+  return dir.file("frame.xml");
+}
+
 }  // namespace scout::testing

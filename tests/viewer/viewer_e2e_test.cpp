@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -265,6 +266,53 @@ TEST_F(ViewerE2E, ScreenshotShowsObstaclesAndRobotWhereTheSimulationSaysTheyAre)
   EXPECT_GT(n.beacon, 100);
   EXPECT_GT(n.obstacle, 500);
   EXPECT_GT(n.background, 10000);
+}
+
+TEST_F(ViewerE2E, AMapIsDrawnRightSideUpInItsOwnFrame) {
+  // The frame map (tests/support.h): origin (−10, −10), two obstacle pixels whose world squares
+  // are computed here from the image layout. Every point of a lattice at least 3 screen pixels
+  // from their edges shows the obstacle colour inside them and the background elsewhere, through
+  // the viewer's world→pixel map from the map's origin: a map drawn upside down, mirrored or at
+  // (0, 0) fails.
+  const std::string config = testing::write_frame_map(dir_);
+  const Image img = shoot(config, 1, "obstacles");
+  if (skipped_) GTEST_SKIP() << "no OpenGL 3.3 context";
+  ASSERT_EQ(img.width, 400);
+  ASSERT_EQ(img.height, 400);
+  const WorldToPixel map(fit_aspect(img.width, img.height, 20, 20), 20, 20, Camera{}, {-10, -10});
+  const std::vector<std::array<Vec2, 2>> squares = {{Vec2{-7, 9}, Vec2{-6, 10}},
+                                                    {Vec2{5, -3}, Vec2{6, -2}}};
+  const double margin = 3.0 / map.scale();
+  std::array<int, 2> inside = {0, 0};
+  int outside = 0;
+  for (double y = -9.95; y < 10; y += 0.1) {
+    for (double x = -9.95; x < 10; x += 0.1) {
+      int in = -1;
+      bool near_edge = false;
+      for (std::size_t k = 0; k < squares.size(); ++k) {
+        const auto& [lo, hi] = squares[k];
+        const bool in_grown =
+            x > lo.x - margin && x < hi.x + margin && y > lo.y - margin && y < hi.y + margin;
+        const bool in_shrunk =
+            x > lo.x + margin && x < hi.x - margin && y > lo.y + margin && y < hi.y - margin;
+        if (in_shrunk) in = static_cast<int>(k);
+        near_edge |= in_grown && !in_shrunk;
+      }
+      if (near_edge) continue;
+      const Vec2 px = map.to_pixel({x, y});
+      const Rgba got =
+          img.at(static_cast<int>(std::floor(px.x)), static_cast<int>(std::floor(px.y)));
+      const Rgba want = in >= 0 ? palette::kObstacle : palette::kBackground;
+      ASSERT_TRUE(close_to(got, want))
+          << "world (" << x << ", " << y << ") pixel (" << px.x << ", " << px.y << "): got "
+          << int(got.r) << "," << int(got.g) << "," << int(got.b);
+      ++(in >= 0 ? inside[static_cast<std::size_t>(in)] : outside);
+    }
+  }
+  // Each square's 0.7-unit core holds 7 × 7 lattice points.
+  EXPECT_EQ(inside[0], 49);
+  EXPECT_EQ(inside[1], 49);
+  EXPECT_GT(outside, 30000);
 }
 
 TEST_F(ViewerE2E, TogglingAnOverlayOffChangesTheImageOnlyWhereItWas) {
