@@ -4,7 +4,8 @@
 //   BM_MapIndex       the environment build alone
 //   BM_MapRayCast/0   the map's traced outline in an EdgeGrid (the design not chosen): rays/s
 //   BM_MapRayCast/1   Environment::cast: walls, polygons, and a walk over the bitmap's pixels
-//                     (pixel_ray, the design chosen): rays/s
+//                     column by column (PixelCaster, the design chosen): rays/s
+//   BM_MapRayCast/2   pixel_ray alone, the pixel walk PixelCaster returns the numbers of: rays/s
 //   BM_MapCollision   footprint checks/s
 //   BM_MapRun         a 120 s random-walk run with two beacons: x_realtime
 #include <benchmark/benchmark.h>
@@ -183,24 +184,30 @@ void BM_MapRayCast(benchmark::State& state) {
     const auto hit = env->cast(origins[k], dirs[k]);
     disagree += !a || !hit || (std::abs(hit->distance - a->distance) > 1e-9 && !hit->beacon);
   }
-  const bool dda = state.range(0) == 1;
-  state.SetLabel(
-      std::string(dda ? "Environment::cast, pixel walk" : "outline edge grid") +
-      (dda ? std::string() : ", " + std::to_string(outline.stored_edges()) + " stored edges") +
-      ", " + std::to_string(disagree) + " disagreements in 4096");
+  const int design = static_cast<int>(state.range(0));
+  static const char* const kNames[] = {"outline edge grid", "Environment::cast, column walk",
+                                       "pixel_ray, pixel walk"};
+  state.SetLabel(std::string(kNames[design]) +
+                 (design == 0 ? ", " + std::to_string(outline.stored_edges()) + " stored edges"
+                              : std::string()) +
+                 ", " + std::to_string(disagree) + " disagreements in 4096");
   std::size_t k = 0;
   double sum = 0;
   for (auto _ : state) {
     const Vec2 o = origins[k & 4095], d = dirs[(k * 7) & 4095];
-    const auto hit = dda ? env->cast(o, d) : outline.cast(o, d);
-    sum += hit ? hit->distance : 0.0;
+    if (design == 2) {
+      sum += pixel_ray(m, o, d, {1.0 / d.x, 1.0 / d.y}, 1e9).value_or(0.0);
+    } else {
+      const auto hit = design == 1 ? env->cast(o, d) : outline.cast(o, d);
+      sum += hit ? hit->distance : 0.0;
+    }
     ++k;
   }
   benchmark::DoNotOptimize(sum);
   state.counters["rays/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_MapRayCast)->DenseRange(0, 1)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_MapRayCast)->DenseRange(0, 2)->Unit(benchmark::kNanosecond);
 
 void BM_MapCollision(benchmark::State& state) {
   const auto env = map_environment();
