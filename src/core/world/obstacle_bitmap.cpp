@@ -162,10 +162,6 @@ bool PixelCollider::overlaps(std::span<const Vec2> convex, const Aabb& bounds) c
   return false;
 }
 
-}  // namespace scout
-
-namespace scout {
-
 PixelCaster::PixelCaster(const ObstacleBitmap& bitmap)
     : bitmap_(&bitmap),
       columns_(bitmap.columns),
@@ -234,8 +230,8 @@ std::optional<double> PixelCaster::cast(Vec2 o, Vec2 d, Vec2 inv, double t_stop)
   // Going up: the last k with k + 1 ≤ u_stop − 0.5, floor(u_stop − 1.5); going down, the last
   // k ≥ u_stop + 0.5: floor(u_stop + 0.5) + 1, one fewer when u_stop + 0.5 is a whole number.
   // Truncation is floor for the values shifted by 8, all positive.
-  const int last = su > 0 ? static_cast<int>(u_stop - 1.5 + 8.0) - 8
-                          : static_cast<int>(u_stop + 0.5 + 8.0) - 7;
+  const int last =
+      su > 0 ? static_cast<int>(u_stop - 1.5 + 8.0) - 8 : static_cast<int>(u_stop + 0.5 + 8.0) - 7;
   int columns_left = su > 0 ? last - u0 + 1 : u0 - last + 1;
   int k = u0, row = v0;
   const std::uint8_t* cell = cells_.data() + index(i0, b0);
@@ -243,12 +239,11 @@ std::optional<double> PixelCaster::cast(Vec2 o, Vec2 d, Vec2 inv, double t_stop)
   // row edge) the pixel walk decides from the start.
   const int first_dv = static_cast<int>(v) - 2 - v0;
   if (first_dv != 0 && first_dv != sv) columns_left = 0;
-  bool near = false;
   for (; columns_left > 0; --columns_left) {
     const int out_shifted = static_cast<int>(v);
     const double frac = v - static_cast<double>(out_shifted);
     const std::uint8_t* out = cell + (out_shifted - 2 - row) * per_v;
-    near = std::abs(frac - 0.5) > 0.5 - near_edge_;
+    const bool near = std::abs(frac - 0.5) > 0.5 - near_edge_;
     if ((*cell | *out) != 0 || near) {
       if (near) break;
       // The obstacle or the frame is in this column, which the ray enters at its first pixel
@@ -273,6 +268,7 @@ double PixelCaster::entry_time(Vec2 o, Vec2 inv, bool x_major, int k, int su, in
   const int edge = k + (su > 0 ? 0 : 1);
   return x_major ? (bitmap_->x_edge(edge) - o.x) * inv.x : (bitmap_->y_edge(edge) - o.y) * inv.y;
 }
+
 std::optional<double> PixelCaster::walk(Vec2 o, Vec2 d, Vec2 inv, double t_stop, int i, int b,
                                         double t) const {
   // pixel_ray's steps on the framed pixels, from pixel (i, b) entered at time t.
