@@ -148,8 +148,10 @@ void BM_Run(benchmark::State& state) {
   state.SetLabel(w.name + ", 120 s " + strategy.name);
   std::uint64_t seed = 1;
   double simulated = 0;
+  // The ground truth's grid built once, as a batch does (docs/truth.md, "Cost").
+  const auto truth = build_truth(*spec, *w.env);
   for (auto _ : state) {
-    Simulation sim(spec, w.env, seed++);
+    Simulation sim(spec, w.env, seed++, truth);
     while (!sim.finished()) sim.step();
     simulated += sim.metrics().sim_time;
     benchmark::DoNotOptimize(sim.metrics().path_length);

@@ -154,12 +154,24 @@ TruthGrid::TruthGrid(const Environment& env, Vec2 origin, double width, double h
 namespace {
 /// The bits of a block's mask (bit 8·row + column) in columns [c0, c1] and rows [r0, r1], all
 /// within 0..7.
+struct BlockMasks {
+  std::uint64_t columns[8][8] = {};  ///< Columns [c0, c1] in every row.
+  std::uint64_t rows[8][8] = {};     ///< Rows [r0, r1], every column.
+  constexpr BlockMasks() {
+    for (int lo = 0; lo < 8; ++lo) {
+      for (int hi = lo; hi < 8; ++hi) {
+        const std::uint64_t bits = ((std::uint64_t{2} << hi) - 1) & ~((std::uint64_t{1} << lo) - 1);
+        columns[lo][hi] = bits * 0x0101010101010101u;
+        rows[lo][hi] = (hi == 7 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * hi + 8)) - 1) &
+                       ~((std::uint64_t{1} << (8 * lo)) - 1);
+      }
+    }
+  }
+};
+constexpr BlockMasks kMasks;
+
 std::uint64_t block_mask(int c0, int c1, int r0, int r1) {
-  const std::uint64_t columns = ((std::uint64_t{2} << c1) - 1) & ~((std::uint64_t{1} << c0) - 1);
-  const std::uint64_t rows =
-      (r1 == 7 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * r1 + 8)) - 1) &
-      ~((std::uint64_t{1} << (8 * r0)) - 1);
-  return rows & (columns * 0x0101010101010101u);
+  return kMasks.columns[c0][c1] & kMasks.rows[r0][r1];
 }
 }  // namespace
 
@@ -176,6 +188,7 @@ void TruthGrid::reset_left() {
 
 std::size_t TruthGrid::take(std::size_t b, int c0, int c1, int r0, int r1) {
   const std::uint64_t taken = left_[b] & block_mask(c0, c1, r0, r1);
+  if (taken == 0) return 0;  // the usual case in explored space
   left_[b] &= ~taken;
   return static_cast<std::size_t>(std::popcount(taken));
 }
