@@ -15,8 +15,11 @@ option(SCOUT_TSAN "Build with ThreadSanitizer (for the batch runner's threads)" 
 option(SCOUT_BUILD_TESTS "Build the tests" ON)
 option(SCOUT_BUILD_BENCH "Build the benchmarks" ON)
 option(SCOUT_BUILD_VIEWER "Build the viewer (GLFW, OpenGL 3.3, Dear ImGui)" ON)
+option(SCOUT_BUILD_PYTHON "Build the Python module (pybind11, NumPy)" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The static libraries are linked into the Python module (a shared object) as well as the binary.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Flags shared by every Scout target. No FMA contraction and no fast-math: a seed must give the
 # same bits in Debug and Release (the golden-hash test checks it).
@@ -127,6 +130,9 @@ if(SCOUT_BUILD_VIEWER)
   add_subdirectory(src/viewer)
 endif()
 add_subdirectory(src/cli)
+if(SCOUT_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
 if(SCOUT_BUILD_TESTS)
   add_subdirectory(tests)
   if(SCOUT_BUILD_VIEWER)

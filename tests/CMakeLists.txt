@@ -6,6 +6,9 @@ scout_add_tests(scout_integration_tests SOURCES ${integration_tests} support.cpp
                 LIBS scout_io scout_eval nlohmann_json::nlohmann_json SQLite::SQLite3)
 add_dependencies(scout_integration_tests scout)
 add_subdirectory(slurm)
+if(SCOUT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The dependency rule itself (cmake/check_includes.cmake): a header of the grid that includes the
 # simulation is refused, naming the include; one within the grid's dependencies passes.

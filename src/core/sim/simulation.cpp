@@ -80,16 +80,17 @@ Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
   behaviour_.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(total_steps_, 1u << 16)));
 }
 
-const StepRecord& Simulation::step() {
+const StepRecord& Simulation::step(std::optional<Command> command) {
   const bool bumped = last_.motion.collided;
   StepRecord r;
   r.step = last_.step + 1;
   r.time = static_cast<double>(r.step) * dt_;
 
-  // 1. The strategy decides from its read-only view; the amount is clamped to one step's worth.
+  // 1. The strategy decides from its read-only view (unless the caller gave the command); the
+  // amount is clamped to one step's worth.
   const StrategyView view{spec_->robot, dt_,        last_.step,
                           bumped,       behaviour_, spec_->collision_threshold};
-  Command c = strategy_->decide(view, strategy_rng_);
+  Command c = command ? *command : strategy_->decide(view, strategy_rng_);
   const bool turn = c.kind == CommandKind::left || c.kind == CommandKind::right;
   const double cap = turn ? view.max_turn() : view.max_move();
   c.amount = std::isfinite(c.amount) ? std::clamp(c.amount, 0.0, cap) : 0.0;

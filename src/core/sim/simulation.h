@@ -50,8 +50,9 @@ class Simulation {
              std::uint64_t seed);
 
   /// Advances one step (docs/overview.md#the-step-loop: decide, execute, detect, record) and
-  /// describes it.
-  const StepRecord& step();
+  /// describes it. Given a `command`, the robot executes that instead of the strategy's decision
+  /// (the strategy is not asked; its random stream is not drawn from).
+  const StepRecord& step(std::optional<Command> command = std::nullopt);
   /// Whether the test is over: the configured runtime simulated, or the robot stuck.
   bool finished() const { return metrics_.early_exit || last_.step >= total_steps_; }
 

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <charconv>
+#include <deque>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -20,18 +22,58 @@ const std::vector<StrategyInfo>& registry() {
   };
   return all;
 }
+
+/// Strategies added at run time, newest last; a deque so that entries never move.
+struct RuntimeStrategies {
+  std::mutex mutex;
+  std::deque<StrategyInfo> entries;
+};
+
+RuntimeStrategies& runtime_strategies() {
+  static RuntimeStrategies all;
+  return all;
+}
+
+const StrategyInfo* find_builtin(std::string_view key) {
+  int number = 0;
+  const auto [end, ec] = std::from_chars(key.data(), key.data() + key.size(), number);
+  const bool numeric = ec == std::errc() && end == key.data() + key.size() && number > 0;
+  for (const StrategyInfo& s : registry()) {
+    if (numeric ? s.number == number : s.name == key) return &s;
+  }
+  return nullptr;
+}
 }  // namespace
 
 std::span<const StrategyInfo> strategies() {
   return registry();
 }
 
+std::optional<std::string> register_strategy(StrategyInfo info) {
+  if (info.name.empty()) return "a strategy needs a name";
+  if (find_builtin(info.name) != nullptr) {
+    return "strategy " + info.name + " is built in and cannot be replaced";
+  }
+  if (info.number != 0) return "only built-in strategies have numeric aliases";
+  if (!info.make) return "strategy " + info.name + " has no factory";
+  for (const StrategyParam& p : info.params) {
+    if (!(p.min <= p.default_value && p.default_value <= p.max)) {
+      return "strategy " + info.name + ": parameter " + p.name +
+             " needs min ≤ default ≤ max, all finite";
+    }
+  }
+  RuntimeStrategies& runtime = runtime_strategies();
+  const std::lock_guard lock(runtime.mutex);
+  runtime.entries.push_back(std::move(info));
+  return std::nullopt;
+}
+
 const StrategyInfo* find_strategy(std::string_view key) {
-  int number = 0;
-  const auto [end, ec] = std::from_chars(key.data(), key.data() + key.size(), number);
-  const bool numeric = ec == std::errc() && end == key.data() + key.size() && number > 0;
-  for (const StrategyInfo& s : registry()) {
-    if (numeric ? s.number == number : s.name == key) return &s;
+  if (const StrategyInfo* builtin = find_builtin(key)) return builtin;
+  RuntimeStrategies& runtime = runtime_strategies();
+  const std::lock_guard lock(runtime.mutex);
+  for (auto it = runtime.entries.rbegin(); it != runtime.entries.rend(); ++it) {
+    if (it->name == key) return &*it;
   }
   return nullptr;
 }
@@ -55,6 +97,13 @@ std::string strategy_names() {
     out += s.name;
     if (s.number > 0) out += " (" + std::to_string(s.number) + ")";
   }
+  RuntimeStrategies& runtime = runtime_strategies();
+  const std::lock_guard lock(runtime.mutex);
+  std::vector<std::string_view> names;
+  for (const StrategyInfo& s : runtime.entries) {
+    if (std::find(names.begin(), names.end(), s.name) == names.end()) names.push_back(s.name);
+  }
+  for (std::string_view name : names) out.append(", ").append(name);
   return out;
 }
 

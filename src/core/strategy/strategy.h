@@ -84,10 +84,17 @@ struct StrategyInfo {
   std::function<std::unique_ptr<Strategy>(const StrategyParams&)> make;
 };
 
-/// Every registered strategy, in registration order.
+/// Every built-in strategy, in registration order.
 std::span<const StrategyInfo> strategies();
 
-/// The strategy with this name or numeric alias, or nullptr.
+/// Adds a strategy at run time (the Python module's, docs/python.md): find_strategy finds it by
+/// name from then on; registering a name again replaces the earlier entry for later lookups
+/// (entries are never freed, so a pointer find_strategy returned stays valid). Returns what is
+/// wrong instead (an empty name, a built-in's name, a numeric alias, a default outside its
+/// bounds, no factory), or nullopt. Thread-safe.
+std::optional<std::string> register_strategy(StrategyInfo info);
+
+/// The built-in or run-time strategy with this name or numeric alias, or nullptr.
 const StrategyInfo* find_strategy(std::string_view name_or_number);
 
 /// The declared defaults of a strategy's parameters.
@@ -97,7 +104,8 @@ StrategyParams default_params(const StrategyInfo& info);
 /// give only some).
 StrategyParams resolve_params(const StrategyInfo& info, const StrategyParams& given);
 
-/// "wall-following (1), …, random-walk": every registered strategy, for messages.
+/// "wall-following (1), …, random-walk": every registered strategy (run-time ones last), for
+/// messages.
 std::string strategy_names();
 /// Every registered strategy's layers, each name once (the first declaration), in registration
 /// order: the strategy part of the viewer's overlays and of the config's <default> names.

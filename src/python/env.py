@@ -1,0 +1,235 @@
+# scout.ExplorationEnv: a Scout test as a Gymnasium environment (docs/python.md#explorationenv).
+# Compiled into the scout module and run in its namespace; it subclasses gymnasium.Env when
+# gymnasium is importable and otherwise offers the same reset/step API and space descriptions by
+# duck typing.
+
+import numpy as _np
+
+try:
+    import gymnasium as _gymnasium
+    from gymnasium import spaces as _gym_spaces
+except ImportError:
+    _gymnasium = None
+    _gym_spaces = None
+
+
+class Box:
+    """A box of float64 values in [low, high] (gymnasium.spaces.Box's fields)."""
+
+    def __init__(self, low, high, shape):
+        self.shape = tuple(shape)
+        self.dtype = _np.dtype(_np.float64)
+        self.low = _np.broadcast_to(_np.asarray(low, dtype=_np.float64), self.shape).copy()
+        self.high = _np.broadcast_to(_np.asarray(high, dtype=_np.float64), self.shape).copy()
+
+    def contains(self, x):
+        """Whether x is an array of this shape within the bounds."""
+        x = _np.asarray(x)
+        return (x.shape == self.shape and _np.issubdtype(x.dtype, _np.number)
+                and bool(_np.all(x >= self.low)) and bool(_np.all(x <= self.high)))
+
+    def sample(self, rng=None):
+        """A uniform sample (the bounds must be finite)."""
+        rng = _np.random.default_rng() if rng is None else rng
+        return rng.uniform(self.low, self.high)
+
+    def __repr__(self):
+        return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, float64)"
+
+
+class Discrete:
+    """The integers 0 … n − 1 (gymnasium.spaces.Discrete's fields)."""
+
+    def __init__(self, n):
+        self.n = n
+        self.shape = ()
+        self.dtype = _np.dtype(_np.int64)
+
+    def contains(self, x):
+        """Whether x is an integer in range."""
+        return isinstance(x, (int, _np.integer)) and not isinstance(x, bool) and 0 <= x < self.n
+
+    def sample(self, rng=None):
+        """A uniform sample."""
+        rng = _np.random.default_rng() if rng is None else rng
+        return int(rng.integers(self.n))
+
+    def __repr__(self):
+        return f"Discrete({self.n})"
+
+
+class Dict:
+    """Named sub-spaces (gymnasium.spaces.Dict's fields)."""
+
+    def __init__(self, spaces):
+        self.spaces = dict(spaces)
+
+    def __getitem__(self, key):
+        return self.spaces[key]
+
+    def contains(self, x):
+        """Whether x has exactly these keys, each in its space."""
+        return (isinstance(x, dict) and x.keys() == self.spaces.keys()
+                and all(s.contains(x[k]) for k, s in self.spaces.items()))
+
+    def __repr__(self):
+        return f"Dict({self.spaces!r})"
+
+
+def _box(low, high, shape):
+    if _gym_spaces is not None:
+        return _gym_spaces.Box(_np.broadcast_to(_np.asarray(low, _np.float64), shape).copy(),
+                               _np.broadcast_to(_np.asarray(high, _np.float64), shape).copy(),
+                               shape, _np.float64)
+    return Box(low, high, shape)
+
+
+def _discrete(n):
+    return _gym_spaces.Discrete(n) if _gym_spaces is not None else Discrete(n)
+
+
+def _dict(spaces):
+    return _gym_spaces.Dict(spaces) if _gym_spaces is not None else Dict(spaces)
+
+
+_Base = _gymnasium.Env if _gymnasium is not None else object
+
+#: The discrete actions, by index: a whole step's worth of each command.
+ACTIONS = ("forward", "backward", "left", "right")
+
+
+class ExplorationEnv(_Base):
+    """One Scout test per episode, the agent choosing each step's command.
+
+    action="discrete": Discrete(4), ACTIONS[a] for a whole step. action="continuous": Box(-1, 1,
+    (2,)) = (move, turn) as fractions of a step's maximum; the larger magnitude is executed
+    (move on a tie), positive forward / left. Observation: {"scan": the last step's beams as rows
+    (bearing °, range or -1 when nothing was measured, beacon 0/1), padded with (0, -1, 0) to
+    `scan_beams` rows; "belief": (x, y, θ°, σx², σy²)}. Reward: coverage gained this step (see
+    _coverage). terminated: the robot was declared stuck; truncated: the runtime is over.
+
+    Seeding follows Gymnasium: reset(seed=s) starts test 0 of base seed s; each later reset()
+    without a seed starts the next test index, so one seed fixes the whole sequence of episodes.
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, config, action="discrete", *, seed=None, runtime=None, set=None,
+                 scan_beams=1):
+        from scout import Config, load_config
+        self.config = config if isinstance(config, Config) else load_config(config)
+        if action not in ("discrete", "continuous"):
+            raise ValueError(f'action must be "discrete" or "continuous", got {action!r}')
+        if not isinstance(scan_beams, int) or isinstance(scan_beams, bool) or scan_beams < 1:
+            raise ValueError(f"scan_beams must be an integer ≥ 1, got {scan_beams!r}")
+        self.action_mode = action
+        self.scan_beams = scan_beams
+        self._runtime = runtime
+        self._set = set
+        self._base_seed = self.config.seed if seed is None else seed
+        self._test = -1
+        self._sim = None
+        self._coverage_before = 0.0
+        if action == "discrete":
+            self.action_space = _discrete(len(ACTIONS))
+        else:
+            self.action_space = _box(-1.0, 1.0, (2,))
+        scan_low = _np.tile(_np.array([0.0, -1.0, 0.0]), (scan_beams, 1))
+        scan_high = _np.tile(_np.array([360.0, _np.inf, 1.0]), (scan_beams, 1))
+        self.observation_space = _dict({
+            "scan": _box(scan_low, scan_high, (scan_beams, 3)),
+            "belief": _box(_np.array([-_np.inf, -_np.inf, 0.0, 0.0, 0.0]), _np.inf, (5,)),
+        })
+        # A Simulation now, so that a bad runtime or set is refused here rather than at reset().
+        self._new_simulation(0)
+
+    @property
+    def simulation(self):
+        """The episode's scout.Simulation (read it; stepping it directly bypasses the reward)."""
+        return self._sim
+
+    def _new_simulation(self, test):
+        from scout import Simulation
+        self._sim = Simulation(self.config, self._base_seed, test, runtime=self._runtime,
+                               set=self._set)
+        self._test = test
+        self._coverage_before = self._coverage()
+
+    def _coverage(self):
+        """The coverage the reward is the gain of: the one place that defines it. For now the
+        thesis grid's completeness (docs/python.md#explorationenv)."""
+        return self._sim.completeness
+
+    def _observation(self):
+        sim = self._sim
+        scan = _np.zeros((self.scan_beams, 3))
+        scan[:, 1] = -1.0
+        beams = sim.scan[: self.scan_beams]
+        scan[: len(beams)] = beams
+        _np.nan_to_num(scan[:, 1], copy=False, nan=-1.0)
+        belief = _np.empty(5)
+        belief[:3] = sim.belief
+        belief[3:] = sim.variance
+        return {"scan": scan, "belief": belief}
+
+    def _info(self):
+        sim = self._sim
+        return {"coverage": self._coverage_before, "time": sim.time, "test": self._test,
+                "seed": sim.seed, "collided": sim.collided}
+
+    def reset(self, *, seed=None, options=None):
+        """Starts an episode: (observation, info)."""
+        if _gymnasium is not None:
+            super().reset(seed=seed)
+        if seed is not None:
+            if isinstance(seed, bool) or not isinstance(seed, (int, _np.integer)) or seed < 0:
+                raise ValueError(f"seed must be an integer ≥ 0, got {seed!r}")
+            self._base_seed = int(seed)
+            test = 0
+        else:
+            test = self._test + 1 if self._sim is not None and self._sim.steps > 0 else \
+                max(self._test, 0)
+        self._new_simulation(test)
+        return self._observation(), self._info()
+
+    def _command(self, action):
+        if self.action_mode == "discrete":
+            if isinstance(action, _np.ndarray) and action.shape == ():
+                action = action.item()
+            if (isinstance(action, bool) or not isinstance(action, (int, _np.integer))
+                    or not 0 <= action < len(ACTIONS)):
+                raise ValueError(
+                    f"action must be an integer from 0 to {len(ACTIONS) - 1} "
+                    f"({', '.join(ACTIONS)}), got {action!r}")
+            return ACTIONS[int(action)]
+        a = _np.asarray(action, dtype=_np.float64) if not isinstance(action, (str, bytes)) else None
+        if a is None or a.shape != (2,) or not _np.all(_np.isfinite(a)) or _np.any(_np.abs(a) > 1.0):
+            raise ValueError(
+                f"action must be 2 finite numbers (move, turn) in [-1, 1], got {action!r}")
+        move, turn = float(a[0]), float(a[1])
+        if abs(turn) > abs(move):
+            return ("left" if turn > 0 else "right", abs(turn) * self._sim.max_turn)
+        if move == 0.0:
+            return ("none", 0.0)
+        return ("forward" if move > 0 else "backward", abs(move) * self._sim.max_move)
+
+    def step(self, action):
+        """One step: (observation, reward, terminated, truncated, info)."""
+        if self._sim.finished:
+            raise RuntimeError("the episode is over: call reset()")
+        command = self._command(action)
+        self._sim.step(command)
+        coverage = self._coverage()
+        reward = coverage - self._coverage_before
+        self._coverage_before = coverage
+        terminated = self._sim.early_exit
+        truncated = self._sim.finished and not terminated
+        return self._observation(), reward, terminated, truncated, self._info()
+
+    def render(self):
+        """Scout renders in its viewer (scout view); nothing here."""
+        return None
+
+    def close(self):
+        """Releases the episode's simulation."""
+        self._sim = None
