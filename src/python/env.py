@@ -127,7 +127,8 @@ class ExplorationEnv(_Base):
         self._runtime = runtime
         self._set = set
         self._base_seed = self.config.seed if seed is None else seed
-        self._test = -1
+        self._test = 0
+        self._next_test = 0
         self._sim = None
         self._coverage_before = 0.0
         if action == "discrete":
@@ -185,11 +186,9 @@ class ExplorationEnv(_Base):
             if isinstance(seed, bool) or not isinstance(seed, (int, _np.integer)) or seed < 0:
                 raise ValueError(f"seed must be an integer ≥ 0, got {seed!r}")
             self._base_seed = int(seed)
-            test = 0
-        else:
-            test = self._test + 1 if self._sim is not None and self._sim.steps > 0 else \
-                max(self._test, 0)
-        self._new_simulation(test)
+            self._next_test = 0
+        self._new_simulation(self._next_test)
+        self._next_test += 1
         return self._observation(), self._info()
 
     def _command(self, action):

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <deque>
 #include <mutex>
 #include <string>
@@ -57,7 +58,8 @@ std::optional<std::string> register_strategy(StrategyInfo info) {
   if (info.number != 0) return "only built-in strategies have numeric aliases";
   if (!info.make) return "strategy " + info.name + " has no factory";
   for (const StrategyParam& p : info.params) {
-    if (!(p.min <= p.default_value && p.default_value <= p.max)) {
+    const bool finite = std::isfinite(p.min) && std::isfinite(p.max);
+    if (!finite || !(p.min <= p.default_value && p.default_value <= p.max)) {
       return "strategy " + info.name + ": parameter " + p.name +
              " needs min ≤ default ≤ max, all finite";
     }

@@ -1,0 +1,135 @@
+"""ExplorationEnv: the Gymnasium reset/step API over a Simulation."""
+
+import math
+
+import numpy as np
+import pytest
+
+import scout
+from conftest import CONFIGS
+
+
+def episode(env, actions, seed=None):
+    """Runs one episode from reset(seed) with actions(k): observations, rewards, info."""
+    obs, info = env.reset(seed=seed)
+    observations, rewards = [obs], []
+    k = 0
+    while True:
+        obs, reward, terminated, truncated, info = env.step(actions(k))
+        observations.append(obs)
+        rewards.append(reward)
+        k += 1
+        if terminated or truncated:
+            return observations, rewards, info, terminated, truncated
+
+
+def cycle(k):
+    return [0, 0, 0, 2, 0, 0, 3, 1][k % 8]
+
+
+def test_reset_with_a_seed_is_reproducible():
+    env = scout.ExplorationEnv(str(CONFIGS / "example.xml"), runtime=10)
+    a = episode(env, cycle, seed=11)
+    b = episode(env, cycle, seed=11)
+    assert a[1] == b[1]
+    assert all(np.array_equal(x["scan"], y["scan"]) and np.array_equal(x["belief"], y["belief"])
+               for x, y in zip(a[0], b[0]))
+    c = episode(env, cycle, seed=12)
+    assert c[1] != a[1]
+
+
+def test_later_resets_run_the_next_tests():
+    env = scout.ExplorationEnv(str(CONFIGS / "example.xml"), runtime=2)
+    _, first = env.reset(seed=3)
+    assert first["test"] == 0
+    episode(env, cycle, seed=3)
+    _, second = env.reset()
+    assert second["test"] == 1
+    # The same as a Simulation of that test driven by the same commands.
+    sim = scout.Simulation(scout.load_config(str(CONFIGS / "example.xml")), seed=3, test=1,
+                           runtime=2)
+    assert second["seed"] == sim.seed
+
+
+def test_summed_reward_is_the_final_coverage():
+    env = scout.ExplorationEnv(str(CONFIGS / "example.xml"), runtime=30)
+    observations, rewards, info, terminated, truncated = episode(env, cycle, seed=5)
+    final = env.simulation.completeness
+    assert final > 0
+    # The rewards are differences of the coverage, which starts at 0: their sum telescopes to
+    # the final coverage up to the rounding of each difference (len(rewards) · 2⁻⁵² relative).
+    assert math.fsum(rewards) == pytest.approx(final, rel=len(rewards) * 2.0**-52, abs=0)
+    assert info["coverage"] == final
+    assert terminated != truncated
+    assert truncated == (not env.simulation.early_exit)
+
+
+def test_the_agent_drives_the_simulation():
+    config = scout.load_config(str(CONFIGS / "cluttered.xml"))
+    env = scout.ExplorationEnv(config, runtime=5)
+    env.reset(seed=8)
+    sim = scout.Simulation(config, seed=8, runtime=5)
+    for k in range(100):
+        obs, *_ = env.step(cycle(k))
+        sim.step(scout.ACTIONS[cycle(k)])
+        assert np.array_equal(obs["belief"][:3], sim.belief)
+        assert np.array_equal(obs["belief"][3:], sim.variance)
+        expected = sim.scan.copy()
+        expected[np.isnan(expected[:, 1]), 1] = -1.0
+        assert np.array_equal(obs["scan"], expected)
+
+
+def test_continuous_actions():
+    config = scout.load_config(str(CONFIGS / "example.xml"))
+    env = scout.ExplorationEnv(config, action="continuous", runtime=5)
+    env.reset(seed=2)
+    sim = scout.Simulation(config, seed=2, runtime=5)
+    for action, command in [((1.0, 0.0), ("forward", sim.max_move)),
+                            ((-0.5, 0.25), ("backward", 0.5 * sim.max_move)),
+                            ((0.1, 0.5), ("left", 0.5 * sim.max_turn)),
+                            ((0.0, -1.0), ("right", sim.max_turn)),
+                            ((0.0, 0.0), ("none", 0.0))]:
+        obs, *_ = env.step(np.array(action))
+        sim.step(command)
+        assert np.array_equal(obs["belief"][:3], sim.belief), action
+    assert env.action_space.shape == (2,)
+
+
+@pytest.mark.parametrize("action", [4, -1, 1.5, "forward", None, True, np.array([1, 2])])
+def test_bad_discrete_actions_are_refused(action):
+    env = scout.ExplorationEnv(str(CONFIGS / "example.xml"), runtime=5)
+    env.reset(seed=1)
+    with pytest.raises(ValueError, match="action must be an integer from 0 to 3"):
+        env.step(action)
+    assert env.simulation.steps == 0
+
+
+@pytest.mark.parametrize("action", [(2.0, 0.0), (0.0, float("nan")), (1.0,), "left", 3,
+                                    (0.5, 0.5, 0.5)])
+def test_bad_continuous_actions_are_refused(action):
+    env = scout.ExplorationEnv(str(CONFIGS / "example.xml"), action="continuous", runtime=5)
+    env.reset(seed=1)
+    with pytest.raises(ValueError, match=r"action must be 2 finite numbers \(move, turn\)"):
+        env.step(action)
+    assert env.simulation.steps == 0
+
+
+def test_spaces_describe_the_observations():
+    env = scout.ExplorationEnv(str(CONFIGS / "example.xml"), runtime=3)
+    obs, _ = env.reset(seed=4)
+    assert env.observation_space.contains(obs)
+    assert env.action_space.n == 4
+    for k in range(60):
+        obs, *_ = env.step(cycle(k))
+        assert env.observation_space.contains(obs)
+        assert env.action_space.contains(cycle(k))
+    assert not env.action_space.contains(4)
+
+
+def test_bad_constructor_arguments():
+    with pytest.raises(ValueError, match="action must be"):
+        scout.ExplorationEnv(str(CONFIGS / "example.xml"), action="joystick")
+    with pytest.raises(scout.InputError):
+        scout.ExplorationEnv(str(CONFIGS / "example.xml"), set={"robot.noise": -2})
+    with pytest.raises(scout.InputError):
+        scout.ExplorationEnv(str(CONFIGS / "missing.xml"))
