@@ -162,21 +162,12 @@ class ExplorationEnv(_Base):
         return self._sim.completeness
 
     def _observation(self):
-        sim = self._sim
-        scan = _np.zeros((self.scan_beams, 3))
-        scan[:, 1] = -1.0
-        beams = sim.scan[: self.scan_beams]
-        scan[: len(beams)] = beams
-        _np.nan_to_num(scan[:, 1], copy=False, nan=-1.0)
-        belief = _np.empty(5)
-        belief[:3] = sim.belief
-        belief[3:] = sim.variance
+        scan, belief = self._sim._observation(self.scan_beams)
         return {"scan": scan, "belief": belief}
 
     def _info(self):
         sim = self._sim
-        return {"coverage": self._coverage_before, "time": sim.time, "test": self._test,
-                "seed": sim.seed, "collided": sim.collided}
+        return {"coverage": self._coverage_before, "time": sim.time, "collided": sim.collided}
 
     def reset(self, *, seed=None, options=None):
         """Starts an episode: (observation, info)."""
@@ -189,10 +180,14 @@ class ExplorationEnv(_Base):
             self._next_test = 0
         self._new_simulation(self._next_test)
         self._next_test += 1
-        return self._observation(), self._info()
+        info = self._info()
+        info.update(test=self._test, seed=self._sim.seed)
+        return self._observation(), info
 
     def _command(self, action):
         if self.action_mode == "discrete":
+            if type(action) is int and 0 <= action < len(ACTIONS):
+                return ACTIONS[action]
             if isinstance(action, _np.ndarray) and action.shape == ():
                 action = action.item()
             if (isinstance(action, bool) or not isinstance(action, (int, _np.integer))
@@ -214,16 +209,18 @@ class ExplorationEnv(_Base):
 
     def step(self, action):
         """One step: (observation, reward, terminated, truncated, info)."""
-        if self._sim.finished:
+        sim = self._sim
+        if sim.finished:
             raise RuntimeError("the episode is over: call reset()")
-        command = self._command(action)
-        self._sim.step(command)
+        sim.step(self._command(action))
         coverage = self._coverage()
         reward = coverage - self._coverage_before
         self._coverage_before = coverage
-        terminated = self._sim.early_exit
-        truncated = self._sim.finished and not terminated
-        return self._observation(), reward, terminated, truncated, self._info()
+        terminated = sim.early_exit
+        truncated = not terminated and sim.finished
+        scan, belief = sim._observation(self.scan_beams)
+        info = {"coverage": coverage, "time": sim.time, "collided": sim.collided}
+        return {"scan": scan, "belief": belief}, reward, terminated, truncated, info
 
     def render(self):
         """Scout renders in its viewer (scout view); nothing here."""

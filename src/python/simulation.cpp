@@ -120,6 +120,36 @@ class PythonSimulation {
     return a;
   }
 
+  /// ExplorationEnv's observation (env.py): the last step's first `beams` beams as rows
+  /// (bearing °, range or -1, beacon 0/1) padded with (0, -1, 0), and (x, y, θ°, σx², σy²).
+  py::tuple observation(py::ssize_t beams) const {
+    if (beams < 1) throw py::value_error("beams must be ≥ 1");
+    py::array_t<double> scan({beams, py::ssize_t{3}});
+    double* out = scan.mutable_data();
+    const auto cast = sim_->beams();
+    for (py::ssize_t k = 0; k < beams; ++k, out += 3) {
+      if (k < static_cast<py::ssize_t>(cast.size())) {
+        const Beam& b = cast[static_cast<std::size_t>(k)];
+        out[0] = radians_to_degrees(b.bearing);
+        out[1] = b.range ? *b.range : -1.0;
+        out[2] = b.beacon ? 1.0 : 0.0;
+      } else {
+        out[0] = 0.0;
+        out[1] = -1.0;
+        out[2] = 0.0;
+      }
+    }
+    const StepRecord& last = sim_->last();
+    py::array_t<double> belief(5);
+    double* b = belief.mutable_data();
+    b[0] = last.belief.position.x;
+    b[1] = last.belief.position.y;
+    b[2] = radians_to_degrees(last.belief.heading);
+    b[3] = last.var_x;
+    b[4] = last.var_y;
+    return py::make_tuple(scan, belief);
+  }
+
   py::object series() const {
     const auto& samples = sim_->samples();
     const auto n = static_cast<py::ssize_t>(samples.size());
@@ -229,6 +259,8 @@ void bind_simulation(py::module_& m) {
       .def(
           "grid", [](const PythonSimulation& s) { return grid_dict(s.sim().behaviour().grid()); },
           "The grid map: {'p': rows × columns, row 0 lowest y; 'origin': (x0, y0); 'cell': g}.")
+      .def("_observation", &PythonSimulation::observation, py::arg("beams"),
+           "ExplorationEnv's observation: (scan rows padded to `beams`, belief and variances).")
       .def("series", &PythonSimulation::series,
            "Completeness and accuracy at each whole simulated second so far.")
       .def_property_readonly(
