@@ -72,6 +72,10 @@ class Dict:
         return (isinstance(x, dict) and x.keys() == self.spaces.keys()
                 and all(s.contains(x[k]) for k, s in self.spaces.items()))
 
+    def sample(self, rng=None):
+        """A sample of each sub-space."""
+        return {k: s.sample(rng) for k, s in self.spaces.items()}
+
     def __repr__(self):
         return f"Dict({self.spaces!r})"
 

@@ -93,9 +93,17 @@ class PythonSimulation {
   }
 
   void run() {
-    // A Python strategy takes the GIL back for each decision; a C++ one runs without it.
+    // A Python strategy takes the GIL back for each decision; a C++ one runs without it. Every
+    // few thousand steps the GIL is taken to let Ctrl-C (KeyboardInterrupt) stop the run.
+    constexpr std::uint64_t kSignalCheck = 4096;
     py::gil_scoped_release release;
-    while (!sim_->finished()) sim_->step();
+    while (!sim_->finished()) {
+      sim_->step();
+      if (sim_->last().step % kSignalCheck == 0) {
+        py::gil_scoped_acquire gil;
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      }
+    }
   }
 
   py::dict metrics() const {

@@ -129,7 +129,7 @@ StrategyParam param_from_python(const std::string& name, py::handle spec) {
 }
 
 void register_python_strategy(const std::string& name, py::object factory, py::handle params,
-                              const std::string& summary) {
+                              const std::string& summary, py::object check) {
   if (!PyCallable_Check(factory.ptr())) throw py::type_error("factory must be callable");
   StrategyInfo info;
   info.name = name;
@@ -147,6 +147,18 @@ void register_python_strategy(const std::string& name, py::object factory, py::h
   // is deliberately never released, so no reference is dropped without the GIL or after Python
   // has shut down.
   auto* kept = new py::object(std::move(factory));
+  if (!check.is_none()) {
+    if (!PyCallable_Check(check.ptr())) throw py::type_error("check must be callable or None");
+    auto* kept_check = new py::object(std::move(check));
+    info.check = [kept_check](const StrategyParams& values) -> std::optional<std::string> {
+      py::gil_scoped_acquire gil;
+      py::dict args;
+      for (const auto& [key, value] : values) args[py::str(key)] = value;
+      const py::object why = (*kept_check)(args);
+      if (why.is_none()) return std::nullopt;
+      return py::str(why).cast<std::string>();
+    };
+  }
   info.make = [kept, name](const StrategyParams& values) -> std::unique_ptr<Strategy> {
     py::gil_scoped_acquire gil;
     py::dict args;
@@ -316,9 +328,10 @@ void bind_strategies(py::module_& m) {
           "The run's strategy stream.");
 
   m.def("register_strategy", &register_python_strategy, py::arg("name"), py::arg("factory"),
-        py::arg("params") = py::none(), py::arg("summary") = "",
+        py::arg("params") = py::none(), py::arg("summary") = "", py::arg("check") = py::none(),
         "Registers a Python strategy: factory(params) returns an object with decide(view) -> "
-        "command; it then runs wherever a strategy name is accepted in this process.");
+        "command; it then runs wherever a strategy name is accepted in this process. "
+        "check(params) returns what is wrong with a combination of parameters, or None.");
 }
 
 }  // namespace scout::python

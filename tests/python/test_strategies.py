@@ -47,22 +47,26 @@ def test_port_runs_in_batch_and_from_a_config(tmp_path, example):
 
 
 def test_params_are_checked_like_cpp_ones(tmp_path, example):
+    # Declared with random-walk's bounds: a value outside them gets the message the CLI gives
+    # for the C++ random-walk, at the same file and line.
     scout.register_strategy("py-bounded", random_walk_port.RandomWalk,
                             params={"minTurn": {"default": 90.0, "min": 0.0, "max": 360.0},
                                     "maxTurn": (270.0, 0.0, 360.0)})
     text = example.read_text().replace(
         "<strategy>random-walk</strategy>",
-        '<strategy>py-bounded</strategy><param name="minTurn" value="400"/>')
+        '<strategy>random-walk</strategy><param name="minTurn" value="400"/>')
+    cpp = tmp_path / "cpp"
+    cpp.mkdir()
+    (cpp / "example.xml").write_text(text)
     path = tmp_path / "example.xml"
-    path.write_text(text)
-    # The module's loader and the CLI's give one message; the CLI does not know the strategy, so
-    # its message is about the strategy's name on the same line.
+    path.write_text(text.replace("<strategy>random-walk</strategy>",
+                                 "<strategy>py-bounded</strategy>"))
+    expected = cli_error("validate", cpp / "example.xml").replace(str(cpp / "example.xml"),
+                                                                   str(path))
     with pytest.raises(scout.InputError) as error:
         scout.load_config(str(path))
-    assert "parameter minTurn must be a finite number between 0 and 360, got \"400\"" in str(
-        error.value) or "parameter minTurn must be" in str(error.value)
-    assert str(error.value).startswith(f"{path}:")
-    assert cli_error("validate", path).startswith(f"{path}:")
+    assert str(error.value) == expected
+    assert "parameter minTurn must be" in expected
 
 
 def test_register_refuses_bad_declarations():
@@ -145,3 +149,27 @@ def test_a_strategys_error_stops_a_batch(tmp_path, example):
     path = config_with(tmp_path, example, strategy="py-raising", tests=2)
     with pytest.raises(KeyError):
         scout.batch(str(path), str(tmp_path / "r.db"), jobs=2)
+
+
+def test_a_check_refuses_combinations(tmp_path, example):
+    scout.register_strategy(
+        "py-checked", random_walk_port.RandomWalk,
+        params={"minTurn": (90.0, 0.0, 360.0), "maxTurn": (270.0, 0.0, 360.0)},
+        check=lambda p: "minTurn must not exceed maxTurn" if p["minTurn"] > p["maxTurn"] else None)
+    text = example.read_text().replace(
+        "<strategy>random-walk</strategy>",
+        '<strategy>py-checked</strategy><param name="minTurn" value="300"/>'
+        '<param name="maxTurn" value="100"/>')
+    path = tmp_path / "example.xml"
+    path.write_text(text)
+    with pytest.raises(scout.InputError, match="strategy py-checked: minTurn must not exceed"):
+        scout.load_config(str(path))
+    # The C++ random-walk's check gives the same message for the same parameters.
+    cpp = tmp_path / "cpp"
+    cpp.mkdir()
+    (cpp / "example.xml").write_text(text.replace("py-checked", "random-walk"))
+    expected = cli_error("validate", cpp / "example.xml").replace(str(cpp / "example.xml"),
+                                                                   str(path))
+    with pytest.raises(scout.InputError) as error:
+        scout.load_config(str(path))
+    assert str(error.value) == expected.replace("random-walk", "py-checked")
