@@ -18,10 +18,12 @@ option(SCOUT_BUILD_VIEWER "Build the viewer (GLFW, OpenGL 3.3, Dear ImGui)" ON)
 option(SCOUT_BUILD_PYTHON "Build the Python module (pybind11, NumPy)" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-# The static libraries are linked into the Python module (a shared object) as well as the binary,
-# so they are position-independent; -fno-semantic-interposition (in scout_flags) keeps the
-# compiler inlining and calling their functions directly, as it does for the binary alone.
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# With the Python module the static libraries are linked into a shared object as well as the
+# binary, so they are position-independent; -fno-semantic-interposition (in scout_flags) keeps
+# the compiler inlining and calling their functions directly, as it does for the binary alone.
+if(SCOUT_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # Flags shared by every Scout target. No FMA contraction and no fast-math: a seed must give the
 # same bits in Debug and Release (the golden-hash test checks it).

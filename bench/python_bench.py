@@ -4,7 +4,8 @@
 1. sim.run() against the CLI on the same tests: `scout run` times each test's stepping loop
    itself ("s wall"); here sim.run() is timed the same way, test by test.
 2. The binding's overhead per step: (a Python loop of sim.step() − sim.run()) / steps.
-3. ExplorationEnv.step throughput with the scan + belief observation.
+3. A strategy written in Python against the same strategy in C++.
+4. ExplorationEnv.step throughput with the scan + belief observation.
 
 Every figure is the minimum over REPEATS of wall time (the machine is shared: the minimum is the
 run least disturbed by other processes), summed over TESTS tests of configs/example.xml, 120 s
@@ -87,6 +88,21 @@ def main():
         print(f"{strategy:<20}{cli * 1e3:>9.2f}{whole * 1e3:>10.2f}"
               f"{(whole / cli - 1) * 100:>7.1f}%{stepped * 1e3:>16.2f}"
               f"{(stepped - whole) / steps * 1e6:>18.2f}")
+
+    # A strategy in Python: the random-walk port of tests/python/random_walk_port.py against the
+    # C++ random-walk on the same test seeds (the same trajectory).
+    sys.path.insert(0, str(ROOT / "tests" / "python"))
+    import random_walk_port
+    port = random_walk_port.register()
+    cpp_best, port_best = [float("inf")] * TESTS, [float("inf")] * TESTS
+    for _ in range(REPEATS):
+        for test in range(TESTS):
+            cpp = scout.Simulation(config, test=test, strategy="random-walk", set=SETTINGS)
+            cpp_best[test] = min(cpp_best[test], wall(cpp.run))
+            py = scout.Simulation(config, strategy=port, set=SETTINGS, test_seed=cpp.seed)
+            port_best[test] = min(port_best[test], wall(py.run))
+    print(f"random-walk in Python: {sum(port_best) * 1e3:.2f} ms against {sum(cpp_best) * 1e3:.2f}"
+          f" ms in C++: {(sum(port_best) - sum(cpp_best)) / steps * 1e6:.2f} µs more per decision")
 
     for mode, action in [("discrete", 0), ("continuous", (1.0, 0.2))]:
         env = scout.ExplorationEnv(config, action=mode, set=SETTINGS)
