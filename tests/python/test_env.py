@@ -1,6 +1,9 @@
 """ExplorationEnv: the Gymnasium reset/step API over a Simulation."""
 
 import math
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -133,3 +136,56 @@ def test_bad_constructor_arguments():
         scout.ExplorationEnv(str(CONFIGS / "example.xml"), set={"robot.noise": -2})
     with pytest.raises(scout.InputError):
         scout.ExplorationEnv(str(CONFIGS / "missing.xml"))
+
+
+FAKE_GYMNASIUM = {
+    "__init__.py": '''
+from . import spaces
+
+class Env:
+    """The part of gymnasium.Env that ExplorationEnv relies on."""
+    def reset(self, *, seed=None, options=None):
+        self.reset_seeds = getattr(self, "reset_seeds", []) + [seed]
+''',
+    "spaces.py": '''
+class Box:
+    def __init__(self, low, high, shape, dtype):
+        self.low, self.high, self.shape, self.dtype = low, high, shape, dtype
+
+class Discrete:
+    def __init__(self, n):
+        self.n = n
+
+class Dict:
+    def __init__(self, spaces):
+        self.spaces = spaces
+''',
+}
+
+
+def test_with_gymnasium_it_is_a_gymnasium_env(tmp_path):
+    # gymnasium is not in Debian: a stand-in package with its interface, in a fresh interpreter.
+    package = tmp_path / "gymnasium"
+    package.mkdir()
+    for name, text in FAKE_GYMNASIUM.items():
+        (package / name).write_text(text)
+    script = f'''
+import gymnasium, scout
+env = scout.ExplorationEnv({str(CONFIGS / "example.xml")!r}, runtime=1)
+assert isinstance(env, gymnasium.Env)
+assert isinstance(env.action_space, gymnasium.spaces.Discrete) and env.action_space.n == 4
+assert isinstance(env.observation_space, gymnasium.spaces.Dict)
+assert env.observation_space.spaces["scan"].shape == (1, 3)
+obs, info = env.reset(seed=5)
+assert env.reset_seeds == [5] and info["test"] == 0
+obs, reward, terminated, truncated, info = env.step(0)
+cont = scout.ExplorationEnv({str(CONFIGS / "example.xml")!r}, action="continuous")
+assert isinstance(cont.action_space, gymnasium.spaces.Box) and cont.action_space.shape == (2,)
+print("ok")
+'''
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(tmp_path), env.get("PYTHONPATH", "")])
+    done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout == "ok\n"
