@@ -16,11 +16,12 @@ scout_library(scout_core_robot core/robot DEPS scout_core_world scout_core_rando
 scout_library(scout_core_sensor core/sensor DEPS scout_core_world scout_core_random)
 scout_library(scout_core_draw core/draw DEPS scout_core_geometry)
 scout_library(scout_core_grid core/grid DEPS scout_core_geometry)
+scout_library(scout_core_truth core/truth DEPS scout_core_world)
+scout_library(scout_core_occupancy core/occupancy DEPS scout_core_truth)
 scout_library(scout_core_behaviour core/behaviour
-              DEPS scout_core_grid scout_core_robot scout_core_sensor)
+              DEPS scout_core_grid scout_core_robot scout_core_sensor scout_core_occupancy)
 scout_library(scout_core_strategy core/strategy DEPS scout_core_behaviour scout_core_draw)
 scout_library(scout_core_sim core/sim DEPS scout_core_strategy)
-scout_library(scout_core_truth core/truth DEPS scout_core_world)
 
 # Everything of the core, for the layers above it.
 add_library(scout_core INTERFACE)
@@ -30,7 +31,7 @@ scout_include_rule(scout_core core scout_core_sim scout_core_truth)
 set(core_tests ${scout_core_geometry_tests} ${scout_core_random_tests} ${scout_core_world_tests}
                ${scout_core_robot_tests} ${scout_core_sensor_tests}
                ${scout_core_draw_tests} ${scout_core_grid_tests}
-               ${scout_core_behaviour_tests} ${scout_core_strategy_tests} ${scout_core_sim_tests}
+               ${scout_core_occupancy_tests} ${scout_core_behaviour_tests} ${scout_core_strategy_tests} ${scout_core_sim_tests}
                ${scout_core_truth_tests})
 scout_add_tests(scout_core_tests SOURCES ${core_tests} LIBS scout_core)
 if(TARGET scout_core_tests)

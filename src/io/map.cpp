@@ -1,5 +1,10 @@
 #include "io/map.h"
 
+#include <algorithm>
+#include <filesystem>
+#include <utility>
+#include <vector>
+
 #include "io/atomic_file.h"
 #include "io/json.h"
 
@@ -24,15 +29,17 @@ std::string map_json(const Simulation& sim) {
   }
   s += R"(],"points":[)";
   const auto records = sim.behaviour().localisation().records();
-  const auto& ids = sim.behaviour().point_ids();
+  const auto first = sim.behaviour().first_points();
   const auto points = grid.points();
-  bool first = true;
+  bool comma = false;
   for (std::size_t k = 0; k < records.size(); ++k) {
-    if (!ids[k]) continue;
-    const MappedPoint& p = points[*ids[k]];
-    if (!first) s += ',';
-    first = false;
-    append_numbers(s, {static_cast<double>(records[k].step), p.mean.x, p.mean.y, p.var_x, p.var_y});
+    for (std::size_t id = first[k]; id < first[k + 1]; ++id) {
+      const MappedPoint& p = points[id];
+      if (comma) s += ',';
+      comma = true;
+      append_numbers(s,
+                     {static_cast<double>(records[k].step), p.mean.x, p.mean.y, p.var_x, p.var_y});
+    }
   }
   s += R"(],"completeness":)";
   append_number(s, grid.completeness());
@@ -42,10 +49,70 @@ std::string map_json(const Simulation& sim) {
   return s;
 }
 
+ExportWindow export_window(const OccupancyGrid& grid) {
+  int i_lo = grid.i0() + grid.columns(), i_hi = grid.i0() - 1;
+  int j_lo = grid.j0() + grid.rows(), j_hi = grid.j0() - 1;
+  for (int j = grid.j0(); j < grid.j0() + grid.rows(); ++j) {
+    for (int i = grid.i0(); i < grid.i0() + grid.columns(); ++i) {
+      if (!grid.known(i, j)) continue;
+      i_lo = std::min(i_lo, i);
+      i_hi = std::max(i_hi, i);
+      j_lo = std::min(j_lo, j);
+      j_hi = std::max(j_hi, j);
+    }
+  }
+  if (i_hi < i_lo) return {grid.i0(), grid.j0(), 1, 1};
+  return {i_lo, j_lo, i_hi - i_lo + 1, j_hi - j_lo + 1};
+}
+
+std::string occupancy_pgm(const OccupancyGrid& grid) {
+  const ExportWindow w = export_window(grid);
+  std::string s = "P5\n# CREATOR: scout " + std::to_string(grid.cell_size()) + " m/pix\n" +
+                  std::to_string(w.columns) + " " + std::to_string(w.rows) + "\n255\n";
+  std::vector<CellClass> classes;
+  grid.copy_classes(w.i0, w.j0, w.columns, w.rows, classes);
+  const std::size_t header = s.size();
+  s.resize(header + classes.size());
+  const auto cols = static_cast<std::size_t>(w.columns);
+  for (std::size_t r = 0; r < static_cast<std::size_t>(w.rows); ++r) {
+    // Image row r is lattice row j0 + rows − 1 − r: the top row is the highest y.
+    const CellClass* row = classes.data() + (static_cast<std::size_t>(w.rows) - 1 - r) * cols;
+    for (std::size_t c = 0; c < cols; ++c) {
+      const unsigned char v = row[c] == CellClass::occupied ? 0
+                              : row[c] == CellClass::free   ? 254
+                                                            : 205;
+      s[header + r * cols + c] = static_cast<char>(v);
+    }
+  }
+  return s;
+}
+
+std::string occupancy_yaml(const OccupancyGrid& grid, const std::string& image) {
+  const ExportWindow w = export_window(grid);
+  const Vec2 a = grid.anchor();
+  std::string s = "image: " + image + "\nresolution: ";
+  append_number(s, grid.cell_size());
+  s += "\norigin: [";
+  append_number(s, a.x + static_cast<double>(w.i0) * grid.cell_size());
+  s += ", ";
+  append_number(s, a.y + static_cast<double>(w.j0) * grid.cell_size());
+  s += ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n\n";
+  return s;
+}
+
 void write_map(const std::string& prefix, const Simulation& sim) {
-  AtomicFile file(prefix + ".json");
-  file.write(map_json(sim));
-  file.commit();
+  const OccupancyGrid& occupancy = sim.behaviour().occupancy();
+  const std::string image = std::filesystem::path(prefix + ".pgm").filename().string();
+  const std::pair<std::string, std::string> files[] = {
+      {prefix + ".json", map_json(sim)},
+      {prefix + ".pgm", occupancy_pgm(occupancy)},
+      {prefix + ".yaml", occupancy_yaml(occupancy, image)},
+  };
+  for (const auto& [path, text] : files) {
+    AtomicFile file(path);
+    file.write(text);
+    file.commit();
+  }
 }
 
 }  // namespace scout::io

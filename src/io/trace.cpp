@@ -61,7 +61,28 @@ std::string trace_line(const StepRecord& r) {
   append_number(s, r.lidar.range);
   s += R"(,"beacon":)";
   append_bool(s, r.lidar.beacon);
-  s += R"(},"belief":)";
+  s += '}';
+  if (!r.scan.empty()) {
+    s += R"(,"scan":{"angle_min":)";
+    append_number(s, radians_to_degrees(r.scan_geometry.angle_min));
+    s += R"(,"angle_increment":)";
+    append_number(s, radians_to_degrees(r.scan_geometry.angle_increment));
+    s += R"(,"ranges":[)";
+    for (std::size_t k = 0; k < r.scan.size(); ++k) {
+      if (k > 0) s += ',';
+      append_number(s, r.scan[k].range);
+    }
+    s += R"(],"beacons":[)";
+    bool comma = false;
+    for (std::size_t k = 0; k < r.scan.size(); ++k) {
+      if (!r.scan[k].beacon || !r.scan[k].range) continue;
+      if (comma) s += ',';
+      comma = true;
+      append_number(s, static_cast<std::uint64_t>(k));
+    }
+    s += "]}";
+  }
+  s += R"(,"belief":)";
   append_numbers(s,
                  {r.belief.position.x, r.belief.position.y, radians_to_degrees(r.belief.heading)});
   s += R"(,"var":)";

@@ -6,8 +6,26 @@
 
 namespace scout {
 
+namespace {
+OccupancyParams default_occupancy(const GridParams& grid) {
+  OccupancyParams p;
+  p.cell = grid.min_gran;
+  p.limit_min = {-1e4, -1e4};
+  p.limit_max = {1e4, 1e4};
+  return p;
+}
+}  // namespace
+
+Behaviour::Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid,
+                     const OccupancyParams& occupancy)
+    : robot_(robot),
+      localisation_(start, robot.noise),
+      grid_(grid),
+      occupancy_(occupancy),
+      first_point_{0, 0} {}
+
 Behaviour::Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid)
-    : robot_(robot), localisation_(start, robot.noise), grid_(grid), point_of_record_(1) {}
+    : Behaviour(robot, start, grid, default_occupancy(grid)) {}
 
 void Behaviour::update(std::uint64_t step, const Command& command, const Motion& motion,
                        const LidarReading& lidar, double beam_phase, const Pose& truth) {
@@ -17,11 +35,12 @@ void Behaviour::update(std::uint64_t step, const Command& command, const Motion&
 
 void Behaviour::update(std::uint64_t step, const Command& command, const Motion& motion,
                        std::span<const Beam> beams, const Pose& truth) {
-  SCOUT_CHECK(beams.size() <= 1);
-  const bool measured = !beams.empty();
-  localisation_.step(step, command, motion, measured ? beams[0].range : std::nullopt,
-                     measured ? beams[0].bearing : 0.0);
-  point_of_record_.emplace_back();
+  // One beam is the record's own measurement (the thesis's case, unchanged); a scan's ranges
+  // are kept beside the record.
+  const bool single = beams.size() == 1;
+  localisation_.step(step, command, motion, single ? beams[0].range : std::nullopt,
+                     single ? beams[0].bearing : 0.0);
+  first_point_.push_back(first_point_.back());
   const bool sighted =
       std::any_of(beams.begin(), beams.end(), [](const Beam& b) { return b.range && b.beacon; });
   if (sighted) {
@@ -30,15 +49,42 @@ void Behaviour::update(std::uint64_t step, const Command& command, const Motion&
     updates_.clear();
     const auto records = localisation_.records();
     for (std::size_t k = first; k + 1 < last; ++k) {
-      if (!point_of_record_[k]) continue;
+      const std::size_t begin = first_point_[k], end = first_point_[k + 1];
+      if (begin == end) continue;
       const BeliefRecord& r = records[k];
-      updates_.push_back({*point_of_record_[k], *r.measured_point(), r.var_x, r.var_y});
+      if (r.range) {
+        updates_.push_back({begin, *r.measured_point(), r.var_x, r.var_y});
+        continue;
+      }
+      for (std::size_t id = begin; id < end; ++id) {
+        updates_.push_back({id, scan_point(r, readings_[id]), r.var_x, r.var_y});
+      }
     }
     if (!updates_.empty()) grid_.update_points(updates_);
   }
   const BeliefRecord& now = localisation_.current();
-  if (const auto p = now.measured_point()) {
-    point_of_record_.back() = grid_.map_point(*p, now.var_x, now.var_y);
+  if (single) {
+    if (const auto p = now.measured_point()) {
+      const std::size_t id = grid_.map_point(*p, now.var_x, now.var_y);
+      SCOUT_CHECK(id == first_point_.back());
+      readings_.emplace_back();
+      ++first_point_.back();
+    }
+    const double* range = beams[0].range ? &*beams[0].range : nullptr;
+    occupancy_.insert(now.position, direction(now.beam_angle), range);
+    return;
+  }
+  for (const Beam& b : beams) {
+    const ScanReading reading{b.range.value_or(0.0), b.bearing};
+    const Vec2 dir = direction(wrap_two_pi(now.heading + b.bearing));
+    if (b.range) {
+      const Vec2 p = now.position + reading.range * dir;
+      const std::size_t id = grid_.map_point(p, now.var_x, now.var_y);
+      SCOUT_CHECK(id == first_point_.back());
+      readings_.push_back(reading);
+      ++first_point_.back();
+    }
+    occupancy_.insert(now.position, dir, b.range ? &*b.range : nullptr);
   }
 }
 

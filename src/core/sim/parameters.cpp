@@ -14,9 +14,10 @@ namespace {
 
 // Limits beyond the model's own rules. They keep every later computation finite and bounded (no
 // overflow to infinity, no grid that cannot be allocated); docs/config.md lists them.
-constexpr double kMaxStepRate = 1e5;   ///< Hz.
-constexpr double kMaxSeconds = 1e9;    ///< Runtime and stuck time.
-constexpr double kMaxGridCells = 1e7;  ///< Cells of size minGran over the environment.
+constexpr double kMaxStepRate = 1e5;    ///< Hz.
+constexpr double kMaxSeconds = 1e9;     ///< Runtime and stuck time.
+constexpr double kMaxGridCells = 1e7;   ///< Cells of size minGran over the environment.
+constexpr double kMaxLidarBeams = 1e5;  ///< Beams per scan.
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 using Spec = ScenarioSpec;
@@ -83,6 +84,31 @@ const std::array kParameters = {
               [](const Spec& s) -> std::optional<double> { return s.detector.range_noise; },
               [](Spec& s, double v) { s.detector.range_noise = v; },
               "Variance of the Gaussian noise added to each range."},
+    Parameter{"robot.lidar.beams", "robot/lidar@beams", "", Conversion::none, 1, kMaxLidarBeams,
+              false, std::nullopt, "none (the rotating beam)", "lidar.beams", false, "",
+              [](const Spec& s) { return s.lidar_beams; },
+              [](Spec& s, double v) { s.lidar_beams = v; },
+              "Beams per scan of the scanning lidar, a whole number; it replaces the rotating beam."},
+    Parameter{"robot.lidar.fov", "robot/lidar@fov", "°", Conversion::degrees, 0, 360, true,
+              2.0 * kPi, "", "lidar.fov", false, "",
+              [](const Spec& s) -> std::optional<double> { return s.lidar.fov; },
+              [](Spec& s, double v) { s.lidar.fov = v; },
+              "The lidar's field of view, centred on the heading."},
+    Parameter{"robot.lidar.rate", "robot/lidar@rate", "Hz", Conversion::none, 0, kMaxStepRate,
+              true, 10.0, "", "lidar.rate", false, "",
+              [](const Spec& s) -> std::optional<double> { return s.lidar.rate; },
+              [](Spec& s, double v) { s.lidar.rate = v; },
+              "Scans per simulated second (at most one a step)."},
+    Parameter{"robot.lidar.maxRange", "robot/lidar@maxRange", "units", Conversion::none, 0,
+              kMaxMagnitude, true, kInfinity, "", "lidar.max_range", false, "",
+              [](const Spec& s) -> std::optional<double> { return s.lidar.max_range; },
+              [](Spec& s, double v) { s.lidar.max_range = v; },
+              "The lidar measures nothing beyond this distance."},
+    Parameter{"robot.lidar.rangeNoise", "robot/lidar@rangeNoise", "units²", Conversion::none, 0,
+              kMaxMagnitude, false, 0.0, "", "lidar.range_noise", false, "",
+              [](const Spec& s) -> std::optional<double> { return s.lidar.range_noise; },
+              [](Spec& s, double v) { s.lidar.range_noise = v; },
+              "Variance of the Gaussian noise added to each lidar range."},
     Parameter{"behaviour.grid.startGran", "behaviour/grid/startGran", "units", Conversion::none, 0,
               kMaxMagnitude, true, std::nullopt, "", "grid.start_gran", true, "",
               [](const Spec& s) -> std::optional<double> { return s.grid.start_gran; },
@@ -98,6 +124,12 @@ const std::array kParameters = {
               [](const Spec& s) -> std::optional<double> { return s.grid.split; },
               [](Spec& s, double v) { s.grid.split = v; },
               "Halve the cell size where a cell and a neighbour exceed this."},
+    Parameter{"behaviour.occupancy.cell", "behaviour/occupancy@cell", "units", Conversion::none,
+              0, kMaxMagnitude, true, std::nullopt, "behaviour.grid.minGran", "occupancy.cell",
+              false, "",
+              [](const Spec& s) { return s.occupancy_cell; },
+              [](Spec& s, double v) { s.occupancy_cell = v; },
+              "Cell size of the occupancy map; at most 10⁷ cells over the environment."},
     Parameter{"behaviour.collisionThreshold", "behaviour/collisionThreshold", "",
               Conversion::none, 0, 1, false, 0.0, "", "collision_threshold", true, "",
               [](const Spec& s) -> std::optional<double> { return s.collision_threshold; },
@@ -261,6 +293,21 @@ std::vector<ParameterDefect> validate(const ScenarioSpec& spec, const Environmen
                              format_number(kMaxGridCells) + " cells, got \"" +
                              format_number(g.min_gran) + "\"",
                          false, true));
+  }
+  if (spec.lidar_beams && *spec.lidar_beams != std::floor(*spec.lidar_beams)) {
+    out.push_back(defect("robot.lidar.beams", "must be a whole number, got \"" +
+                                                  format_number(*spec.lidar_beams) + "\""));
+  }
+  if (spec.occupancy_cell) {
+    const double c = *spec.occupancy_cell;
+    if (std::ceil(env.width / c) * std::ceil(env.height / c) > kMaxGridCells) {
+      out.push_back(defect("behaviour.occupancy.cell",
+                           "must be large enough that the occupancy map over the " +
+                               format_number(env.width) + " × " + format_number(env.height) +
+                               " environment has at most " + format_number(kMaxGridCells) +
+                               " cells, got \"" + format_number(c) + "\"",
+                           false, true));
+    }
   }
   std::shared_ptr<const Environment> fresh;
   if (built == nullptr) {

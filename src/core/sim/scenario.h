@@ -9,6 +9,7 @@
 #include "core/geometry/vec2.h"
 #include "core/grid/grid.h"
 #include "core/robot/robot.h"
+#include "core/sensor/lidar.h"
 #include "core/sensor/rotating_beam.h"
 #include "core/strategy/strategy.h"
 #include "core/world/obstacle_bitmap.h"
@@ -43,6 +44,13 @@ struct ScenarioSpec {
   RobotParams robot;
   Pose start;
   DetectorParams detector;
+  /// Beams per scan of the scanning lidar (docs/sensors.md), which replaces the rotating beam;
+  /// nullopt: the rotating beam. A whole number once validated.
+  std::optional<double> lidar_beams;
+  /// The lidar's other parameters (its `beams` is set from lidar_beams when it is built).
+  LidarParams lidar;
+  /// The occupancy map's cell size (docs/sensors.md); nullopt: the grid's minGran.
+  std::optional<double> occupancy_cell;
   GridParams grid;
   std::string strategy = "random-walk";  ///< Canonical registered name.
   StrategyParams strategy_params;        ///< Resolved, defaults filled in.

@@ -38,6 +38,23 @@ std::optional<std::string> start_pose_defect(const Environment& env, const Robot
   return std::nullopt;
 }
 
+std::unique_ptr<const Sensor> make_sensor(const ScenarioSpec& spec) {
+  if (!spec.lidar_beams) return std::make_unique<const RotatingBeam>(spec.detector);
+  LidarParams p = spec.lidar;
+  p.beams = static_cast<int>(*spec.lidar_beams);
+  return std::make_unique<const Lidar>(p);
+}
+
+OccupancyParams occupancy_params(const ScenarioSpec& spec) {
+  OccupancyParams p;
+  p.cell = spec.occupancy_cell.value_or(spec.grid.min_gran);
+  p.free_range = spec.lidar_beams ? spec.lidar.max_range : spec.detector.max_range;
+  const EnvironmentSpec& e = spec.environment;
+  p.limit_min = {e.origin.x - 0.5 * e.width, e.origin.y - 0.5 * e.height};
+  p.limit_max = {e.origin.x + 1.5 * e.width, e.origin.y + 1.5 * e.height};
+  return p;
+}
+
 namespace {
 /// The spec, after the checks every later member initialiser relies on. The environment is the
 /// one built from it, so the start pose is checked without building it again for every test.
@@ -67,10 +84,11 @@ Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
       strategy_rng_(seed, Stream::strategy),
       sensor_rng_(seed, Stream::sensor),
       strategy_(make_strategy(*spec_)),
-      sensor_(std::make_unique<const RotatingBeam>(spec_->detector)),
+      sensor_(make_sensor(*spec_)),
+      lidar_(dynamic_cast<const Lidar*>(sensor_.get())),
       sensor_state_(sensor_->start()),
       pose_(spec_->start),
-      behaviour_(spec_->robot, spec_->start, spec_->grid),
+      behaviour_(spec_->robot, spec_->start, spec_->grid, occupancy_params(*spec_)),
       stuck_(spec_->start.position, spec_->stuck_distance.value_or(spec_->robot.width),
              static_cast<std::uint64_t>(
                  std::clamp(std::round(spec_->stuck_time * spec_->step_rate), 1.0, 0x1p53))) {
@@ -104,6 +122,10 @@ const StepRecord& Simulation::step() {
   beams_.clear();
   sensor_->sense(*env_, pose_, dt_, *sensor_state_, sensor_rng_, beams_);
   if (!beams_.empty()) r.lidar = reading_of(beams_.front());
+  if (lidar_ != nullptr && !beams_.empty()) {
+    r.scan = beams_;
+    r.scan_geometry = lidar_->geometry();
+  }
   r.pose = pose_;
 
   // 4. The behaviour: belief, beacon fix and smoothing, mapping.

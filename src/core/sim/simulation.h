@@ -8,6 +8,7 @@
 
 #include "core/behaviour/behaviour.h"
 #include "core/robot/robot.h"
+#include "core/sensor/lidar.h"
 #include "core/sensor/rotating_beam.h"
 #include "core/sensor/sensor.h"
 #include "core/sim/run_record.h"
@@ -25,6 +26,14 @@ std::shared_ptr<const Environment> build_environment(const EnvironmentSpec& spec
 std::optional<std::string> start_pose_defect(const Environment& env, const RobotParams& robot,
                                              const Pose& start);
 
+/// The sensor a scenario configures: its lidar when it has one, else the rotating beam.
+std::unique_ptr<const Sensor> make_sensor(const ScenarioSpec& spec);
+
+/// The occupancy map's parameters for a scenario (docs/sensors.md): its cell (default minGran),
+/// the sensor's maximum range as free range, and the environment's extent grown by half its size
+/// on each side as the memory guard.
+OccupancyParams occupancy_params(const ScenarioSpec& spec);
+
 /// Everything that happened in one step, describing the state after it (the trace's line).
 struct StepRecord {
   std::uint64_t step = 0;  ///< 1 for the first step.
@@ -33,8 +42,12 @@ struct StepRecord {
   Command command;
   Motion motion;
   LidarReading lidar;  ///< The single beam's reading (the sensor's first beam).
-  Pose belief;         ///< Believed pose after the step (the fixed pose on a beacon fix).
-  double var_x = 0.0;  ///< Belief variances after the step, units².
+  /// A scanning lidar's scan made this step (the Simulation's beams, valid until its next step);
+  /// empty on other steps and for the rotating beam.
+  std::span<const Beam> scan;
+  ScanGeometry scan_geometry;  ///< The scan's angles, when there is a scan.
+  Pose belief;                 ///< Believed pose after the step (the fixed pose on a beacon fix).
+  double var_x = 0.0;          ///< Belief variances after the step, units².
   double var_y = 0.0;
   bool fix = false;           ///< The beam hit a beacon: belief fixed and the path smoothed.
   double completeness = 0.0;  ///< The grid's feedback after the step (docs/overview.md#grid).
@@ -86,6 +99,7 @@ class Simulation {
   Rng sensor_rng_;
   std::unique_ptr<Strategy> strategy_;
   std::unique_ptr<const Sensor> sensor_;
+  const Lidar* lidar_ = nullptr;               ///< sensor_ when it is a lidar.
   std::unique_ptr<SensorState> sensor_state_;  ///< e.g. the beam's phase φ
   std::vector<Beam> beams_;                    ///< The last step's.
   Pose pose_;

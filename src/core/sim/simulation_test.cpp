@@ -202,9 +202,9 @@ TEST(Simulation, GridHoldsEveryRecordsCurrentPoint) {
   std::size_t mapped = 0, smoothed = 0;
   for (std::size_t k = 0; k < records.size(); ++k) {
     const auto p = records[k].measured_point();
-    ASSERT_EQ(p.has_value(), b.point_ids()[k].has_value()) << k;
+    ASSERT_EQ(b.first_points()[k + 1] - b.first_points()[k], p.has_value() ? 1u : 0u) << k;
     if (!p) continue;
-    const MappedPoint& g = points[*b.point_ids()[k]];
+    const MappedPoint& g = points[b.first_points()[k]];
     ASSERT_EQ(g.mean, *p) << "record " << k;
     ASSERT_EQ(g.var_x, records[k].var_x);
     ASSERT_EQ(g.var_y, records[k].var_y);

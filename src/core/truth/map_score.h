@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include "core/geometry/vec2.h"
@@ -31,9 +32,32 @@ struct MapScore {
   double f1 = 1.0;                 ///< 2·TP / (2·TP + FP + FN); 1 when all three are 0.
 };
 
+/// An occupancy map to score (docs/truth.md): nx × ny cells as in MapView, each 0 (unknown),
+/// 1 (free) or 2 (occupied), row-major from the lowest row.
+struct OccupancyView {
+  Vec2 origin;
+  double cell = 1.0;
+  int columns = 0;
+  int rows = 0;
+  std::span<const std::uint8_t> classes;  ///< columns × rows values in {0, 1, 2}.
+};
+
+/// An occupancy map's two scores: its occupied claims against the truly occupied cells, and its
+/// free claims against the truly free cells (unknown cells claim neither).
+struct OccupancyScore {
+  MapScore occupied;
+  MapScore free;
+};
+
+/// Scores `map` against `env` as score_map does (the same cells, the same truth), for both
+/// classes.
+OccupancyScore score_occupancy(const Environment& env, Vec2 extent_origin, double width,
+                               double height, const OccupancyView& map);
+
 /// Scores `map` against `env`, whose extent is [extent_origin, extent_origin + (width,
 /// height)]: a cell is truly occupied when its interior overlaps the interior of an obstacle
-/// (walls included, so a cell straddling the border is occupied), claimed occupied when p ≥
+/// (walls and a map world's obstacle pixels included, so a cell straddling the border is
+/// occupied), claimed occupied when p ≥
 /// `threshold`. Requires p to hold columns × rows values and a positive, finite cell.
 MapScore score_map(const Environment& env, Vec2 extent_origin, double width, double height,
                    const MapView& map, double threshold = 0.5);

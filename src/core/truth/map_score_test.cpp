@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace scout {
@@ -79,6 +81,48 @@ TEST(MapScore, ConcaveObstacleAndThreshold) {
   const MapScore strict = score_map(env, {0, 0}, 3, 3, {{0, 0}, 1.0, 3, 3, p}, 0.75);
   EXPECT_EQ(strict.true_positive, 0u);
   EXPECT_EQ(strict.false_negative, 5u);
+}
+
+TEST(OccupancyScore, BothClassesByHand) {
+  const Environment env = one_square_world();
+  // Rows from the lowest: u unknown, f free, o occupied; only (1, 1) is truly occupied.
+  const std::uint8_t u = 0, f = 1, o = 2;
+  const std::vector<std::uint8_t> classes{f, f, u, o,  //
+                                          f, o, o, u,  //
+                                          u, u, f, f};
+  const OccupancyScore s = score_occupancy(env, {0, 0}, 4, 3, {{0, 0}, 1.0, 4, 3, classes});
+  // Occupied: claims (3, 0), (1, 1), (2, 1): one right, two wrong, none missed.
+  EXPECT_EQ(s.occupied.cells, 12u);
+  EXPECT_EQ(s.occupied.true_positive, 1u);
+  EXPECT_EQ(s.occupied.false_positive, 2u);
+  EXPECT_EQ(s.occupied.false_negative, 0u);
+  EXPECT_DOUBLE_EQ(s.occupied.f1, 0.5);
+  // Free: five claims, all right, of eleven free cells (unknown cells claim nothing).
+  EXPECT_EQ(s.free.true_positive, 5u);
+  EXPECT_EQ(s.free.false_positive, 0u);
+  EXPECT_EQ(s.free.false_negative, 6u);
+  EXPECT_DOUBLE_EQ(s.free.precision, 1.0);
+  EXPECT_DOUBLE_EQ(s.free.recall, 5.0 / 11.0);
+  EXPECT_DOUBLE_EQ(s.free.f1, 10.0 / 16.0);
+}
+
+TEST(OccupancyScore, AMapWorldsPixelsAreOccupied) {
+  // A 4 × 4 map at resolution 1 with one obstacle pixel, (2, 3); every cell claimed free.
+  auto map = std::make_shared<ObstacleBitmap>();
+  map->columns = map->rows = 4;
+  map->resolution = 1.0;
+  map->obstacle.assign(16, 0);
+  map->obstacle[3 * 4 + 2] = 1;
+  const Environment env({0, 0}, 4, 4, {}, map);
+  const std::vector<std::uint8_t> classes(16, 1);
+  const OccupancyScore s = score_occupancy(env, {0, 0}, 4, 4, {{0, 0}, 1.0, 4, 4, classes});
+  EXPECT_EQ(s.occupied.false_negative, 1u);
+  EXPECT_EQ(s.occupied.true_positive, 0u);
+  EXPECT_EQ(s.free.true_positive, 15u);
+  EXPECT_EQ(s.free.false_positive, 1u);
+  // The thesis grid's score sees the pixel too.
+  const std::vector<double> p(16, 0.0);
+  EXPECT_EQ(score_map(env, {0, 0}, 4, 4, {{0, 0}, 1.0, 4, 4, p}).false_negative, 1u);
 }
 
 }  // namespace

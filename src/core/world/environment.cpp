@@ -94,10 +94,28 @@ void Environment::build_bins() {
 }
 
 std::optional<RayHit> Environment::cast(Vec2 origin, Vec2 dir, double max_distance) const {
-  const Vec2 lo = lower_left_, hi = upper_right_;
-  if (!(origin.x >= lo.x && origin.x <= hi.x && origin.y >= lo.y && origin.y <= hi.y)) {
-    return std::nullopt;
+  if (!inside(origin)) return std::nullopt;
+  return cast_inside(origin, dir, max_distance);
+}
+
+void Environment::cast_fan(Vec2 origin, std::span<const Vec2> dirs, double max_distance,
+                           std::span<std::optional<RayHit>> hits) const {
+  SCOUT_CHECK(hits.size() >= dirs.size());
+  if (!inside(origin)) {
+    std::fill(hits.begin(), hits.begin() + static_cast<std::ptrdiff_t>(dirs.size()), std::nullopt);
+    return;
   }
+  for (std::size_t k = 0; k < dirs.size(); ++k)
+    hits[k] = cast_inside(origin, dirs[k], max_distance);
+}
+
+bool Environment::inside(Vec2 p) const {
+  return p.x >= lower_left_.x && p.x <= upper_right_.x && p.y >= lower_left_.y &&
+         p.y <= upper_right_.y;
+}
+
+std::optional<RayHit> Environment::cast_inside(Vec2 origin, Vec2 dir, double max_distance) const {
+  const Vec2 lo = lower_left_;
   // A unit direction has |x|, |y| ≤ 1 and x² + y² ≈ 1; this also rejects NaN, ±∞ and zero.
   if (!(std::abs(dir.x) <= 1.0 && std::abs(dir.y) <= 1.0 && dir.x * dir.x + dir.y * dir.y > 0.5)) {
     return std::nullopt;

@@ -55,6 +55,11 @@ class Environment {
   std::optional<RayHit> cast(Vec2 origin, Vec2 dir,
                              double max_distance = std::numeric_limits<double>::infinity()) const;
 
+  /// cast() of every ray of a fan from one origin (a lidar scan): hits[k] = cast(origin, dirs[k],
+  /// max_distance) bit for bit, the origin checked once. `hits` holds at least dirs.size().
+  void cast_fan(Vec2 origin, std::span<const Vec2> dirs, double max_distance,
+                std::span<std::optional<RayHit>> hits) const;
+
   /// True when a convex footprint leaves the extent or its interior overlaps an obstacle's
   /// interior (docs/overview.md#robot-and-noise; touching is not a collision). Only obstacles whose
   /// bounding boxes share a bin with the footprint's are tested (overlapping boxes are necessary);
@@ -83,6 +88,10 @@ class Environment {
   std::vector<std::array<int, 2>> first_bin_;  ///< Per obstacle, the lowest (i, j) bin it touches.
 
   void build_bins();
+  /// Whether p lies in the closed extent (false for NaN).
+  bool inside(Vec2 p) const;
+  /// cast() for an origin known to lie in the extent.
+  std::optional<RayHit> cast_inside(Vec2 origin, Vec2 dir, double max_distance) const;
 };
 
 /// The four wall polygons around [0, width] × [0, height], each kWallThickness thick.

@@ -1,0 +1,229 @@
+// The occupancy map (docs/sensors.md): log-odds sequences and clamping computed by hand, unknown
+// cells, growth, and each beam's cells against a brute-force segment–square test (segments
+// along cell edges and through lattice points included), each cell updated once per beam.
+
+#include "core/occupancy/occupancy.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "core/random/rng.h"
+
+namespace scout {
+namespace {
+
+OccupancyParams unit_params(double cell = 1.0, double size = 16.0) {
+  OccupancyParams p;
+  p.cell = cell;
+  p.limit_min = {0, 0};
+  p.limit_max = {size, size};
+  return p;
+}
+
+TEST(Occupancy, ConstantsAreOctoMapsDefaults) {
+  const auto logit = [](double p) { return std::log(p / (1 - p)); };
+  EXPECT_NEAR(log_odds::kHit, logit(0.7), 1e-7);
+  EXPECT_NEAR(log_odds::kMiss, logit(0.4), 1e-7);
+  EXPECT_NEAR(log_odds::kMin, logit(0.12), 1e-7);
+  EXPECT_NEAR(log_odds::kMax, logit(0.97), 1e-7);
+}
+
+TEST(Occupancy, HitsAndMissesFollowTheHandComputedSequenceAndClamp) {
+  OccupancyGrid g(unit_params());
+  // A beam inside cell (3, 3): the end's cell is the only cell, so it gets a hit only.
+  const Vec2 a{3.2, 3.4}, b{3.7, 3.6};
+  // logit(0.7) = ln(7/3) = 0.847298; four hits 3.389191, the fifth clamps at ln(97/3) = 3.476099.
+  const double hits[] = {0.847298, 1.694596, 2.541894, 3.389191, 3.476099, 3.476099};
+  for (double want : hits) {
+    g.insert_hit(a, b);
+    EXPECT_NEAR(g.log_odds(3, 3), want, 5e-6);
+  }
+  EXPECT_NEAR(g.probability(3, 3), 0.97, 1e-6);
+  EXPECT_EQ(g.classify(3, 3), CellClass::occupied);
+  // Misses from the clamp: ln(2/3) = −0.405465 each.
+  const double misses[] = {3.070634, 2.665168, 2.259703, 1.854238, 1.448773,
+                           1.043308, 0.637843, 0.232378, -0.173087};
+  for (double want : misses) {
+    g.insert_miss(a, b);
+    EXPECT_NEAR(g.log_odds(3, 3), want, 5e-6);
+  }
+  EXPECT_EQ(g.classify(3, 3), CellClass::free);
+  // Down to the lower clamp ln(12/88) = −1.992430, then one hit: −1.145132.
+  for (int k = 0; k < 10; ++k) g.insert_miss(a, b);
+  EXPECT_NEAR(g.log_odds(3, 3), -1.992430, 5e-6);
+  EXPECT_NEAR(g.probability(3, 3), 0.12, 1e-6);
+  g.insert_hit(a, b);
+  EXPECT_NEAR(g.log_odds(3, 3), -1.145132, 5e-6);
+  EXPECT_EQ(g.known_cells(), 1u);
+}
+
+TEST(Occupancy, ABeamMissesItsCellsAndHitsItsEndOnlyAndTheRestStaysUnknown) {
+  OccupancyGrid g(unit_params());
+  g.insert_hit({1.5, 1.5}, {5.5, 1.5});  // along row 1: cells 1 … 4 missed, 5 hit
+  for (int i = 1; i <= 4; ++i) {
+    EXPECT_NEAR(g.log_odds(i, 1), log_odds::kMiss, 1e-7) << i;
+    EXPECT_EQ(g.classify(i, 1), CellClass::free);
+  }
+  EXPECT_NEAR(g.log_odds(5, 1), log_odds::kHit, 1e-7);
+  EXPECT_EQ(g.known_cells(), 5u);
+  EXPECT_EQ(g.updates(), 5u);
+  for (int j = 0; j < 16; ++j) {
+    for (int i = 0; i < 16; ++i) {
+      if (j == 1 && i >= 1 && i <= 5) continue;
+      EXPECT_EQ(g.classify(i, j), CellClass::unknown) << i << "," << j;
+      EXPECT_FALSE(g.known(i, j));
+      EXPECT_EQ(g.probability(i, j), 0.5);
+    }
+  }
+  // A beam along the lattice line y = 3 passes between rows 2 and 3: only its end's cell.
+  g.insert_hit({6, 3}, {9.5, 3});
+  EXPECT_EQ(g.known_cells(), 6u);
+  EXPECT_NEAR(g.log_odds(9, 3), log_odds::kHit, 1e-7);
+  // No range and an infinite free range: nothing.
+  g.insert({2, 8}, {1, 0}, nullptr);
+  EXPECT_EQ(g.known_cells(), 6u);
+}
+
+TEST(Occupancy, AFreeRangeClearsWithoutAHit) {
+  OccupancyParams p = unit_params();
+  p.free_range = 3.0;
+  OccupancyGrid g(p);
+  g.insert({2.5, 8.5}, {0, 1}, nullptr);  // cells (2, 8) … (2, 11), 11.5 in cell 11
+  for (int j = 8; j <= 11; ++j) EXPECT_NEAR(g.log_odds(2, j), log_odds::kMiss, 1e-7) << j;
+  EXPECT_EQ(g.known_cells(), 4u);
+}
+
+TEST(Occupancy, GrowsWithWhatIsSeenKeepingValuesAndStopsAtTheLimit) {
+  OccupancyGrid g(unit_params(0.5, 100));
+  EXPECT_EQ(g.columns(), 0);
+  g.insert_hit({50.25, 50.25}, {50.75, 50.25});
+  const int first_columns = g.columns();
+  EXPECT_GT(first_columns, 0);
+  EXPECT_LE(first_columns, 6);
+  g.insert_hit({50.25, 50.25}, {90.25, 10.25});
+  EXPECT_NEAR(g.log_odds(101, 100), log_odds::kHit, 1e-7);  // the first beam's end kept
+  // Missed by both beams (the diagonal passes through the corner (50.5, 50), not cell (101, 100)).
+  EXPECT_NEAR(g.log_odds(100, 100), 2 * log_odds::kMiss, 1e-6);
+  EXPECT_NEAR(g.log_odds(180, 20), log_odds::kHit, 1e-7);
+  // Beyond the limit: the beam's part inside it counts, its end there does not.
+  g.insert_hit({99.75, 5.25}, {130.0, 5.25});
+  EXPECT_NEAR(g.log_odds(199, 10), log_odds::kMiss, 1e-7);
+  EXPECT_LE(g.i0() + g.columns(), 200);
+  EXPECT_GE(g.i0(), 0);
+}
+
+/// Whether the closed segment [a, b] meets the open square (x0, x1) × (y0, y1), by clipping its
+/// parameter to the open slabs with cross-multiplied comparisons (no division).
+bool brute_meets(Vec2 a, Vec2 b, long double x0, long double x1, long double y0, long double y1) {
+  // t in [0, 1] with lo < a + t·d < hi on each axis: keep bounds as fractions n/m, m > 0.
+  struct Bound {
+    long double n, m;
+    bool open;
+  };
+  Bound low{0, 1, false}, high{1, 1, false};
+  const auto tighten_low = [&](Bound c) {
+    const long double l = c.n * low.m, r = low.n * c.m;
+    if (l > r || (l == r && c.open)) low = c;
+  };
+  const auto tighten_high = [&](Bound c) {
+    const long double l = c.n * high.m, r = high.n * c.m;
+    if (l < r || (l == r && c.open)) high = c;
+  };
+  const auto axis = [&](long double p, long double d, long double lo, long double hi) {
+    if (d == 0) return lo < p && p < hi;
+    if (d > 0) {
+      tighten_low({lo - p, d, true});
+      tighten_high({hi - p, d, true});
+    } else {
+      tighten_low({p - hi, -d, true});
+      tighten_high({p - lo, -d, true});
+    }
+    return true;
+  };
+  if (!axis(a.x, static_cast<long double>(b.x) - a.x, x0, x1)) return false;
+  if (!axis(a.y, static_cast<long double>(b.y) - a.y, y0, y1)) return false;
+  const long double l = low.n * high.m, r = high.n * low.m;
+  return l < r || (l == r && !low.open && !high.open);
+}
+
+TEST(Occupancy, EachBeamsCellsEqualABruteForceSegmentSquareTest) {
+  const double cell = 0.25;
+  const int n = 40;  // a 10 × 10 lattice of 40 × 40 cells
+  Rng rng(13, Stream::motion);
+  int along_edges = 0, through_vertices = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    Vec2 a, b;
+    const int kind = trial % 5;
+    const auto snap = [&](double v) { return std::round(v * 64.0) / 64.0; };  // dyadic
+    if (kind == 0) {
+      // Along a lattice line (horizontal or vertical).
+      const double line = cell * static_cast<double>(rng.next_u32() % 41);
+      const double s = snap(rng.uniform(0, 10)), t = snap(rng.uniform(0, 10));
+      if (trial % 2) {
+        a = {s, line}, b = {t, line};
+      } else {
+        a = {line, s}, b = {line, t};
+      }
+      ++along_edges;
+    } else if (kind == 1) {
+      // Through lattice points: from one vertex along a rational slope.
+      const Vec2 v{cell * (rng.next_u32() % 30), cell * (rng.next_u32() % 30)};
+      const int p = 1 + static_cast<int>(rng.next_u32() % 3),
+                q = static_cast<int>(rng.next_u32() % 4);
+      const double k = 1 + rng.next_u32() % 3;
+      a = v;
+      b = v + Vec2{cell * p * k, cell * q * k};
+      if (trial % 2) std::swap(a, b);
+      ++through_vertices;
+    } else if (kind == 2) {
+      a = {snap(rng.uniform(0, 10)), snap(rng.uniform(0, 10))};
+      b = {snap(rng.uniform(0, 10)), snap(rng.uniform(0, 10))};
+    } else if (kind == 3) {
+      a = {rng.uniform(0, 10), rng.uniform(0, 10)};
+      b = a;  // a point
+      if (trial % 2) b = {snap(a.x * 4) / 4, snap(a.y * 4) / 4};
+    } else {
+      a = {rng.uniform(0, 10), rng.uniform(0, 10)};
+      b = {rng.uniform(0, 10), rng.uniform(0, 10)};
+    }
+    OccupancyGrid g(unit_params(cell, 10));
+    g.insert_hit(a, b);
+    const int hit_i = static_cast<int>(std::floor(b.x / cell)),
+              hit_j = static_cast<int>(std::floor(b.y / cell));
+    std::size_t want_known = 0;
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        const bool end = i == hit_i && j == hit_j;
+        const bool met = brute_meets(a, b, cell * i, cell * (i + 1), cell * j, cell * (j + 1));
+        want_known += end || met;
+        ASSERT_EQ(g.known(i, j), end || met) << trial << " cell " << i << "," << j << " a=(" << a.x
+                                             << "," << a.y << ") b=(" << b.x << "," << b.y << ")";
+        if (end) {
+          ASSERT_EQ(g.log_odds(i, j), log_odds::kHit);
+        } else if (met) {
+          ASSERT_EQ(g.log_odds(i, j), log_odds::kMiss);  // one update, not two
+        }
+      }
+    }
+    ASSERT_EQ(g.known_cells(), want_known);
+    ASSERT_EQ(g.updates(), want_known);
+  }
+  EXPECT_GT(along_edges, 100);
+  EXPECT_GT(through_vertices, 100);
+}
+
+TEST(Occupancy, CopyClassesMarksOutsideTheStorageUnknown) {
+  OccupancyGrid g(unit_params());
+  g.insert_hit({1.5, 1.5}, {3.5, 1.5});
+  std::vector<CellClass> out;
+  g.copy_classes(0, 0, 5, 3, out);
+  ASSERT_EQ(out.size(), 15u);
+  const CellClass u = CellClass::unknown, f = CellClass::free, o = CellClass::occupied;
+  EXPECT_EQ(out, (std::vector<CellClass>{u, u, u, u, u, u, f, f, o, u, u, u, u, u, u}));
+}
+
+}  // namespace
+}  // namespace scout
