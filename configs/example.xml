@@ -23,7 +23,7 @@
   x CDATA #REQUIRED
   y CDATA #REQUIRED
   angle CDATA #IMPLIED>
-<!ELEMENT robot (start?, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?)>
+<!ELEMENT robot (start?, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?, lidar?)>
 <!ATTLIST robot
   width CDATA #REQUIRED
   height CDATA #REQUIRED>
@@ -37,7 +37,16 @@
 <!ATTLIST detector
   maxRange CDATA #IMPLIED
   rangeNoise CDATA #IMPLIED>
-<!ELEMENT behaviour (grid, collisionThreshold?, strategy, param*)>
+<!ELEMENT lidar EMPTY>
+<!ATTLIST lidar
+  beams CDATA #REQUIRED
+  fov CDATA #IMPLIED
+  rate CDATA #IMPLIED
+  maxRange CDATA #IMPLIED
+  rangeNoise CDATA #IMPLIED>
+<!ELEMENT behaviour (grid, occupancy?, collisionThreshold?, strategy, param*)>
+<!ELEMENT occupancy EMPTY>
+<!ATTLIST occupancy cell CDATA #IMPLIED>
 <!ELEMENT grid (startGran, minGran, split)>
 <!ELEMENT startGran (#PCDATA)>
 <!ELEMENT minGran (#PCDATA)>

@@ -35,9 +35,11 @@ constexpr const char* kTemplate = R"(<?xml version="1.0"?>
     <noise>{robot.noise}</noise>
     <turnNoise>{robot.turnNoise}</turnNoise>
     <detector maxRange="{robot.detector.maxRange}" rangeNoise="{robot.detector.rangeNoise}"/>
+    <lidar beams="{robot.lidar.beams}" fov="{robot.lidar.fov}" rate="{robot.lidar.rate}" maxRange="{robot.lidar.maxRange}" rangeNoise="{robot.lidar.rangeNoise}"/>
   </robot>
   <behaviour>
     <grid><startGran>{behaviour.grid.startGran}</startGran><minGran>{behaviour.grid.minGran}</minGran><split>{behaviour.grid.split}</split></grid>
+    <occupancy cell="{behaviour.occupancy.cell}"/>
     <collisionThreshold>{behaviour.collisionThreshold}</collisionThreshold>
     <strategy>random-walk</strategy>
   </behaviour>
@@ -59,9 +61,15 @@ const std::map<std::string, std::string> kValid = {
     {"robot.lidarRate", "360"},
     {"robot.detector.maxRange", "100"},
     {"robot.detector.rangeNoise", "0"},
+    {"robot.lidar.beams", "12"},
+    {"robot.lidar.fov", "270"},
+    {"robot.lidar.rate", "10"},
+    {"robot.lidar.maxRange", "30"},
+    {"robot.lidar.rangeNoise", "0.01"},
     {"behaviour.grid.startGran", "2"},
     {"behaviour.grid.minGran", "0.5"},
     {"behaviour.grid.split", "0.5"},
+    {"behaviour.occupancy.cell", "0.5"},
     {"behaviour.collisionThreshold", "0"},
     {"stepRate", "60"},
     {"runtime", "120"},
@@ -88,9 +96,15 @@ const std::map<std::string, Bounds> kDocumented = {
     {"robot.lidarRate", {0, true, 1e6}},
     {"robot.detector.maxRange", {0, true, 1e6}},
     {"robot.detector.rangeNoise", {0, false, 1e6}},
+    {"robot.lidar.beams", {1, false, 1e5}},
+    {"robot.lidar.fov", {0, true, 360}},
+    {"robot.lidar.rate", {0, true, 1e5}},
+    {"robot.lidar.maxRange", {0, true, 1e6}},
+    {"robot.lidar.rangeNoise", {0, false, 1e6}},
     {"behaviour.grid.startGran", {0, true, 1e6}},
     {"behaviour.grid.minGran", {0, true, 1e6}},
     {"behaviour.grid.split", {0, true, 1}},
+    {"behaviour.occupancy.cell", {0, true, 1e6}},
     {"behaviour.collisionThreshold", {0, false, 1}},
     {"stepRate", {0, true, 1e5}},
     {"runtime", {0, true, 1e9}},
@@ -226,8 +240,10 @@ TEST(ParameterTable, SetRefusesUnknownNamesLikeTheSuite) {
   const std::string names =
       "robot.width, robot.height, robot.moveRate, robot.turnRate, robot.noise, robot.turnNoise, "
       "robot.start.x, robot.start.y, robot.start.angle, robot.lidarRate, "
-      "robot.detector.maxRange, robot.detector.rangeNoise, behaviour.grid.startGran, "
-      "behaviour.grid.minGran, behaviour.grid.split, behaviour.collisionThreshold, stepRate, "
+      "robot.detector.maxRange, robot.detector.rangeNoise, robot.lidar.beams, robot.lidar.fov, "
+      "robot.lidar.rate, robot.lidar.maxRange, robot.lidar.rangeNoise, behaviour.grid.startGran, "
+      "behaviour.grid.minGran, behaviour.grid.split, behaviour.occupancy.cell, "
+      "behaviour.collisionThreshold, stepRate, "
       "runtime, stuckDistance, stuckTime";
   EXPECT_EQ(o.err, "scout: error: --set cannot set \"robot.speed\"; it sets " + names + "\n");
   const std::string suite = dir.file("suite.xml");

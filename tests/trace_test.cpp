@@ -181,5 +181,76 @@ TEST(Trace, GoldenHashOfEachStrategy) {
   }
 }
 
+// A lidar's scans in the trace (docs/formats.md#trace): on the steps the rate schedules, LaserScan
+// angles relative to the true heading, every range against the brute-force cast from the pose,
+// beacons listed by beam index.
+TEST(Trace, LidarScansMatchTheSpecAndTheGeometry) {
+  testing::TempDir dir;
+  const std::string config_path = testing::source_path("configs/cluttered.xml");
+  const auto r = testing::run_scout({"run", config_path, "--headless", "--runtime", "10", "--set",
+                                     "robot.lidar.beams=36", "--set", "robot.lidar.maxRange=15",
+                                     "--set", "robot.lidar.rate=10", "--trace", dir.file("t")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<json> lines = parse_lines(testing::read_file(dir.file("t")));
+  const io::Config config = io::load_config(config_path);
+  const ScenarioSpec& spec = config.scenario;
+  std::vector<oracle::Ring> rings;
+  for (const ObstacleSpec& o : spec.environment.obstacles) rings.push_back(o.vertices);
+  for (const Polygon& w : wall_polygons(spec.environment.width, spec.environment.height)) {
+    rings.push_back(w.vertices);
+  }
+  std::size_t scans = 0, ranges = 0, nulls = 0;
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const json& l = lines[k];
+    // 10 Hz at 60 Hz: steps 1, 7, 13, …
+    ASSERT_EQ(l.contains("scan"), (k - 1) % 6 == 0) << k;
+    if (!l.contains("scan")) continue;
+    ++scans;
+    const json& s = l["scan"];
+    ASSERT_EQ(keys(s),
+              (std::set<std::string>{"angle_min", "angle_increment", "ranges", "beacons"}));
+    EXPECT_DOUBLE_EQ(s["angle_min"].get<double>(), -180.0);
+    EXPECT_DOUBLE_EQ(s["angle_increment"].get<double>(), 10.0);
+    ASSERT_EQ(s["ranges"].size(), 36u);
+    const json& p = l["pose"];
+    const Vec2 o{p[0].get<double>(), p[1].get<double>()};
+    for (std::size_t b = 0; b < 36; ++b) {
+      const double angle = p[2].get<double>() - 180.0 + 10.0 * static_cast<double>(b);
+      const auto want = oracle::brute_ray(rings, o, direction(degrees_to_radians(angle)));
+      ASSERT_TRUE(want.has_value());
+      const json& got = s["ranges"][b];
+      if (*want > 15.0L + 1e-9L) {
+        EXPECT_TRUE(got.is_null()) << k << " beam " << b;
+        ++nulls;
+        continue;
+      }
+      ASSERT_TRUE(got.is_number()) << k << " beam " << b;
+      EXPECT_NEAR(got.get<double>(), static_cast<double>(*want),
+                  1e-9 * std::max(1.0, got.get<double>()));
+      ++ranges;
+    }
+    for (const json& b : s["beacons"]) {
+      ASSERT_LT(b.get<std::size_t>(), 36u);
+      EXPECT_TRUE(s["ranges"][b.get<std::size_t>()].is_number());
+    }
+  }
+  EXPECT_EQ(scans, (lines.size() - 1 + 5) / 6);
+  EXPECT_GT(ranges, 100u);
+  EXPECT_GT(nulls, 0u);
+}
+
+// A golden hash of a lidar run on a map world (configs/maps/office-lidar.xml, 20 s, test 0):
+// pins the scan schedule, the fan's ranges, their noise and the mapping of every range.
+TEST(Trace, GoldenHashOfALidarConfig) {
+  const io::Config config = io::load_config(testing::source_path("configs/maps/office-lidar.xml"));
+  auto spec = std::make_shared<ScenarioSpec>(config.scenario);
+  spec->runtime = 20;
+  const auto env = build_environment(spec->environment);
+  Simulation sim(spec, env, test_seed(spec->base_seed, spec->environment.name, spec->strategy, 0));
+  std::uint64_t hash = fnv1a64(io::trace_header(*spec, sim.seed()));
+  while (!sim.finished()) hash = fnv1a64(io::trace_line(sim.step()), hash);
+  EXPECT_EQ(hash, 0xc41b6bc58a0e8c86ULL) << "0x" << std::hex << hash;
+}
+
 }  // namespace
 }  // namespace scout
