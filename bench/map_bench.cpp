@@ -7,6 +7,14 @@
 //                     (pixel_ray, the design chosen): rays/s
 //   BM_MapCollision   footprint checks/s
 //   BM_MapRun         a 120 s random-walk run with two beacons: x_realtime
+//   BM_ScanCast/W/F   180-beam 360° scans (maxRange 3.5) from random free origins in world W
+//                     (0: the 600 × 600 map, 1: configs/cluttered.xml, 2: configs/example.xml),
+//                     F = 0: N single Environment::cast calls, F = 1: Environment::cast_fan
+//   BM_LidarRun       the 120 s run with a 180-beam 360° 10 Hz lidar (maxRange 3.5), the
+//                     occupancy map on and every range mapped in the thesis grid: x_realtime
+//   BM_LidarPart/K    that run's work replayed apart: 0 casting (the lidar's sense), 1 the
+//                     occupancy map's inserts, 2 the thesis grid's map_point of every range;
+//                     x_realtime of that part alone (the rest is the run minus the three)
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -19,7 +27,9 @@
 #include <string>
 #include <vector>
 
+#include "core/occupancy/occupancy.h"
 #include "core/random/rng.h"
+#include "core/sensor/lidar.h"
 #include "core/sim/simulation.h"
 #include "io/config.h"
 #include "io/map_yaml.h"
@@ -236,6 +246,169 @@ void BM_MapRun(benchmark::State& state) {
   state.counters["x_realtime"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MapRun)->Unit(benchmark::kMillisecond);
+
+/// The polygon worlds of the bundled configs, for the scan casts.
+std::shared_ptr<const Environment> polygon_environment(int k) {
+  static const auto envs = [] {
+    std::vector<std::shared_ptr<const Environment>> out;
+    for (const char* name : {"/configs/cluttered.xml", "/configs/example.xml"}) {
+      const io::Config c = io::load_config(std::string(SCOUT_SOURCE_DIR) + name);
+      out.push_back(build_environment(c.scenario.environment));
+    }
+    return out;
+  }();
+  return envs[static_cast<std::size_t>(k)];
+}
+
+void BM_ScanCast(benchmark::State& state) {
+  const int world = static_cast<int>(state.range(0));
+  const bool fan = state.range(1) == 1;
+  const auto env = world == 0 ? map_environment() : polygon_environment(world - 1);
+  const ObstacleBitmap* m = env->map();
+  Rng rng(3, Stream::motion);
+  std::vector<Vec2> origins;
+  while (origins.size() < 256) {
+    const Vec2 p{env->lower_left().x + rng.uniform(0, env->width()),
+                 env->lower_left().y + rng.uniform(0, env->height())};
+    if (m != nullptr && m->at(static_cast<int>((p.x - m->origin.x) / m->resolution),
+                              static_cast<int>((p.y - m->origin.y) / m->resolution))) {
+      continue;
+    }
+    origins.push_back(p);
+  }
+  constexpr int kBeams = 180;
+  const double max_range = 3.5;
+  std::vector<Vec2> dirs(kBeams);
+  std::vector<std::optional<RayHit>> hits(kBeams);
+  std::size_t k = 0;
+  double sum = 0;
+  for (auto _ : state) {
+    const Vec2 o = origins[k & 255];
+    const double heading = static_cast<double>(k % 360) * (kPi / 180.0);
+    for (int b = 0; b < kBeams; ++b) {
+      dirs[static_cast<std::size_t>(b)] =
+          direction(wrap_two_pi(heading - kPi + b * (2 * kPi / kBeams)));
+    }
+    if (fan) {
+      env->cast_fan(o, dirs, max_range, hits);
+    } else {
+      for (int b = 0; b < kBeams; ++b)
+        hits[static_cast<std::size_t>(b)] =
+            env->cast(o, dirs[static_cast<std::size_t>(b)], max_range);
+    }
+    for (const auto& h : hits) sum += h ? h->distance : 0.0;
+    ++k;
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetLabel(std::string(world == 0   ? "600x600 map"
+                             : world == 1 ? "cluttered"
+                                          : "example") +
+                 (fan ? ", cast_fan" : ", single casts") + " (directions included)");
+  state.counters["rays/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * kBeams,
+                                                benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ScanCast)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMicrosecond);
+
+/// The map run with the lidar of docs/sensors.md's benchmark: 180 beams, 360°, 10 Hz, 3.5.
+std::shared_ptr<const ScenarioSpec> lidar_scenario() {
+  static const auto spec = [] {
+    ScenarioSpec s = *map_scenario();
+    s.lidar_beams = 180;
+    s.lidar.fov = 2 * kPi;
+    s.lidar.rate = 10;
+    s.lidar.max_range = 3.5;
+    return std::make_shared<const ScenarioSpec>(s);
+  }();
+  return spec;
+}
+
+void BM_LidarRun(benchmark::State& state) {
+  const auto spec = lidar_scenario();
+  const auto env = map_environment();
+  std::uint64_t seed = 1;
+  double simulated = 0;
+  std::size_t points = 0;
+  for (auto _ : state) {
+    Simulation sim(spec, env, seed++);
+    while (!sim.finished()) sim.step();
+    simulated += sim.metrics().sim_time;
+    points = sim.behaviour().grid().points().size();
+    benchmark::DoNotOptimize(sim.metrics().path_length);
+  }
+  state.SetLabel("120 s random-walk, 180 beams at 10 Hz, occupancy cell " +
+                 std::to_string(occupancy_params(*spec).cell) + ", " + std::to_string(points) +
+                 " mapped points");
+  state.counters["x_realtime"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LidarRun)->Unit(benchmark::kMillisecond);
+
+/// One scan of a recorded run: the true pose, the belief and its variances, the beams.
+struct RecordedScan {
+  Pose truth, belief;
+  double var_x = 0, var_y = 0;
+  std::vector<Beam> beams;
+};
+
+const std::vector<RecordedScan>& recorded_scans() {
+  static const auto scans = [] {
+    std::vector<RecordedScan> out;
+    Simulation sim(lidar_scenario(), map_environment(), 1);
+    while (!sim.finished()) {
+      const StepRecord& r = sim.step();
+      if (r.scan.empty()) continue;
+      out.push_back({r.pose, r.belief, r.var_x, r.var_y, {r.scan.begin(), r.scan.end()}});
+    }
+    return out;
+  }();
+  return scans;
+}
+
+void BM_LidarPart(benchmark::State& state) {
+  const auto spec = lidar_scenario();
+  const auto env = map_environment();
+  const auto& scans = recorded_scans();
+  const double seconds = static_cast<double>(scans.size()) / spec->lidar.rate;
+  const int part = static_cast<int>(state.range(0));
+  double simulated = 0;
+  for (auto _ : state) {
+    if (part == 0) {
+      const auto sensor = make_sensor(*spec);
+      auto s = sensor->start();
+      Rng rng(1, Stream::sensor);
+      std::vector<Beam> beams;
+      const double dt = 1.0 / spec->lidar.rate;  // one step a scan
+      for (const RecordedScan& r : scans) {
+        beams.clear();
+        sensor->sense(*env, r.truth, dt, *s, rng, beams);
+        benchmark::DoNotOptimize(beams.data());
+      }
+    } else if (part == 1) {
+      OccupancyGrid g(occupancy_params(*spec));
+      for (const RecordedScan& r : scans) {
+        for (const Beam& b : r.beams) {
+          g.insert(r.belief.position, direction(wrap_two_pi(r.belief.heading + b.bearing)),
+                   b.range ? &*b.range : nullptr);
+        }
+      }
+      benchmark::DoNotOptimize(g.known_cells());
+    } else {
+      GridModel g(spec->grid);
+      for (const RecordedScan& r : scans) {
+        for (const Beam& b : r.beams) {
+          if (!b.range) continue;
+          g.map_point(
+              r.belief.position + *b.range * direction(wrap_two_pi(r.belief.heading + b.bearing)),
+              r.var_x, r.var_y);
+        }
+      }
+      benchmark::DoNotOptimize(g.completeness());
+    }
+    simulated += seconds;
+  }
+  state.SetLabel(part == 0 ? "casting" : part == 1 ? "occupancy" : "thesis grid");
+  state.counters["x_realtime"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LidarPart)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace scout
