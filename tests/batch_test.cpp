@@ -72,6 +72,30 @@ void expect_one_line_error(const Outcome& o, const std::string& contains) {
   EXPECT_NE(o.err.find(contains), std::string::npos) << o.err;
 }
 
+TEST(BatchCli, MapsDirHoldsEveryTestsMapsTheSameWhateverTheJobs) {
+  TempDir dir;
+  const std::string suite = write_suite(dir, 2, 5);
+  for (const char* jobs : {"1", "2"}) {
+    const std::string maps = dir.file(std::string("maps-") + jobs);
+    const Outcome o = run_scout({"batch", suite, "--db", dir.file(std::string("m") + jobs + ".db"),
+                                 "--jobs", jobs, "--maps-dir", maps});
+    ASSERT_EQ(o.exit_code, 0) << o.err;
+  }
+  int files = 0;
+  for (const char* env : {"seed-one", "seed-three"}) {
+    for (int test = 0; test < 2; ++test) {
+      const std::string name = std::string(env) + "-random-walk-" + std::to_string(test);
+      for (const char* ext : {".json", ".pgm", ".yaml"}) {
+        const std::string one = read_file(dir.file("maps-1/" + name + ext));
+        EXPECT_FALSE(one.empty()) << name << ext;
+        EXPECT_EQ(one, read_file(dir.file("maps-2/" + name + ext))) << name << ext;
+        ++files;
+      }
+    }
+  }
+  EXPECT_EQ(files, 12);
+}
+
 TEST(BatchCli, JobsAndShardsGiveIdenticalRows) {
   TempDir dir;
   const std::string suite = write_suite(dir, 10, 15);

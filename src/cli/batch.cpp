@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,6 +24,7 @@ struct BatchCliOptions {
   std::string db;
   std::optional<int> jobs;
   std::string shard;
+  std::string maps_dir;
   std::optional<int> tests;
   std::optional<std::string> runtime;
   std::vector<std::string> sets;
@@ -95,6 +97,15 @@ int batch_command(const BatchCliOptions& opt) {
   eval::BatchOptions options;
   options.jobs = opt.jobs.value_or(eval::available_cores());
   options.shard = shard;
+  if (!opt.maps_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.maps_dir, ec);
+    if (ec || !std::filesystem::is_directory(opt.maps_dir)) {
+      throw io::SystemError(opt.maps_dir, std::string("cannot create the maps folder: ") +
+                                              (ec ? ec.message() : "not a directory"));
+    }
+    options.maps_dir = opt.maps_dir;
+  }
   eval::prepare_database(suite, opt.db);
   std::fprintf(stderr,
                "batch: suite \"%s\": %zu environment%s × %zu strateg%s × %d tests × %g s, "
@@ -126,6 +137,8 @@ Subcommand add_batch(CLI::App& app) {
   cmd->add_option("CONFIG_OR_SUITE", opt->input, "suite file (<suite>) or config file (<root>)")
       ->required();
   cmd->add_option("--db", opt->db, "results database (SQLite), created when missing")->required();
+  cmd->add_option("--maps-dir", opt->maps_dir,
+                  "write each test's maps (as run --map-out) to DIR/ENVIRONMENT-STRATEGY-TEST.*");
   cmd->add_option("--jobs", opt->jobs, "worker threads (default: every available core)")
       ->transform(decimal(1, 1024));
   cmd->add_option("--shard", opt->shard,

@@ -18,6 +18,7 @@
 #include "core/random/rng.h"
 #include "core/sim/parameters.h"
 #include "core/sim/simulation.h"
+#include "io/map.h"
 #include "io/values.h"
 
 namespace scout::eval {
@@ -346,6 +347,17 @@ Meta suite_meta(const io::Suite& suite) {
   };
 }
 
+std::string map_file_prefix(const std::string& dir, const std::string& environment,
+                            const std::string& strategy, std::int64_t test) {
+  std::string name = environment + "-" + strategy + "-" + std::to_string(test);
+  for (char& c : name) {
+    const bool kept = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '.' || c == '_' || c == '-';
+    if (!kept) c = '_';
+  }
+  return dir + "/" + name;
+}
+
 int available_cores() {
   cpu_set_t set;
   CPU_ZERO(&set);
@@ -422,6 +434,11 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
             Simulation sim(scenarios[item->pair],
                            environments[item->pair / suite.strategies.size()], seed);
             while (!sim.finished()) sim.step();
+            if (!options.maps_dir.empty()) {
+              io::write_map(map_file_prefix(options.maps_dir, spec.environment.name, spec.strategy,
+                                            item->test),
+                            sim);
+            }
             RunRow row = record_of(sim.metrics());
             row.suite = suite.name;
             row.environment = spec.environment.name;

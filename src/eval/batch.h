@@ -26,7 +26,15 @@ std::optional<Shard> parse_shard(const std::string& text);
 struct BatchOptions {
   int jobs = 1;  ///< Worker threads, ≥ 1.
   Shard shard;
+  /// When not empty, an existing folder: each test run writes its maps there
+  /// (map_file_prefix), as `run --map-out` does.
+  std::string maps_dir;
 };
+
+/// The path prefix of a test's maps in `dir`: DIR/ENVIRONMENT-STRATEGY-TEST, every character of
+/// the names other than letters, digits, '.', '_' and '-' replaced by '_'.
+std::string map_file_prefix(const std::string& dir, const std::string& environment,
+                            const std::string& strategy, std::int64_t test);
 
 /// How far a batch is: tests of this shard done (including those found done at the start).
 struct BatchProgress {
