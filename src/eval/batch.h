@@ -28,7 +28,7 @@ struct BatchOptions {
   Shard shard;
   /// When not empty, an existing folder: each test run writes its maps there
   /// (map_file_prefix), as `run --map-out` does.
-  std::string maps_dir;
+  std::string maps_dir = {};
 };
 
 /// The path prefix of a test's maps in `dir`: DIR/ENVIRONMENT-STRATEGY-TEST, every character of
