@@ -42,7 +42,8 @@ TEST(Hardening, ATraceToACharacterDeviceWritesIntoItAndLeavesItADevice) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir.path())) names.push_back(e.path().filename());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"map.json", "null"}));
+  // The map export's three files (docs/formats.md), no temporary left.
+  EXPECT_EQ(names, (std::vector<std::string>{"map.json", "map.pgm", "map.yaml", "null"}));
 }
 
 TEST(Hardening, ATraceToDevStdoutStreamsAndDevStdoutStaysALink) {
