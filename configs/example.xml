@@ -62,8 +62,8 @@
   width CDATA #REQUIRED
   height CDATA #REQUIRED>
 <!ELEMENT default (robotV?, lidarV?, obstaclesV?, beaconsV?, overlayV?, collisionV?,
-  detectorV?, ellipsesV?, pathV?, gridV?, mappingsV?, verticesV?, trackerV?, quadrantsV?,
-  seekV?, debugV?)>
+  detectorV?, ellipsesV?, pathV?, gridV?, occupancyV?, mappingsV?, verticesV?, trackerV?,
+  quadrantsV?, seekV?, debugV?)>
 <!ELEMENT robotV EMPTY>
 <!ELEMENT lidarV EMPTY>
 <!ELEMENT obstaclesV EMPTY>
@@ -74,6 +74,7 @@
 <!ELEMENT ellipsesV EMPTY>
 <!ELEMENT pathV EMPTY>
 <!ELEMENT gridV EMPTY>
+<!ELEMENT occupancyV EMPTY>
 <!ELEMENT mappingsV EMPTY>
 <!ELEMENT verticesV EMPTY>
 <!ELEMENT trackerV EMPTY>

@@ -17,7 +17,7 @@
     <strategy>random-walk</strategy>
   </behaviour>
   <display width="900" height="600">
-    <default><robotV/><lidarV/><obstaclesV/><beaconsV/><pathV/><gridV/></default>
+    <default><robotV/><lidarV/><obstaclesV/><beaconsV/><pathV/><occupancyV/></default>
     <runtime>120</runtime>
   </display>
 </root>

@@ -78,9 +78,9 @@ constexpr std::string_view kHead =
 )dtd";
 
 /// The viewer's overlays before the strategies' layers in <default>, and after them.
-constexpr std::string_view kViewerOverlays[] = {"robot",   "lidar",     "obstacles", "beacons",
-                                                "overlay", "collision", "detector",  "ellipses",
-                                                "path",    "grid",      "mappings",  "vertices"};
+constexpr std::string_view kViewerOverlays[] = {
+    "robot",    "lidar", "obstacles", "beacons",   "overlay",  "collision", "detector",
+    "ellipses", "path",  "grid",      "occupancy", "mappings", "vertices"};
 constexpr std::string_view kLastOverlays[] = {"debug"};
 
 constexpr std::string_view kTail = R"dtd(<!ELEMENT runtime (#PCDATA)>

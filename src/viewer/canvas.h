@@ -27,6 +27,8 @@ inline constexpr Rgba kEllipse{0, 150, 160, 160};
 inline constexpr Rgba kMapping{0, 0, 0, 220};
 inline constexpr Rgba kOverlayCell{230, 200, 0, 230};
 inline constexpr Rgba kCollisionCell{230, 30, 30, 140};
+inline constexpr Rgba kFreeCell{90, 190, 120, 70};
+inline constexpr Rgba kOccupiedCell{25, 25, 35, 210};
 inline constexpr Rgba kText{20, 20, 60, 255};
 inline constexpr Rgba kLabelBox{255, 255, 255, 190};
 inline constexpr Rgba kCompleteness{40, 100, 230, 255};

@@ -19,6 +19,7 @@ std::vector<OverlayInfo> make_table() {
       {Overlay::ellipses, "ellipses", "Belief ellipses", 'E'},
       {Overlay::path, "path", "Paths (true, believed)", 'P'},
       {Overlay::grid, "grid", "Grid probabilities", 'G'},
+      {Overlay::occupancy, "occupancy", "Occupancy map (free, occupied)", 'F'},
       {Overlay::mappings, "mappings", "Mapped points", 'M'},
       {Overlay::vertices, "vertices", "Obstacle vertices", 'V'},
   };

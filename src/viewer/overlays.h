@@ -25,13 +25,14 @@ enum class Overlay : int {
   ellipses,
   path,
   grid,
+  occupancy,
   mappings,
   vertices,
   debug,
   graph,
 };
 /// The first strategy layer's value.
-inline constexpr int kStrategyOverlays = 14;
+inline constexpr int kStrategyOverlays = 15;
 /// How many overlays a set can hold, the viewer's and the strategies' together.
 inline constexpr int kMaxOverlays = 64;
 

@@ -27,7 +27,7 @@ std::set<std::string> dtd_overlay_names() {
 
 TEST(Overlays, EveryDtdOverlayIsKnownAndEveryOverlayButGraphIsInTheDtd) {
   const std::set<std::string> dtd = dtd_overlay_names();
-  EXPECT_EQ(dtd.size(), 16u);
+  EXPECT_EQ(dtd.size(), 17u);
   for (const std::string& n : dtd) {
     const auto o = find_overlay(n + "V");
     ASSERT_TRUE(o) << n;
@@ -58,7 +58,7 @@ TEST(Overlays, TableHasDistinctOverlaysNamesAndKeysThatNoControlUses) {
     EXPECT_EQ(b->action, Action::toggle_overlay);
     EXPECT_EQ(b->overlay, i.overlay);
   }
-  // The viewer's 14 and the registry's tracker, quadrants and seek.
+  // The viewer's 15 and the registry's tracker, quadrants and seek.
   EXPECT_EQ(overlay_table().size(), static_cast<std::size_t>(kStrategyOverlays) + 3u);
   EXPECT_EQ(overlay_table().back().overlay, Overlay::graph);
 }

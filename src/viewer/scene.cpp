@@ -38,6 +38,28 @@ void draw_grid(const GridModel& grid, Canvas& canvas) {
   }
 }
 
+/// The occupancy map's known cells: free and occupied, row by row in runs of one class (unknown
+/// cells are left as the background).
+void draw_occupancy(const OccupancyGrid& map, Canvas& canvas) {
+  const double g = map.cell_size();
+  const Vec2 a = map.anchor();
+  for (int j = map.j0(); j < map.j0() + map.rows(); ++j) {
+    int i = map.i0();
+    const int end = map.i0() + map.columns();
+    while (i < end) {
+      const CellClass k = map.classify(i, j);
+      int run = i + 1;
+      while (run < end && map.classify(run, j) == k) ++run;
+      if (k != CellClass::unknown) {
+        const Vec2 lo{a.x + i * g, a.y + j * g}, hi{a.x + run * g, a.y + (j + 1) * g};
+        canvas.fill_rect(lo, hi,
+                         k == CellClass::free ? palette::kFreeCell : palette::kOccupiedCell);
+      }
+      i = run;
+    }
+  }
+}
+
 /// Which of the running strategy's layers are on.
 LayerSet strategy_layers_on(const Simulation& sim, const OverlaySet& on) {
   LayerSet layers;
@@ -134,6 +156,7 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
   const LayerSet layers = strategy_layers_on(sim, on);
   const Pose belief = behaviour.belief();
 
+  if (on.on(Overlay::occupancy)) draw_occupancy(behaviour.occupancy(), canvas);
   if (on.on(Overlay::grid)) draw_grid(grid, canvas);
   if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::map);
 
