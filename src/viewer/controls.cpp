@@ -70,6 +70,8 @@ std::optional<KeyBinding> binding_for_key(int key) {
       return KeyBinding{Action::set_speed, Speed::max};
     case kKeyF12:
       return KeyBinding{Action::screenshot};
+    case 'X':
+      return KeyBinding{Action::export_map};
     case '=':
       return KeyBinding{Action::zoom_in};
     case '-':
@@ -112,6 +114,8 @@ std::string_view shortcut_label(Action action, Speed speed) {
     }
     case Action::screenshot:
       return "F12";
+    case Action::export_map:
+      return "X";
     case Action::zoom_in:
       return "=";
     case Action::zoom_out:

@@ -49,6 +49,7 @@ enum class Action {
   set_speed,
   toggle_overlay,
   screenshot,
+  export_map,
   zoom_in,
   zoom_out,
   pan_left,

@@ -201,10 +201,10 @@ TEST(KeyMap, EveryShortcutLabelIsTheKeyBoundToItsAction) {
     return label.size() == 1 ? static_cast<int>(label[0]) : -1;
   };
   const Action actions[] = {Action::toggle_pause, Action::single_step, Action::restart,
-                            Action::next_test,    Action::screenshot,  Action::zoom_in,
-                            Action::zoom_out,     Action::pan_left,    Action::pan_right,
-                            Action::pan_up,       Action::pan_down,    Action::reset_view,
-                            Action::quit};
+                            Action::next_test,    Action::screenshot,  Action::export_map,
+                            Action::zoom_in,      Action::zoom_out,    Action::pan_left,
+                            Action::pan_right,    Action::pan_up,      Action::pan_down,
+                            Action::reset_view,   Action::quit};
   std::set<int> used;
   for (Action a : actions) {
     const int key = key_of(shortcut_label(a));

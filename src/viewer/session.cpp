@@ -37,6 +37,9 @@ void ViewerSession::apply(const KeyBinding& b) {
     case Action::screenshot:
       screenshot_ = true;
       break;
+    case Action::export_map:
+      map_export_ = true;
+      break;
     case Action::zoom_in:
       camera_.zoom_about(kZoomStep, centre + camera_.pan, centre);
       break;

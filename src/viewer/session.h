@@ -40,6 +40,13 @@ class ViewerSession {
     return r;
   }
 
+  /// Whether a map export was asked for since the last call.
+  bool take_map_export_request() {
+    const bool r = map_export_;
+    map_export_ = false;
+    return r;
+  }
+
   /// Zoom keys multiply the zoom by this (or divide); arrow keys pan by this fraction of the
   /// world's larger side, divided by the zoom.
   static constexpr double kZoomStep = 1.25;
@@ -54,6 +61,7 @@ class ViewerSession {
   Vec2 lower_left_;
   bool quit_ = false;
   bool screenshot_ = false;
+  bool map_export_ = false;
 };
 
 }  // namespace scout::viewer

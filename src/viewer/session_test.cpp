@@ -82,6 +82,11 @@ TEST_F(Session, ZoomPanResetAndScreenshot) {
   s.press(kKeyF12);
   EXPECT_TRUE(s.take_screenshot_request());
   EXPECT_FALSE(s.take_screenshot_request());
+  EXPECT_FALSE(s.take_map_export_request());
+  s.press('X');
+  EXPECT_TRUE(s.take_map_export_request());
+  EXPECT_FALSE(s.take_map_export_request());
+  EXPECT_FALSE(s.take_screenshot_request());
 }
 
 }  // namespace

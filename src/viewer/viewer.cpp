@@ -22,6 +22,7 @@
 #include "core/behaviour/behaviour.h"
 #include "core/sim/simulation.h"
 #include "io/atomic_file.h"
+#include "io/map.h"
 #include "viewer/scene.h"
 #include "viewer/screenshot.h"
 #include "viewer/session.h"
@@ -397,6 +398,7 @@ void context_menu(ViewerSession& session) {
   }
   ImGui::Separator();
   item("Screenshot", Action::screenshot);
+  item("Export map", Action::export_map);
   item("Reset view", Action::reset_view);
   item("Quit", Action::quit);
   ImGui::EndPopup();
@@ -534,6 +536,15 @@ int run_viewer(const ViewerOptions& options) {
                                std::to_string(screenshots++) + ".png";
       write_png(path, capture_png(fb_w, fb_h));
       std::printf("screenshot: %s\n", path.c_str());
+      std::fflush(stdout);
+    }
+    if (session.take_map_export_request()) {
+      // The run's maps as `run --map-out` writes them (docs/formats.md), in the working folder.
+      const std::string prefix = "scout-test" + std::to_string(controller.test_index()) + "-step" +
+                                 std::to_string(shown.metrics().steps) + "-map";
+      io::write_map(prefix, shown);
+      std::printf("map: %s.json, %s.pgm, %s.yaml\n", prefix.c_str(), prefix.c_str(),
+                  prefix.c_str());
       std::fflush(stdout);
     }
     if (at_reached) {
