@@ -200,7 +200,7 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
   }
   if (on.on(Overlay::ellipses)) draw_ellipses(sim, canvas);
 
-  for (const Beam& beam : sim.beams()) {
+  for (const Beam& beam : sim.shown_beams()) {
     if (!beam.range) continue;
     const Vec2 hit = beam.origin + *beam.range * Vec2{std::cos(beam.angle), std::sin(beam.angle)};
     if (on.on(Overlay::lidar)) {

@@ -123,6 +123,7 @@ const StepRecord& Simulation::step() {
   sensor_->sense(*env_, pose_, dt_, *sensor_state_, sensor_rng_, beams_);
   if (!beams_.empty()) r.lidar = reading_of(beams_.front());
   if (lidar_ != nullptr && !beams_.empty()) {
+    last_scan_ = beams_;
     r.scan = beams_;
     r.scan_geometry = lidar_->geometry();
   }

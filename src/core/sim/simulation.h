@@ -82,6 +82,8 @@ class Simulation {
   const Sensor& sensor() const { return *sensor_; }
   /// The beams the sensor cast in the last step, in beam order (none before the first).
   std::span<const Beam> beams() const { return beams_; }
+  /// The beams to show: the last step's, or for a lidar its latest scan (none before the first).
+  std::span<const Beam> shown_beams() const { return lidar_ != nullptr ? last_scan_ : beams_; }
   /// The stuck detector's state (its anchor), for display.
   const StuckDetector& stuck() const { return stuck_; }
   /// Completeness and accuracy at each whole simulated second (docs/overview.md#metrics-of-a-run).
@@ -102,6 +104,7 @@ class Simulation {
   const Lidar* lidar_ = nullptr;               ///< sensor_ when it is a lidar.
   std::unique_ptr<SensorState> sensor_state_;  ///< e.g. the beam's phase φ
   std::vector<Beam> beams_;                    ///< The last step's.
+  std::vector<Beam> last_scan_;                ///< A lidar's latest scan.
   Pose pose_;
   Behaviour behaviour_;
   StuckDetector stuck_;

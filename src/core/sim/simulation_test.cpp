@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstring>
 #include <memory>
 
@@ -301,6 +303,51 @@ TEST(Simulation, StuckDistanceAndTimeAreConfigurable) {
   Simulation jiggle(spec, env, 5);
   while (!jiggle.finished()) jiggle.step();
   EXPECT_GT(jiggle.metrics().steps, 600u);
+}
+
+// A lidar run: scans on the scheduled steps only, each a beacon sighting when any beam sees a
+// beacon, every range a mapped point of its step at the belief plus the range along the believed
+// heading plus the beam's bearing, and the viewer's beams the latest scan between scans.
+TEST(Simulation, ALidarMapsEveryRangeOfEachScan) {
+  auto spec = std::make_shared<ScenarioSpec>(*small_world());
+  spec->lidar_beams = 24;
+  spec->lidar.rate = 12;  // every fifth step at 60 Hz
+  spec->lidar.max_range = 8;
+  spec->runtime = 20;
+  spec->stuck_time = 1e6;
+  const auto env = build_environment(spec->environment);
+  Simulation sim(spec, env, 5);
+  std::size_t points = 0, fixes = 0, sightings = 0;
+  while (!sim.finished()) {
+    const StepRecord& r = sim.step();
+    const bool scan = (r.step - 1) % 5 == 0;
+    ASSERT_EQ(r.scan.size(), scan ? 24u : 0u) << r.step;
+    ASSERT_EQ(sim.shown_beams().size(), 24u);
+    if (!scan) continue;
+    const bool sighted = std::any_of(r.scan.begin(), r.scan.end(),
+                                     [](const Beam& b) { return b.range && b.beacon; });
+    sightings += sighted;
+    fixes += r.fix;
+    ASSERT_EQ(r.fix, sighted) << r.step;
+    const auto first = sim.behaviour().first_points();
+    const std::size_t k = first.size() - 2;  // this step's record
+    std::size_t id = first[k];
+    for (const Beam& b : r.scan) {
+      if (!b.range) continue;
+      // Before any later smoothing, the point is exactly the belief's.
+      const Vec2 want =
+          r.belief.position + *b.range * direction(wrap_two_pi(r.belief.heading + b.bearing));
+      ASSERT_EQ(sim.behaviour().grid().points()[id].mean, want) << r.step;
+      ++id;
+      ++points;
+    }
+    ASSERT_EQ(id, first[k + 1]);
+  }
+  EXPECT_EQ(sim.behaviour().grid().points().size(), points);
+  EXPECT_GT(points, 1000u);
+  EXPECT_GT(sightings, 0u);
+  EXPECT_EQ(fixes, sim.metrics().fixes);
+  EXPECT_GT(sim.behaviour().occupancy().known_cells(), 100u);
 }
 
 }  // namespace
