@@ -25,7 +25,7 @@
   x CDATA #REQUIRED
   y CDATA #REQUIRED
   angle CDATA #IMPLIED>
-<!ELEMENT robot (start?, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?)>
+<!ELEMENT robot (start?, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?, lidar?)>
 <!ATTLIST robot
   width CDATA #REQUIRED
   height CDATA #REQUIRED>
@@ -39,7 +39,16 @@
 <!ATTLIST detector
   maxRange CDATA #IMPLIED
   rangeNoise CDATA #IMPLIED>
-<!ELEMENT behaviour (grid, collisionThreshold?, strategy, param*)>
+<!ELEMENT lidar EMPTY>
+<!ATTLIST lidar
+  beams CDATA #REQUIRED
+  fov CDATA #IMPLIED
+  rate CDATA #IMPLIED
+  maxRange CDATA #IMPLIED
+  rangeNoise CDATA #IMPLIED>
+<!ELEMENT behaviour (grid, occupancy?, collisionThreshold?, strategy, param*)>
+<!ELEMENT occupancy EMPTY>
+<!ATTLIST occupancy cell CDATA #IMPLIED>
 <!ELEMENT grid (startGran, minGran, split)>
 <!ELEMENT startGran (#PCDATA)>
 <!ELEMENT minGran (#PCDATA)>
@@ -55,8 +64,8 @@
   width CDATA #REQUIRED
   height CDATA #REQUIRED>
 <!ELEMENT default (robotV?, lidarV?, obstaclesV?, beaconsV?, overlayV?, collisionV?,
-  detectorV?, ellipsesV?, pathV?, gridV?, mappingsV?, verticesV?, trackerV?, quadrantsV?,
-  seekV?, debugV?)>
+  detectorV?, ellipsesV?, pathV?, gridV?, occupancyV?, mappingsV?, verticesV?, trackerV?,
+  quadrantsV?, seekV?, debugV?)>
 <!ELEMENT robotV EMPTY>
 <!ELEMENT lidarV EMPTY>
 <!ELEMENT obstaclesV EMPTY>
@@ -67,6 +76,7 @@
 <!ELEMENT ellipsesV EMPTY>
 <!ELEMENT pathV EMPTY>
 <!ELEMENT gridV EMPTY>
+<!ELEMENT occupancyV EMPTY>
 <!ELEMENT mappingsV EMPTY>
 <!ELEMENT verticesV EMPTY>
 <!ELEMENT trackerV EMPTY>

@@ -39,7 +39,7 @@ constexpr std::string_view kHead =
   x CDATA #REQUIRED
   y CDATA #REQUIRED
   angle CDATA #IMPLIED>
-<!ELEMENT robot (start?, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?)>
+<!ELEMENT robot (start?, moveRate, turnRate, lidarRate, noise, turnNoise?, detector?, lidar?)>
 <!ATTLIST robot
   width CDATA #REQUIRED
   height CDATA #REQUIRED>
@@ -53,7 +53,16 @@ constexpr std::string_view kHead =
 <!ATTLIST detector
   maxRange CDATA #IMPLIED
   rangeNoise CDATA #IMPLIED>
-<!ELEMENT behaviour (grid, collisionThreshold?, strategy, param*)>
+<!ELEMENT lidar EMPTY>
+<!ATTLIST lidar
+  beams CDATA #REQUIRED
+  fov CDATA #IMPLIED
+  rate CDATA #IMPLIED
+  maxRange CDATA #IMPLIED
+  rangeNoise CDATA #IMPLIED>
+<!ELEMENT behaviour (grid, occupancy?, collisionThreshold?, strategy, param*)>
+<!ELEMENT occupancy EMPTY>
+<!ATTLIST occupancy cell CDATA #IMPLIED>
 <!ELEMENT grid (startGran, minGran, split)>
 <!ELEMENT startGran (#PCDATA)>
 <!ELEMENT minGran (#PCDATA)>
@@ -71,9 +80,9 @@ constexpr std::string_view kHead =
 )dtd";
 
 /// The viewer's overlays before the strategies' layers in <default>, and after them.
-constexpr std::string_view kViewerOverlays[] = {"robot",   "lidar",     "obstacles", "beacons",
-                                                "overlay", "collision", "detector",  "ellipses",
-                                                "path",    "grid",      "mappings",  "vertices"};
+constexpr std::string_view kViewerOverlays[] = {
+    "robot",    "lidar", "obstacles", "beacons",   "overlay",  "collision", "detector",
+    "ellipses", "path",  "grid",      "occupancy", "mappings", "vertices"};
 constexpr std::string_view kLastOverlays[] = {"debug"};
 
 constexpr std::string_view kTail = R"dtd(<!ELEMENT runtime (#PCDATA)>

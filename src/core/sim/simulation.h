@@ -8,6 +8,7 @@
 
 #include "core/behaviour/behaviour.h"
 #include "core/robot/robot.h"
+#include "core/sensor/lidar.h"
 #include "core/sensor/rotating_beam.h"
 #include "core/sensor/sensor.h"
 #include "core/sim/run_record.h"
@@ -28,6 +29,14 @@ std::shared_ptr<const Environment> build_environment(const EnvironmentSpec& spec
 std::optional<std::string> start_pose_defect(const Environment& env, const RobotParams& robot,
                                              const Pose& start);
 
+/// The sensor a scenario configures: its lidar when it has one, else the rotating beam.
+std::unique_ptr<const Sensor> make_sensor(const ScenarioSpec& spec);
+
+/// The occupancy map's parameters for a scenario (docs/sensors.md): its cell (default minGran),
+/// the sensor's maximum range as free range, and the environment's extent grown by half its size
+/// on each side as the memory guard.
+OccupancyParams occupancy_params(const ScenarioSpec& spec);
+
 /// The ground truth's grid of a validated scenario in `env` (built from spec.environment), before
 /// any observation (docs/truth.md). Building it costs a pass over its cells; a batch builds it
 /// once per configuration and environment and gives it to every test.
@@ -41,8 +50,12 @@ struct StepRecord {
   Command command;
   Motion motion;
   LidarReading lidar;  ///< The single beam's reading (the sensor's first beam).
-  Pose belief;         ///< Believed pose after the step (the fixed pose on a beacon fix).
-  double var_x = 0.0;  ///< Belief variances after the step, units².
+  /// A scanning lidar's scan made this step (the Simulation's beams, valid until its next step);
+  /// empty on other steps and for the rotating beam.
+  std::span<const Beam> scan;
+  ScanGeometry scan_geometry;  ///< The scan's angles, when there is a scan.
+  Pose belief;                 ///< Believed pose after the step (the fixed pose on a beacon fix).
+  double var_x = 0.0;          ///< Belief variances after the step, units².
   double var_y = 0.0;
   bool fix = false;           ///< The beam hit a beacon: belief fixed and the path smoothed.
   double completeness = 0.0;  ///< The grid's feedback after the step (docs/overview.md#grid).
@@ -80,6 +93,8 @@ class Simulation {
   const Sensor& sensor() const { return *sensor_; }
   /// The beams the sensor cast in the last step, in beam order (none before the first).
   std::span<const Beam> beams() const { return beams_; }
+  /// The beams to show: the last step's, or for a lidar its latest scan (none before the first).
+  std::span<const Beam> shown_beams() const { return lidar_ != nullptr ? last_scan_ : beams_; }
   /// The stuck detector's state (its anchor), for display.
   const StuckDetector& stuck() const { return stuck_; }
   /// Completeness, accuracy and coverage at each whole simulated second
@@ -100,8 +115,10 @@ class Simulation {
   Rng sensor_rng_;
   std::unique_ptr<Strategy> strategy_;
   std::unique_ptr<const Sensor> sensor_;
+  const Lidar* lidar_ = nullptr;               ///< sensor_ when it is a lidar.
   std::unique_ptr<SensorState> sensor_state_;  ///< e.g. the beam's phase φ
   std::vector<Beam> beams_;                    ///< The last step's.
+  std::vector<Beam> last_scan_;                ///< A lidar's latest scan.
   Pose pose_;
   Behaviour behaviour_;
   StuckDetector stuck_;
