@@ -23,16 +23,13 @@ std::string map_json(const Simulation& sim) {
     append_number(s, values[k]);
   }
   s += R"(],"points":[)";
-  const auto records = sim.behaviour().localisation().records();
-  const auto& ids = sim.behaviour().point_ids();
+  // Points in id order, which is step order.
+  const auto& steps = sim.behaviour().point_steps();
   const auto points = grid.points();
-  bool first = true;
-  for (std::size_t k = 0; k < records.size(); ++k) {
-    if (!ids[k]) continue;
-    const MappedPoint& p = points[*ids[k]];
-    if (!first) s += ',';
-    first = false;
-    append_numbers(s, {static_cast<double>(records[k].step), p.mean.x, p.mean.y, p.var_x, p.var_y});
+  for (std::size_t id = 0; id < points.size(); ++id) {
+    const MappedPoint& p = points[id];
+    if (id > 0) s += ',';
+    append_numbers(s, {static_cast<double>(steps[id]), p.mean.x, p.mean.y, p.var_x, p.var_y});
   }
   s += R"(],"completeness":)";
   append_number(s, grid.completeness());

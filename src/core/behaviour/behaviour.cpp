@@ -22,6 +22,11 @@ void Behaviour::update(std::uint64_t step, const Command& command, const Motion&
   localisation_.step(step, command, motion, measured ? beams[0].range : std::nullopt,
                      measured ? beams[0].bearing : 0.0);
   point_of_record_.emplace_back();
+  // History is bounded (docs/model.md#memory): the oldest records go, with their point ids.
+  if (const std::size_t dropped = localisation_.trim()) {
+    point_of_record_.erase(point_of_record_.begin(),
+                           point_of_record_.begin() + static_cast<std::ptrdiff_t>(dropped));
+  }
   const bool sighted =
       std::any_of(beams.begin(), beams.end(), [](const Beam& b) { return b.range && b.beacon; });
   if (sighted) {
@@ -37,8 +42,9 @@ void Behaviour::update(std::uint64_t step, const Command& command, const Motion&
     if (!updates_.empty()) grid_.update_points(updates_);
   }
   const BeliefRecord& now = localisation_.current();
-  if (const auto p = now.measured_point()) {
+  if (const auto p = now.measured_point(); p && grid_.can_map(*p, now.var_x, now.var_y)) {
     point_of_record_.back() = grid_.map_point(*p, now.var_x, now.var_y);
+    point_steps_.push_back(step);
   }
 }
 

@@ -55,14 +55,18 @@ class Behaviour {
     point_of_record_.reserve(point_of_record_.size() + steps);
   }
 
-  /// The grid point id of each record's measurement (nullopt where there was none).
+  /// The grid point id of each kept record's measurement (nullopt where there was none, or the
+  /// grid was full), parallel to localisation().records().
   const std::vector<std::optional<std::size_t>>& point_ids() const { return point_of_record_; }
+  /// The step of each grid point, by id.
+  const std::vector<std::uint64_t>& point_steps() const { return point_steps_; }
 
  private:
   RobotParams robot_;
   Localisation localisation_;
   GridModel grid_;
   std::vector<std::optional<std::size_t>> point_of_record_;
+  std::vector<std::uint64_t> point_steps_;
   std::vector<PointUpdate> updates_;  ///< Scratch for smoothing.
 };
 

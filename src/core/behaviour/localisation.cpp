@@ -52,6 +52,14 @@ void Localisation::step(std::uint64_t step, const Command& command, const Motion
   records_.push_back(r);
 }
 
+std::size_t Localisation::trim() {
+  if (records_.size() < kMaxRecords + kMaxRecords / 4) return 0;
+  const std::size_t n = records_.size() - kMaxRecords;
+  records_.erase(records_.begin(), records_.begin() + static_cast<std::ptrdiff_t>(n));
+  dropped_ += n;
+  return n;
+}
+
 std::pair<std::size_t, std::size_t> Localisation::fix(const Pose& truth) {
   const std::size_t n = records_.size() - 1;
   SCOUT_CHECK(n >= 1);

@@ -61,6 +61,16 @@ class Localisation {
   /// position and variance changed (the fixed record included).
   std::pair<std::size_t, std::size_t> fix(const Pose& truth);
 
+  /// The most records kept (≈ 36 simulated minutes at 60 Hz): once there are a quarter more,
+  /// trim() drops the oldest. Smoothing then reaches back at most this far (docs/model.md#memory).
+  static constexpr std::size_t kMaxRecords = std::size_t{1} << 17;
+
+  /// Drops the oldest records beyond kMaxRecords once there are kMaxRecords · 5/4 of them;
+  /// returns how many were dropped (records() then starts that much later).
+  std::size_t trim();
+  /// The number of records dropped so far: records()[k] is record first_record() + k.
+  std::uint64_t first_record() const { return dropped_; }
+
   /// Reserves room for `steps` more records (a run knows its length), so recording never moves
   /// the history.
   void reserve(std::size_t steps) { records_.reserve(records_.size() + steps); }
@@ -72,6 +82,7 @@ class Localisation {
  private:
   double eta_;
   std::vector<BeliefRecord> records_;
+  std::uint64_t dropped_ = 0;
 };
 
 }  // namespace scout

@@ -159,3 +159,42 @@ TEST(Localisation, EdgeCases) {
 
 }  // namespace
 }  // namespace scout
+
+namespace scout {
+namespace {
+
+TEST(LocalisationMemory, TrimmedHistorySmoothsItsKeptRecordsExactlyAsTheFullOne) {
+  Localisation full({{0, 0}, 0}, 0.01);
+  Localisation kept({{0, 0}, 0}, 0.01);
+  const std::size_t steps = Localisation::kMaxRecords + Localisation::kMaxRecords / 4;
+  std::size_t dropped = 0;
+  for (std::size_t k = 1; k <= steps; ++k) {
+    const Command c = k % 7 == 0 ? Command::left(0.1) : Command::forward(0.02);
+    const Motion m{c.amount, c.amount, false};
+    full.step(k, c, m, 1.0, 0.0);
+    kept.step(k, c, m, 1.0, 0.0);
+    dropped += kept.trim();
+  }
+  // Trimmed once, on reaching kMaxRecords · 5/4 records (the start included), back to
+  // kMaxRecords; the last step added one more.
+  EXPECT_EQ(dropped, Localisation::kMaxRecords / 4);
+  EXPECT_EQ(kept.records().size(), Localisation::kMaxRecords + 1);
+  EXPECT_EQ(kept.first_record(), dropped);
+  const auto [full_first, full_last] = full.fix({{3, 4}, 1});
+  const auto [kept_first, kept_last] = kept.fix({{3, 4}, 1});
+  EXPECT_EQ(full_first, 1u);  // back to the start, the only certain record
+  EXPECT_EQ(kept_first, 1u);  // back to the oldest kept record
+  EXPECT_EQ(full_last, kept_last + dropped);
+  for (std::size_t k = 0; k < kept.records().size(); ++k) {
+    const BeliefRecord& a = kept.records()[k];
+    const BeliefRecord& b = full.records()[k + dropped];
+    ASSERT_EQ(a.step, b.step);
+    if (k == 0) continue;  // the oldest kept record anchors the smoothing: not fused
+    ASSERT_EQ(a.position, b.position) << k;
+    ASSERT_EQ(a.var_x, b.var_x) << k;
+  }
+  EXPECT_NE(kept.records()[0].position, full.records()[dropped].position);
+}
+
+}  // namespace
+}  // namespace scout

@@ -80,8 +80,9 @@ void GridModel::axis_range(double mean, double var, int& lo, int& hi) const {
     lo = hi = cell_of(mean);
     return;
   }
-  // Cell [a, b) meets [μ − 3σ, μ + 3σ] iff a ≤ μ + 3σ and b > μ − 3σ.
-  const double r = 3.0 * std::sqrt(var);
+  // Cell [a, b) meets [μ − 3σ, μ + 3σ] iff a ≤ μ + 3σ and b > μ − 3σ; the reach is capped at
+  // kMaxBoxReach cells, so a point of huge variance cannot claim millions of cells.
+  const double r = std::min(3.0 * std::sqrt(var), kMaxBoxReach * g_);
   lo = cell_of(mean - r);
   hi = cell_of(mean + r);
 }
@@ -132,6 +133,7 @@ std::uint32_t GridModel::new_block(int ti, int tj) {
   blk.logged.fill(0);
   if (b >= tiles_.size()) tiles_.emplace_back();
   TileInfo& info = tiles_[b];
+  tile_refs_ -= info.ids.size();
   info.ids.clear();
   info.nonzero = 0;
   info.mask = 0;
@@ -234,6 +236,7 @@ void GridModel::index_add(std::uint32_t id) {
       } else {
         ids.insert(std::lower_bound(ids.begin(), ids.end(), id), id);
       }
+      ++tile_refs_;
     }
   }
   count_box(b, 1);
@@ -253,6 +256,7 @@ void GridModel::index_remove(std::uint32_t id) {
       const auto it = std::lower_bound(ids.begin(), ids.end(), id);
       SCOUT_CHECK(it != ids.end() && *it == id);
       ids.erase(it);
+      --tile_refs_;
     }
   }
   count_box(b, static_cast<std::uint32_t>(-1));
@@ -264,7 +268,10 @@ void GridModel::index_pop_from(std::uint32_t id, std::uint32_t first) {
   for (int tj = b.j0 >> 3; tj <= b.j1 >> 3; ++tj) {
     for (int ti = b.i0 >> 3; ti <= b.i1 >> 3; ++ti) {
       std::vector<std::uint32_t>& ids = tiles_[static_cast<std::size_t>(block_at(ti, tj))].ids;
-      while (!ids.empty() && ids.back() >= first) ids.pop_back();
+      while (!ids.empty() && ids.back() >= first) {
+        ids.pop_back();
+        --tile_refs_;
+      }
     }
   }
   count_box(b, static_cast<std::uint32_t>(-1));
@@ -375,12 +382,63 @@ std::size_t GridModel::map_point(Vec2 mean, double var_x, double var_y) {
   index_add(id);
   add_recent_masses(id);
   raise_box(id, recent_masses(id), true);
-  if (g_ / 2.0 >= min_gran_ && should_split(mean)) {
+  // Halving g makes a box of n tiles per side at most 2n + 1 ≤ 3n: at most 9 times the index,
+  // blocks and directory. A split that might not fit the storage cap is not made.
+  const std::size_t tiles = static_cast<std::size_t>(dw_) * static_cast<std::size_t>(dh_);
+  if (g_ / 2.0 >= min_gran_ && should_split(mean) && 9 * tiles * kTileCells <= kMaxCells &&
+      9 * blocks_ <= kMaxBlocks &&
+      bytes_for(points_.size(), 9 * tile_refs_, 9 * blocks_, 9 * tiles) <= kMaxBytes) {
     g_ /= 2.0;
     inv_g_ = 1.0 / g_;
     rebuild();
   }
   return id;
+}
+
+std::size_t GridModel::bytes_for(std::size_t points, std::size_t refs, std::size_t blocks,
+                                 std::size_t tiles) const {
+  // Vectors may hold up to twice their size: per-point arrays and index lists count double.
+  constexpr std::size_t kPerPoint =
+      2 * (sizeof(MappedPoint) + sizeof(Box) + 3 * sizeof(std::uint32_t));
+  constexpr std::size_t kPerBlock = sizeof(Block) + sizeof(TileInfo);
+  // The directory's entries and the extent's four counters per cell column and row.
+  const std::size_t side = static_cast<std::size_t>(std::sqrt(static_cast<double>(tiles))) + 1;
+  return points * kPerPoint + refs * 2 * sizeof(std::uint32_t) + blocks * kPerBlock +
+         tiles * sizeof(std::int32_t) + 8 * side * kTile * sizeof(std::uint32_t) +
+         kRecentMax * (2 * (2 * kMaxBoxReach + 2)) * sizeof(double);
+}
+
+std::size_t GridModel::bytes() const {
+  return bytes_for(points_.size(), tile_refs_, blocks_,
+                   static_cast<std::size_t>(dw_) * static_cast<std::size_t>(dh_));
+}
+
+bool GridModel::can_map(Vec2 mean, double var_x, double var_y) const {
+  const Box b = box_of({mean, var_x, var_y});
+  const int a0 = b.i0 >> 3, a1 = b.i1 >> 3, c0 = b.j0 >> 3, c1 = b.j1 >> 3;
+  std::size_t fresh = 0;
+  for (int tj = c0; tj <= c1; ++tj) {
+    for (int ti = a0; ti <= a1; ++ti) fresh += block_at(ti, tj) == kNoBlock ? 1 : 0;
+  }
+  const auto box_tiles =
+      static_cast<std::size_t>(a1 - a0 + 1) * static_cast<std::size_t>(c1 - c0 + 1);
+  // The directory after mapping: at most the union with the box, widened by half on each side
+  // (ensure_directory's rule).
+  std::size_t tiles = static_cast<std::size_t>(dw_) * static_cast<std::size_t>(dh_);
+  const bool inside = dw_ > 0 && a0 >= ti0_ && a1 < ti0_ + dw_ && c0 >= tj0_ && c1 < tj0_ + dh_;
+  if (!inside) {
+    const auto widened = [](int lo, int hi) {
+      const auto n = static_cast<std::size_t>(hi - lo);
+      return n + 2 * std::max<std::size_t>(2, n / 2);
+    };
+    const bool empty = dw_ == 0;
+    tiles =
+        widened(empty ? a0 : std::min(a0, ti0_), empty ? a1 + 1 : std::max(a1 + 1, ti0_ + dw_)) *
+        widened(empty ? c0 : std::min(c0, tj0_), empty ? c1 + 1 : std::max(c1 + 1, tj0_ + dh_));
+  }
+  return tiles * kTileCells <= kMaxCells && blocks_ + fresh <= kMaxBlocks &&
+         points_.size() + 1 < kNoOwner &&
+         bytes_for(points_.size() + 1, tile_refs_ + box_tiles, blocks_ + fresh, tiles) <= kMaxBytes;
 }
 
 bool GridModel::should_split(Vec2 mean) const {
@@ -400,6 +458,8 @@ void GridModel::rebuild() {
   ti0_ = tj0_ = dw_ = dh_ = 0;
   dir_.clear();
   blocks_ = 0;
+  for (TileInfo& t : tiles_) t.ids.clear();
+  tile_refs_ = 0;
   starts_i_.clear();
   ends_i_.clear();
   starts_j_.clear();

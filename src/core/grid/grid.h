@@ -68,6 +68,20 @@ class GridModel {
   /// containing μ and one of its 8 neighbours exceed `split` and g/2 ≥ min_gran.
   std::size_t map_point(Vec2 mean, double var_x, double var_y);
 
+  /// The most storage the grid accounts for (points, their per-tile index, cell blocks, the
+  /// directory), bytes. A point whose mapping would take the grid past it is not mapped (the
+  /// caller asks can_map first), and a split that would is not made (docs/model.md#grid-memory).
+  static constexpr std::size_t kMaxBytes = std::size_t{160} << 20;
+  /// A point's box reaches at most this many cells beyond its mean on each axis (then each of
+  /// its cells' masses is below 4·10⁻⁴), so one point never touches more than 130 × 130 cells.
+  static constexpr int kMaxBoxReach = 64;
+
+  /// Whether map_point(mean, var_x, var_y) would keep the grid within kMaxBytes (and its
+  /// directory within its cell limit). Same preconditions as map_point.
+  bool can_map(Vec2 mean, double var_x, double var_y) const;
+  /// The storage the grid accounts for now, bytes (what kMaxBytes bounds).
+  std::size_t bytes() const;
+
   /// Replaces the estimates of existing points (distinct ids) and restores the invariant,
   /// touching only cells under their old and new boxes. Never rescales. Fastest when the
   /// changed points are those mapped since the previous call (a smoothing run,
@@ -200,6 +214,7 @@ class GridModel {
 
   std::size_t nonzero_ = 0;
   FixedSum sum_;
+  std::size_t tile_refs_ = 0;  ///< Ids in all TileInfo::ids lists.
 
   // The replay log: what each cell held before the first change made by a point ≥ checkpoint_
   // (one entry per cell), so undoing it gives the grid of the points before the checkpoint,
@@ -265,6 +280,10 @@ class GridModel {
   void update_by_recompute(std::span<const PointUpdate> updates);
   void rebuild();
   bool should_split(Vec2 mean) const;
+  /// Bytes accounted for `points` points, `refs` index entries, `blocks` blocks and a directory
+  /// of `tiles` tiles.
+  std::size_t bytes_for(std::size_t points, std::size_t refs, std::size_t blocks,
+                        std::size_t tiles) const;
   Shape shape_of(const std::array<Vec2, 4>& footprint) const;
   bool row_span(const Shape& s, int j, int& lo, int& hi) const;
   double row_sum(int j, int lo, int hi) const;

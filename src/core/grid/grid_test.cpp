@@ -858,3 +858,54 @@ TEST(Collision, MatchesBruteForceOnRandomMoves) {
 
 }  // namespace
 }  // namespace scout
+
+namespace scout {
+namespace {
+
+TEST(GridMemory, AHugeVariancePointReachesAtMostTheCappedBoxWithExactMasses) {
+  // σ = 1000 cells: 3σ would meet 6001 × 6001 cells; the box stops 64 cells from the mean.
+  const double g = 0.5, var = 250000.0;
+  GridModel grid(g, g, 1.0);
+  grid.map_point({0.25, 0.25}, var, var);
+  EXPECT_EQ(grid.i0(), -64);
+  EXPECT_EQ(grid.j0(), -64);
+  EXPECT_EQ(grid.columns(), 129);
+  EXPECT_EQ(grid.rows(), 129);
+  for (const int i : {-64, -1, 0, 17, 64}) {
+    for (const int j : {-64, 0, 40, 64}) {
+      const long double px = mass_ld(0.25, var, i * g, (i + 1) * g);
+      const long double py = mass_ld(0.25, var, j * g, (j + 1) * g);
+      EXPECT_NEAR(grid.value(i, j), static_cast<double>(px * py), 1e-15) << i << ", " << j;
+      EXPECT_LT(grid.value(i, j), 4e-4);
+    }
+  }
+  EXPECT_EQ(grid.value(65, 0), 0.0);
+  EXPECT_EQ(grid.value(0, -65), 0.0);
+}
+
+TEST(GridMemory, StorageStaysWithinItsCapAndLaterPointsAreRefused) {
+  // Points of capped boxes on a lattice 200 cells apart: each claims fresh blocks.
+  GridModel grid(0.5, 0.5, 1.0);
+  int mapped = 0;
+  bool refused = false;
+  for (int k = 0; k < 100000 && !refused; ++k) {
+    const Vec2 mean{100.0 * (k % 100), 100.0 * (k / 100)};
+    if (!grid.can_map(mean, 1e4, 1e4)) {
+      refused = true;
+      break;
+    }
+    grid.map_point(mean, 1e4, 1e4);
+    ++mapped;
+    ASSERT_LE(grid.bytes(), GridModel::kMaxBytes) << k;
+  }
+  EXPECT_TRUE(refused);
+  // 130 × 130 cells is 17 × 17 tiles (or 18 × 18 across tile edges) of about 1.1 KB: a few
+  // hundred such points fill 160 MiB.
+  EXPECT_GT(mapped, 300);
+  EXPECT_LT(mapped, 600);
+  // A point that needs no new block still fits.
+  EXPECT_TRUE(grid.can_map({0.0, 0.0}, 0.01, 0.01));
+}
+
+}  // namespace
+}  // namespace scout

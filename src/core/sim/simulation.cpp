@@ -124,8 +124,16 @@ const StepRecord& Simulation::step() {
   const auto second = [&](std::uint64_t k) {
     return static_cast<std::uint64_t>(std::floor(static_cast<double>(k) * dt_ + 1e-9));
   };
-  if (second(r.step) > second(r.step - 1)) {
-    samples_.push_back({static_cast<double>(second(r.step)), r.completeness, r.accuracy});
+  if (const std::uint64_t now = second(r.step);
+      now > second(r.step - 1) && now % sample_every_ == 0) {
+    samples_.push_back({static_cast<double>(now), r.completeness, r.accuracy});
+    if (samples_.size() >= kMaxSamples) {
+      // Bounded: keep the samples at multiples of twice the interval, then sample at that.
+      sample_every_ *= 2;
+      std::erase_if(samples_, [&](const MapSample& m) {
+        return static_cast<std::uint64_t>(m.time) % sample_every_ != 0;
+      });
+    }
   }
   metrics_.steps = r.step;
   metrics_.sim_time = r.time;

@@ -71,8 +71,12 @@ class Simulation {
   std::span<const Beam> beams() const { return beams_; }
   /// The stuck detector's state (its anchor), for display.
   const StuckDetector& stuck() const { return stuck_; }
-  /// Completeness and accuracy at each whole simulated second (docs/overview.md#metrics-of-a-run).
+  /// Completeness and accuracy at each whole simulated second (docs/overview.md#metrics-of-a-run);
+  /// past kMaxSamples of them, every other one is dropped and the interval doubles
+  /// (docs/model.md#memory).
   const std::vector<MapSample>& samples() const { return samples_; }
+  /// The most map samples kept (≈ 18 simulated hours at one a second).
+  static constexpr std::size_t kMaxSamples = std::size_t{1} << 16;
   const ScenarioSpec& spec() const { return *spec_; }
 
  private:
@@ -94,6 +98,7 @@ class Simulation {
   StepRecord last_;
   RunMetrics metrics_;
   std::vector<MapSample> samples_;
+  std::uint64_t sample_every_ = 1;  ///< Seconds between samples (doubles at kMaxSamples).
 };
 
 }  // namespace scout

@@ -305,3 +305,34 @@ TEST(Simulation, StuckDistanceAndTimeAreConfigurable) {
 
 }  // namespace
 }  // namespace scout
+
+namespace scout {
+namespace {
+
+// Past kMaxSamples per-second samples (docs/model.md#memory), every other one goes and the
+// interval doubles: at 1 Hz, 2^16 + 10 seconds leave the even seconds up to 2^16, then every
+// second one after.
+TEST(SimulationMemory, MapSamplesAreThinnedToHalfTheRateAtTheirCap) {
+  auto spec = small_world();
+  spec->step_rate = 1;
+  spec->runtime = static_cast<double>(Simulation::kMaxSamples + 10);
+  spec->stuck_time = 1e9;
+  const auto env = build_environment(spec->environment);
+  Simulation sim(spec, env, 5);
+  std::vector<MapSample> expected;
+  while (!sim.finished()) {
+    const StepRecord& r = sim.step();
+    const auto t = static_cast<std::uint64_t>(r.time);
+    if (t % 2 == 0) expected.push_back({r.time, r.completeness, r.accuracy});
+  }
+  ASSERT_EQ(sim.metrics().steps, Simulation::kMaxSamples + 10);
+  ASSERT_EQ(sim.samples().size(), expected.size());
+  EXPECT_EQ(sim.samples().size(), Simulation::kMaxSamples / 2 + 5);
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    ASSERT_EQ(sim.samples()[k].time, expected[k].time) << k;
+    ASSERT_EQ(sim.samples()[k].completeness, expected[k].completeness) << k;
+  }
+}
+
+}  // namespace
+}  // namespace scout
