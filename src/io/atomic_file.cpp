@@ -59,6 +59,14 @@ extern "C" void remove_temps_and_exit(int signal) {
   ::_exit(128 + signal);
 }
 
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "read and written in a signal handler");
+
+extern "C" void record_stop(int signal) {
+  int none = 0;
+  if (!g_stop_signal.compare_exchange_strong(none, signal)) remove_temps_and_exit(signal);
+}
+
 /// An error for a failed system call on `path`: SystemError when the machine failed (disk
 /// full, I/O error), else InputError (a path the user gave that cannot be written).
 [[noreturn]] void fail(const std::string& path, const char* doing, int err) {
@@ -250,12 +258,64 @@ void AtomicFile::commit() {
   temp_.clear();
 }
 
-void install_stop_handlers() {
+TemporaryFile::TemporaryFile(const std::string& target, const std::string& tag) {
+  fs::path folder = fs::path(target).parent_path();
+  if (folder.empty()) folder = ".";
+  std::string base(".");
+  base.append(fs::path(target).filename().string()).append(".").append(tag).append("-XXXXXX");
+  std::string name = (folder / base).string();
+  {
+    const BlockedStopSignals blocked;
+    fd_ = ::mkostemp(name.data(), O_CLOEXEC);
+    if (fd_ >= 0) slot_ = register_temp(name);
+  }
+  if (fd_ < 0) fail(target, "cannot create a temporary file beside it", errno);
+  path_ = std::move(name);
+}
+
+TemporaryFile::~TemporaryFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!path_.empty()) {
+    ::unlink(path_.c_str());
+    unregister_temp(slot_);
+  }
+}
+
+bool TemporaryFile::unchanged() const {
+  struct stat mine {};
+  struct stat named {};
+  return ::fstat(fd_, &mine) == 0 && ::lstat(path_.c_str(), &named) == 0 &&
+         S_ISREG(named.st_mode) && mine.st_dev == named.st_dev && mine.st_ino == named.st_ino;
+}
+
+void TemporaryFile::keep() {
+  unregister_temp(slot_);
+  slot_ = -1;
+  path_.clear();
+}
+
+namespace {
+
+void install(void (*handler)(int)) {
   struct sigaction action {};
-  action.sa_handler = remove_temps_and_exit;
+  action.sa_handler = handler;
   sigemptyset(&action.sa_mask);
   ::sigaction(SIGINT, &action, nullptr);
   ::sigaction(SIGTERM, &action, nullptr);
+}
+
+}  // namespace
+
+void install_stop_handlers() {
+  install(remove_temps_and_exit);
+}
+
+void install_cooperative_stop() {
+  install(record_stop);
+}
+
+const std::atomic<int>& stop_signal() {
+  return g_stop_signal;
 }
 
 }  // namespace scout::io

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <string_view>
 
@@ -46,9 +47,39 @@ class AtomicFile {
   std::string buffer_;
 };
 
+/// A fresh, empty temporary file beside `target` (".NAME.TAG-XXXXXX", created with O_EXCL, so
+/// never an existing file or a planted symlink) for writers that are not byte streams (an SQLite
+/// database). It is removed on destruction unless kept, and by the stop handlers.
+class TemporaryFile {
+ public:
+  TemporaryFile(const std::string& target, const std::string& tag);
+  ~TemporaryFile();
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+
+  const std::string& path() const { return path_; }
+  /// Whether `path()` still names the file this object created (not replaced, not a symlink).
+  bool unchanged() const;
+  /// The file has been renamed into place: it is no longer removed.
+  void keep();
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  int slot_ = -1;
+};
+
 /// Installs SIGINT and SIGTERM handlers that remove every live AtomicFile temporary and exit
 /// with 128 + the signal number (130, 143), after one line on stderr. Commands that stop
-/// cooperatively (batch) install their own handling instead.
+/// cooperatively (batch) call install_cooperative_stop() instead.
 void install_stop_handlers();
+
+/// Makes the first SIGINT or SIGTERM only record its number in stop_signal(), for a command that
+/// finishes what it can and then stops (batch); a second one stops at once, as
+/// install_stop_handlers does.
+void install_cooperative_stop();
+
+/// The stop signal received since install_cooperative_stop() (SIGINT, SIGTERM), or 0.
+const std::atomic<int>& stop_signal();
 
 }  // namespace scout::io

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include "io/atomic_file.h"
+
 namespace scout::results {
 
 namespace {
@@ -512,19 +514,19 @@ std::int64_t merge_databases(const std::string& output, const std::vector<std::s
     copied.push_back(std::move(names));
   }
 
-  // Write beside the output, then rename: a failure leaves the output as it was.
+  // Write beside the output, then rename: a failure leaves the output as it was. The temporary
+  // is a fresh random name (O_EXCL), so nothing planted at a predictable name is written.
   const fs::path out_path(output);
-  std::string temp_name = out_path.filename().string();
-  temp_name.insert(0, 1, '.');
-  temp_name.append(".merge-");
-  temp_name.append(std::to_string(::getpid()));
-  const fs::path temp = out_path.parent_path() / temp_name;
+  io::TemporaryFile temporary(output, "merge");
+  const fs::path temp(temporary.path());
   std::error_code ec;
-  fs::remove(temp, ec);
   std::int64_t total = 0;
   try {
     {
       ResultsDb out(temp.string(), ResultsDb::Mode::create, schema);
+      if (!temporary.unchanged()) {
+        throw DbError(output, "the temporary " + temp.string() + " was replaced while merging");
+      }
       out.exec("PRAGMA journal_mode=DELETE");
       out.set_meta(meta);
       // One input at a time (SQLite attaches at most 10 databases); the temporary file and
@@ -562,8 +564,8 @@ std::int64_t merge_databases(const std::string& output, const std::vector<std::s
     fs::remove(output + "-shm", ec);
     fs::rename(temp, out_path, ec);
     if (ec) throw DbError(output, "cannot rename the merged database into place: " + ec.message());
+    temporary.keep();
   } catch (...) {
-    fs::remove(temp, ec);
     fs::remove(temp.string() + "-journal", ec);
     throw;
   }

@@ -299,3 +299,37 @@ TEST(RunSchemaTest, TheDocsListTheSchema) {
 
 }  // namespace
 }  // namespace scout::results
+
+namespace scout::results {
+namespace {
+
+TEST(MergeTemporary, ASymlinkPlantedAtThePredictableNameIsNeitherFollowedNorReplaced) {
+  Scratch dir;
+  const Meta meta = {{"format", "scout-results 1"}, {"configuration", "c"}};
+  const std::string in = dir.file("in.db");
+  {
+    ResultsDb db(in, ResultsDb::Mode::create);
+    db.set_meta(meta);
+    db.insert({record(0, false), record(1, true)});
+  }
+  // The name merge used to write (".OUT.merge-PID"), planted as a link to a file it must not
+  // touch.
+  const std::string victim = dir.file("victim.txt");
+  { std::ofstream(victim) << "precious\n"; }
+  const std::string planted = dir.file(".out.db.merge-" + std::to_string(::getpid()));
+  fs::create_symlink(victim, planted);
+  EXPECT_EQ(merge_databases(dir.file("out.db"), {in}), 2);
+  std::ifstream read(victim);
+  std::stringstream text;
+  text << read.rdbuf();
+  EXPECT_EQ(text.str(), "precious\n");
+  EXPECT_TRUE(fs::is_symlink(planted));
+  EXPECT_EQ(ResultsDb(dir.file("out.db"), ResultsDb::Mode::read_only).count(), 2);
+  // Nothing else is left beside the output: the link, the victim, the input and the output.
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.file(""))) ++files;
+  EXPECT_EQ(files, 4u);
+}
+
+}  // namespace
+}  // namespace scout::results
