@@ -11,6 +11,8 @@
 
 #include "cli/command.h"
 #include "eval/batch.h"
+#include "eval/batch_lock.h"
+#include "io/atomic_file.h"
 #include "io/config.h"
 #include "io/suite.h"
 #include "io/values.h"
@@ -95,6 +97,10 @@ int batch_command(const BatchCliOptions& opt) {
   eval::BatchOptions options;
   options.jobs = opt.jobs.value_or(eval::available_cores());
   options.shard = shard;
+  // SIGINT and SIGTERM stop the batch after committing what is done (a second one at once).
+  io::install_cooperative_stop();
+  options.stop = &io::stop_signal();
+  const eval::BatchLock lock(opt.db);
   eval::prepare_database(suite, opt.db);
   std::fprintf(stderr,
                "batch: suite \"%s\": %zu environment%s × %zu strateg%s × %d tests × %g s, "
@@ -112,6 +118,12 @@ int batch_command(const BatchCliOptions& opt) {
               opt.db.c_str(), static_cast<unsigned long long>(s.total),
               static_cast<unsigned long long>(s.resumed), static_cast<unsigned long long>(s.ran),
               s.wall_seconds);
+  if (s.stopped) {
+    std::fprintf(stderr, "stopped: %llu of %llu tests done; run the same command to resume\n",
+                 static_cast<unsigned long long>(s.resumed + s.ran),
+                 static_cast<unsigned long long>(s.total));
+    return 128 + io::stop_signal().load();
+  }
   return 0;
 }
 

@@ -405,13 +405,16 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
   std::mutex wait_mutex;
   std::condition_variable wake;
   int running = std::max(1, options.jobs);
+  const auto stopping = [&] {
+    return options.stop != nullptr && options.stop->load(std::memory_order_relaxed) != 0;
+  };
   {
     Writer writer(db_path, failure);
     std::vector<std::thread> workers;
     for (int j = 0; j < std::max(1, options.jobs); ++j) {
       workers.emplace_back([&] {
         try {
-          while (!failure.failed()) {
+          while (!failure.failed() && !stopping()) {
             const std::optional<Item> item = source.next();
             if (!item) break;
             const ScenarioSpec& spec = *scenarios[item->pair];
@@ -421,7 +424,8 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
             const auto t0 = Clock::now();
             Simulation sim(scenarios[item->pair],
                            environments[item->pair / suite.strategies.size()], seed);
-            while (!sim.finished()) sim.step();
+            while (!sim.finished() && !stopping()) sim.step();
+            if (!sim.finished()) break;  // stopped: the test is abandoned, not recorded
             RunRow row = record_of(sim.metrics());
             row.suite = suite.name;
             row.environment = spec.environment.name;
@@ -462,6 +466,7 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
     summary.ran = writer.committed();
   }
   failure.rethrow();
+  summary.stopped = summary.resumed + summary.ran < summary.total && stopping();
   summary.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
   if (progress)
     progress({summary.resumed + summary.ran, summary.total, summary.resumed, summary.wall_seconds});

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -26,6 +27,9 @@ std::optional<Shard> parse_shard(const std::string& text);
 struct BatchOptions {
   int jobs = 1;  ///< Worker threads, ≥ 1.
   Shard shard;
+  /// When it becomes non-zero (a stop signal, io::stop_signal()), the batch stops: tests under
+  /// way are abandoned, finished ones are committed, run_batch returns with `stopped` set.
+  const std::atomic<int>* stop = nullptr;
 };
 
 /// How far a batch is: tests of this shard done (including those found done at the start).
@@ -41,6 +45,7 @@ struct BatchSummary {
   std::uint64_t resumed = 0;  ///< Already in the database, skipped.
   std::uint64_t ran = 0;      ///< Run and committed now.
   double wall_seconds = 0;
+  bool stopped = false;  ///< Stopped by BatchOptions::stop before every test was done.
 };
 
 /// The canonical text of everything that determines a suite's rows except the number of tests
@@ -59,7 +64,8 @@ void prepare_database(const io::Suite& suite, const std::string& db_path);
 /// Runs every test of `suite` in `options.shard` that `db_path` does not hold yet, on
 /// `options.jobs` threads, committing finished tests in batched transactions from one writer
 /// thread, after prepare_database. Calls `progress` from the calling thread a few times a second
-/// and at the end.
+/// and at the end. The caller holds the database's BatchLock (eval/batch_lock.h) when other
+/// processes might use it.
 BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
                        const BatchOptions& options,
                        const std::function<void(const BatchProgress&)>& progress = {});
