@@ -32,6 +32,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::string trace;
   std::string map_out;
+  std::string results;
   bool json = false;
 };
 
@@ -50,7 +51,8 @@ int run_command(const RunOptions& opt) {
   const bool one_test = opt.test || !opt.trace.empty() || !opt.map_out.empty();
   const int first = opt.test.value_or(0);
   const int last = one_test ? first : config.tests - 1;
-  const std::string results = one_test ? std::string() : config.results_file;
+  const std::string results =
+      one_test ? std::string() : (opt.results.empty() ? config.results_file : opt.results);
 #ifdef SCOUT_HAVE_VIEWER
   // With a display and no headless output asked for (--trace, --map-out, --json imply
   // --headless), the viewer runs the tests instead (docs/cli.md).
@@ -142,6 +144,8 @@ Subcommand add_run(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("--trace", opt->trace, "write a JSON Lines trace of one test to FILE");
   cmd->add_option("--map-out", opt->map_out, "write the final grid map of one test to PREFIX.json");
+  cmd->add_option("--results", opt->results,
+                  "append a line per test to FILE instead of the config's <results> file");
   cmd->add_flag("--json", opt->json, "print one JSON object per test on stdout");
   return {cmd, [opt] { return run_command(*opt); }};
 }

@@ -28,6 +28,12 @@ Subcommand add_validate(CLI::App& app) {
                 path->c_str(), s.environment.name.c_str(), s.environment.width,
                 s.environment.height, map.c_str(), s.environment.obstacles.size(),
                 s.strategy.c_str(), config.tests, config.tests == 1 ? "" : "s", s.runtime);
+            if (config.results_file.empty()) {
+              std::printf("results: none (no <results>; run --results FILE names one)\n");
+            } else {
+              std::printf("results: a run of every test appends one line per test to %s\n",
+                          config.results_file.c_str());
+            }
             return 0;
           }};
 }

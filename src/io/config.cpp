@@ -135,6 +135,7 @@ class EnvironmentReader {
     if (const std::optional<Field> name = attribute_field(file, e, "name")) {
       const std::string_view trimmed = trim_xml_space(name->text);
       if (trimmed.empty()) name->fail("non-empty");
+      check_name(trimmed, file, name->line, name->label);
       if (!named_) spec.name = std::string(trimmed);
       named_ = true;
     }
@@ -161,9 +162,18 @@ class EnvironmentReader {
     }
     spec.width = number(*width, Sign::positive);
     spec.height = number(*height, Sign::positive);
-    if (!named_) spec.name = fs::path(file).stem().string();
+    if (!named_) name_after_file(spec, file, e.line());
     named_ = true;
     read_polygons(spec, e, file);
+  }
+
+  /// An environment without a name= is named after its file's stem (`named_file`), which must
+  /// then be a name; `file`:`line` is where it is refused (named_file's own line by default).
+  static void name_after_file(EnvironmentSpec& spec, const std::string& named_file, long line,
+                              const std::string& file = {}) {
+    spec.name = fs::path(named_file).stem().string();
+    check_name(spec.name, file.empty() ? named_file : file, line,
+               "the environment's name (its file's name; give it a name= instead)");
   }
 
   /// A map_server map is named by its YAML (the extension decides).
@@ -240,7 +250,7 @@ class EnvironmentReader {
     spec.height = bitmap.height();
     spec.map = std::make_shared<const ObstacleBitmap>(std::move(bitmap));
     spec.map_file = path;
-    if (!named_) spec.name = fs::path(path).stem().string();
+    if (!named_) name_after_file(spec, path, target.line, file);
     named_ = true;
     // Polygons (beacons among them) added to the map, in the map's frame.
     read_polygons(spec, e, file);
@@ -325,6 +335,32 @@ class EnvironmentReader {
   long start_line_ = 0;
   std::size_t total_vertices_ = 0;
 };
+
+/// The <results> file `target` of the config at `config_path`, which must lie inside the
+/// config's folder once `..` and symlinks are resolved: a config from elsewhere cannot make a
+/// run append outside its folder (docs/reliability.md). Another path is given with
+/// `run --results`.
+std::string results_inside_folder(const Field& f, const std::string& config_path,
+                                  std::string_view target) {
+  const std::string resolved = resolve_beside(config_path, target);
+  std::error_code ec;
+  fs::path folder = fs::path(config_path).parent_path();
+  if (folder.empty()) folder = ".";
+  const fs::path inside = fs::weakly_canonical(folder, ec);
+  const fs::path file = ec ? fs::path() : fs::weakly_canonical(resolved, ec);
+  bool ok = !ec && !file.empty();
+  if (ok) {
+    const auto [in, at] = std::mismatch(inside.begin(), inside.end(), file.begin(), file.end());
+    ok = in == inside.end() && at != file.end();
+  }
+  if (!ok) {
+    throw InputError(f.file, f.line,
+                     "<results> must name a file inside the config's folder (" +
+                         (inside.empty() ? folder.string() : inside.string()) + "), got " +
+                         quote(target) + "; name another file with run --results FILE");
+  }
+  return resolved;
+}
 
 /// The strategy and its tunables from <behaviour>.
 void read_strategy(ScenarioSpec& scenario, const XmlElement& behaviour, const std::string& file) {
@@ -450,7 +486,7 @@ Config load_config(const std::string& path) {
     const Field f = element_field(path, *results);
     const std::string_view target = trim_xml_space(f.text);
     if (target.empty()) f.fail("the path of the results file");
-    config.results_file = resolve_beside(path, target);
+    config.results_file = results_inside_folder(f, path, target);
   }
   return config;
 }

@@ -101,7 +101,11 @@ Suite load_suite(const std::string& path) {
     if (trimmed.empty()) {
       throw InputError(path, root.attribute_line("name"), "<suite> name must be non-empty");
     }
+    check_name(trimmed, path, root.attribute_line("name"), "<suite> name");
     suite.name = std::string(trimmed);
+  } else {
+    check_name(suite.name, path, root.line(),
+               "the suite's name (its file's name; give it a name= instead)");
   }
 
   // The base config gives the robot, behaviour and defaults; its own errors keep their file.
@@ -208,6 +212,7 @@ Suite load_suite_or_config(const std::string& path) {
   Suite suite;
   suite.path = path;
   suite.name = fs::path(path).stem().string();
+  check_name(suite.name, path, 0, "the suite's name (the config's file name)");
   suite.base = config.scenario;
   suite.tests = config.tests;
   suite.environments.push_back(config.scenario.environment);

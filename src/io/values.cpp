@@ -45,6 +45,29 @@ std::optional<std::uint64_t> parse_uint64(std::string_view text) {
   return parse_whole<std::uint64_t>(text);
 }
 
+std::optional<char32_t> control_character(std::string_view text) {
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const auto u = static_cast<unsigned char>(text[k]);
+    if (u < 0x20 || u == 0x7F) return char32_t{u};
+    // C1 controls are U+0080–U+009F: 0xC2 followed by 0x80–0x9F.
+    if (u == 0xC2 && k + 1 < text.size()) {
+      const auto next = static_cast<unsigned char>(text[k + 1]);
+      if (next >= 0x80 && next <= 0x9F) return char32_t{next};
+    }
+  }
+  return std::nullopt;
+}
+
+void check_name(std::string_view name, const std::string& file, long line, std::string_view label) {
+  const std::optional<char32_t> c = control_character(name);
+  if (!c) return;
+  char code[16];
+  std::snprintf(code, sizeof code, "U+%04X", static_cast<unsigned>(*c));
+  throw InputError(file, line,
+                   std::string(label) + " must not contain control characters, got " + quote(name) +
+                       " (" + code + ")");
+}
+
 std::string quote(std::string_view text) {
   constexpr std::size_t kMaxBytes = 40;
   std::string_view shown = text.substr(0, kMaxBytes);

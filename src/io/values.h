@@ -28,6 +28,15 @@ std::optional<std::uint64_t> parse_uint64(std::string_view text);
 /// escaped, so the message stays one short line.
 std::string quote(std::string_view text);
 
+/// The first control character in `text` (U+0000–U+001F, U+007F, or U+0080–U+009F written in
+/// UTF-8) as its code point, or nullopt when there is none.
+std::optional<char32_t> control_character(std::string_view text);
+
+/// Refuses a name (an environment's, a suite's) holding a control character: names go into
+/// CSV files, reports and one-line messages. Throws InputError at `file`:`line` saying that
+/// `label` ("<environment> name") must not contain control characters, with the character.
+void check_name(std::string_view name, const std::string& file, long line, std::string_view label);
+
 /// The value (user units) of scenario parameter `p` as written in `text`; throws InputError at
 /// `file`:`line` ("" and 0 for the command line) with `label` and bounds_message() when it is not
 /// a finite number within `p`'s bounds. Every way a parameter enters goes through here.
