@@ -1,6 +1,8 @@
 #include "viewer/view_math.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 
 namespace scout::viewer {
 
@@ -47,5 +49,21 @@ WorldToPixel::WorldToPixel(const PixelRect& viewport, double world_width, double
       centre_{lower_left.x + world_width / 2 + camera.pan.x,
               lower_left.y + world_height / 2 + camera.pan.y},
       scale_(world_width > 0 ? viewport.width / world_width * camera.zoom : 1.0) {}
+
+WindowSize clamp_window(WindowSize requested, WindowSize limit) {
+  const bool wide = limit.width > 0 && requested.width > limit.width;
+  const bool tall = limit.height > 0 && requested.height > limit.height;
+  if (!wide && !tall) return requested;
+  // In integers, so a side that fits exactly is not lost to rounding: the side whose limit
+  // binds tighter (limit / requested smaller) takes its limit, the other scales with it.
+  const std::int64_t rw = requested.width, rh = requested.height;
+  const std::int64_t lw = limit.width, lh = limit.height;
+  const bool width_binds = wide && (!tall || lw * rh <= lh * rw);
+  const auto at_least_one = [](std::int64_t v) {
+    return static_cast<int>(std::max<std::int64_t>(1, v));
+  };
+  if (width_binds) return {limit.width, at_least_one(rh * lw / rw)};
+  return {at_least_one(rw * lh / rh), limit.height};
+}
 
 }  // namespace scout::viewer

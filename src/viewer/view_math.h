@@ -30,6 +30,19 @@ bool panel_on_right(bool on_right, const PixelRect& left, const PixelRect& right
 PixelRect fit_aspect(double window_width, double window_height, double world_width,
                      double world_height);
 
+/// A window's size in pixels.
+struct WindowSize {
+  int width = 0;
+  int height = 0;
+  friend constexpr bool operator==(const WindowSize&, const WindowSize&) = default;
+};
+
+/// The window for a requested <display> size within the largest the display and the GL
+/// implementation support (`limit`): the request when it fits, else scaled down by one factor
+/// (keeping its aspect ratio, each side at least 1 pixel) to fit. A limit side ≤ 0 is unknown
+/// and does not constrain.
+WindowSize clamp_window(WindowSize requested, WindowSize limit);
+
 /// What the user did to the view: a zoom factor about the world's centre (1 = the whole world
 /// fits) and a pan, in world units, of the point shown at the viewport's centre.
 struct Camera {

@@ -119,3 +119,26 @@ TEST(Panels, MoveAsideOnlyWhenTheyHideTheRobotAndTheOtherSideWouldNot) {
 
 }  // namespace
 }  // namespace scout::viewer
+
+namespace scout::viewer {
+namespace {
+
+TEST(ClampWindow, FitsTheLimitKeepingTheAspectRatio) {
+  // Within the limit (or with an unknown limit side): unchanged.
+  EXPECT_EQ(clamp_window({800, 600}, {1280, 1024}), (WindowSize{800, 600}));
+  EXPECT_EQ(clamp_window({1280, 1024}, {1280, 1024}), (WindowSize{1280, 1024}));
+  EXPECT_EQ(clamp_window({20000, 500}, {0, 0}), (WindowSize{20000, 500}));
+  // One factor for both sides, the tighter one: 1280 / 20000 = 0.064 here.
+  EXPECT_EQ(clamp_window({20000, 10000}, {1280, 1024}), (WindowSize{1280, 640}));
+  // 1024 / 20000 = 0.0512 is tighter than 1280 / 20000.
+  EXPECT_EQ(clamp_window({20000, 20000}, {1280, 1024}), (WindowSize{1024, 1024}));
+  // Only the height is too large: 1024 / 4096 = 0.25.
+  EXPECT_EQ(clamp_window({1000, 4096}, {1280, 1024}), (WindowSize{250, 1024}));
+  // A side never drops below one pixel.
+  EXPECT_EQ(clamp_window({100000, 10}, {1000, 1000}), (WindowSize{1000, 1}));
+  // The GL limit alone (the screen unknown).
+  EXPECT_EQ(clamp_window({40000, 30000}, {16384, 0}), (WindowSize{16384, 12288}));
+}
+
+}  // namespace
+}  // namespace scout::viewer

@@ -190,12 +190,40 @@ class Window {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+    // A <display> larger than the screen would make the X server and the GL driver allocate
+    // buffers of that size (gigabytes): the window is clamped to the screen, then to what the
+    // GL implementation can draw into.
+    const WindowSize requested{width, height};
+    WindowSize screen;
+    if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) {
+      if (const GLFWvidmode* mode = glfwGetVideoMode(monitor)) {
+        screen = {mode->width, mode->height};
+      }
+    }
+    WindowSize size = clamp_window(requested, screen);
+    window_ = glfwCreateWindow(size.width, size.height, title.c_str(), nullptr, nullptr);
     if (!window_) {
       glfwTerminate();
       throw std::runtime_error("no OpenGL 3.3 core context for the viewer (" + last_error() + ")");
     }
     glfwMakeContextCurrent(window_);
+    GLint viewport[2] = {0, 0};
+    GLint texture = 0;
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
+    const WindowSize gl_limit{std::min(viewport[0], texture), std::min(viewport[1], texture)};
+    const WindowSize fitted = clamp_window(size, gl_limit);
+    if (fitted != size) {
+      glfwSetWindowSize(window_, fitted.width, fitted.height);
+      size = fitted;
+    }
+    if (size != requested) {
+      std::fprintf(stderr,
+                   "scout: view: <display> %d × %d is larger than the display supports (screen "
+                   "%d × %d, GL %d × %d); the window is %d × %d\n",
+                   requested.width, requested.height, screen.width, screen.height, gl_limit.width,
+                   gl_limit.height, size.width, size.height);
+    }
     glfwSetWindowUserPointer(window_, keys);
     glfwSetKeyCallback(window_, on_key);  // before ImGui's backend, which chains to it
     IMGUI_CHECKVERSION();

@@ -8,6 +8,7 @@
 #include <stb_image.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <cmath>
 #include <cstdlib>
@@ -318,6 +319,33 @@ TEST_F(ViewerE2E, WindowOfAnotherShapeIsLetterboxed) {
   const Headless h(config, 2);
   const Counts n = check_pixels(img, h, true);
   EXPECT_GT(n.obstacle, 500);
+}
+
+TEST_F(ViewerE2E, AHugeDisplayIsClampedToTheScreenWithOneLine) {
+  TempDir tmp;
+  std::string text = testing::read_file(source_path("configs/example.xml"));
+  const std::string from = R"(<display width="800" height="800">)";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), R"(<display width="20000" height="10000">)");
+  const std::string config = tmp.file("huge.xml");
+  testing::write_file(config, text);
+  const std::string png = tmp.file("huge.png");
+  const auto o = run_scout({"view", config, "--at", "1", "--screenshot", png});
+  if (o.exit_code != 0 && !gl_required() && o.err.find("no OpenGL") != std::string::npos) {
+    GTEST_SKIP() << "no OpenGL 3.3 context";
+  }
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  // The private Xvfb screen is 1280 × 1024: 20000 × 10000 scaled by 1280 / 20000 = 0.064.
+  EXPECT_EQ(o.err.rfind("scout: view: <display> 20000 × 10000 is larger than the display "
+                        "supports (screen 1280 × 1024, GL ",
+                        0),
+            0u)
+      << o.err;
+  EXPECT_NE(o.err.find("; the window is 1280 × 640\n"), std::string::npos) << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  const Image img = load_png(png);
+  EXPECT_EQ(img.width, 1280);
+  EXPECT_EQ(img.height, 640);
 }
 
 TEST_F(ViewerE2E, HeadlessRunIsUnchangedWithADisplay) {
