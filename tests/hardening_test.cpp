@@ -3,15 +3,24 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
+#include <sqlite3.h>
+
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "support.h"
 
@@ -259,6 +268,288 @@ TEST(Hardening, BatchRefusesADamagedDatabase) {
   EXPECT_EQ(o.err.rfind("scout: error: " + db + ": the database is damaged (", 0), 0u) << o.err;
   EXPECT_NE(o.err.find("); restore it, or start a new one with another --db\n"), std::string::npos)
       << o.err;
+}
+
+/// A scout process whose stderr the test reads line by line through a pipe (stdout goes to
+/// /dev/null), with SIGINT and SIGTERM at their default dispositions, as from a shell.
+class Child {
+ public:
+  explicit Child(const std::vector<std::string>& args) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw std::runtime_error("pipe");
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::signal(SIGINT, SIG_DFL);
+      ::signal(SIGTERM, SIG_DFL);
+      ::close(fds[0]);
+      ::dup2(fds[1], STDERR_FILENO);
+      const int null = ::open("/dev/null", O_RDWR);
+      ::dup2(null, STDOUT_FILENO);
+      ::dup2(null, STDIN_FILENO);
+      std::vector<std::string> copy = args;
+      std::string binary = SCOUT_BINARY;
+      std::vector<char*> argv{binary.data()};
+      for (std::string& a : copy) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(SCOUT_BINARY, argv.data());
+      ::_exit(127);
+    }
+    ::close(fds[1]);
+    err_ = ::fdopen(fds[0], "r");
+  }
+  ~Child() {
+    if (pid_ > 0 && !reaped_) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+    if (err_ != nullptr) std::fclose(err_);
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  pid_t pid() const { return pid_; }
+  /// The next line of its stderr (without the newline), or nullopt at its end.
+  std::optional<std::string> line() {
+    char* text = nullptr;
+    std::size_t size = 0;
+    const ssize_t n = ::getline(&text, &size, err_);
+    std::optional<std::string> out;
+    if (n >= 0) out = std::string(text, static_cast<std::size_t>(n));
+    std::free(text);
+    if (out && !out->empty() && out->back() == '\n') out->pop_back();
+    if (out) lines_.push_back(*out);
+    return out;
+  }
+  /// Reads stderr up to the first line starting with `prefix`; false at its end.
+  bool wait_for(const std::string& prefix) {
+    return wait_until([&](const std::string& l) { return l.rfind(prefix, 0) == 0; });
+  }
+  /// Reads stderr up to the first line for which `accept` is true; false at its end.
+  template <class Predicate>
+  bool wait_until(Predicate accept) {
+    while (const std::optional<std::string> l = line()) {
+      if (accept(*l)) return true;
+    }
+    return false;
+  }
+  /// Reads the rest of stderr, then the exit status (128 + n when killed by signal n).
+  int finish() {
+    while (line()) {
+    }
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    reaped_ = true;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  const std::vector<std::string>& lines() const { return lines_; }
+
+ private:
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+  std::FILE* err_ = nullptr;
+  std::vector<std::string> lines_;
+};
+
+/// Rows of `runs` in the database at `path`, and whether SQLite's quick check finds it sound.
+std::pair<std::int64_t, bool> rows_and_soundness(const std::string& path) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  std::int64_t rows = -1;
+  bool sound = false;
+  sqlite3_stmt* s = nullptr;
+  if (sqlite3_prepare_v2(db, "SELECT count(*) FROM runs", -1, &s, nullptr) == SQLITE_OK &&
+      sqlite3_step(s) == SQLITE_ROW) {
+    rows = sqlite3_column_int64(s, 0);
+  }
+  sqlite3_finalize(s);
+  if (sqlite3_prepare_v2(db, "PRAGMA quick_check", -1, &s, nullptr) == SQLITE_OK &&
+      sqlite3_step(s) == SQLITE_ROW) {
+    sound = std::string(reinterpret_cast<const char*>(sqlite3_column_text(s, 0))) == "ok";
+  }
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+  return {rows, sound};
+}
+
+TEST(Hardening, ASecondBatchOnADatabaseInUseRefusesAtOnce) {
+  TempDir dir;
+  const std::string db = dir.file("runs.db");
+  const std::string config = source_path("configs/example.xml");
+  Child first(
+      {"batch", config, "--db", db, "--tests", "1000000", "--runtime", "120", "--jobs", "1"});
+  // Its banner comes after it has claimed the database.
+  ASSERT_TRUE(first.wait_for("batch: suite")) << ::testing::PrintToString(first.lines());
+  const auto second = run_scout({"batch", config, "--db", db, "--tests", "10", "--jobs", "1"});
+  EXPECT_EQ(second.exit_code, 1);
+  EXPECT_EQ(second.err, "scout: error: " + db + ": in use by another batch (pid " +
+                            std::to_string(first.pid()) + ")\n");
+  ::kill(first.pid(), SIGTERM);
+  EXPECT_EQ(first.finish(), 143);
+  // Stopped, it let go: the next batch runs, and no lock file is left.
+  const auto third = run_scout({"batch", config, "--db", db, "--tests", "1", "--jobs", "1"});
+  EXPECT_EQ(third.exit_code, 0) << third.err;
+  EXPECT_FALSE(fs::exists(db + ".lock"));
+}
+
+TEST(Hardening, SigintAndSigtermStopABatchCleanlyWithItsFinishedTestsCommitted) {
+  for (const int signal : {SIGINT, SIGTERM}) {
+    TempDir dir;
+    const std::string db = dir.file("runs.db");
+    Child batch({"batch", source_path("configs/example.xml"), "--db", db, "--tests", "2000",
+                 "--runtime", "120", "--jobs", "2"});
+    // The first progress line past 0 % ("batch: 100/2000 tests (5.0%), …" or later).
+    std::int64_t progressed = 0;
+    ASSERT_TRUE(batch.wait_until([&](const std::string& l) {
+      if (l.rfind("batch: ", 0) != 0 || l.find("/2000 tests") == std::string::npos) return false;
+      progressed = std::stoll(l.substr(7));
+      return progressed > 0;
+    })) << ::testing::PrintToString(batch.lines());
+    ::kill(batch.pid(), signal);
+    EXPECT_EQ(batch.finish(), 128 + signal);
+    ASSERT_FALSE(batch.lines().empty());
+    const std::string last = batch.lines().back();
+    const std::string prefix = "stopped: ";
+    const std::string suffix = " of 2000 tests done; run the same command to resume";
+    ASSERT_EQ(last.rfind(prefix, 0), 0u) << last;
+    ASSERT_GT(last.size(), prefix.size() + suffix.size());
+    ASSERT_EQ(last.substr(last.size() - suffix.size()), suffix) << last;
+    const std::int64_t done =
+        std::stoll(last.substr(prefix.size(), last.size() - prefix.size() - suffix.size()));
+    EXPECT_GE(done, progressed);
+    EXPECT_LT(done, 2000);
+    const auto [rows, sound] = rows_and_soundness(db);
+    EXPECT_EQ(rows, done) << "signal " << signal;
+    EXPECT_TRUE(sound);
+    EXPECT_FALSE(fs::exists(db + ".lock"));
+  }
+}
+
+TEST(Hardening, NamesWithControlCharactersAreRefusedNamingTheAttribute) {
+  TempDir dir;
+  std::string text = testing::read_file(source_path("configs/example.xml"));
+  const std::size_t at = text.find("<environment");
+  ASSERT_NE(at, std::string::npos);
+  struct Case {
+    const char* written;
+    const char* shown;
+    const char* code;
+  };
+  for (const Case c : {Case{"a&#10;b", "a\\nb", "U+000A"}, Case{"tab&#9;x", "tab\\tx", "U+0009"},
+                       Case{"c1&#133;", "c1\xC2\x85", "U+0085"}}) {
+    std::string named = text;
+    named.insert(at + std::string("<environment").size(),
+                 std::string(" name=\"") + c.written + "\"");
+    const std::string config = dir.file("named.xml");
+    testing::write_file(config, named);
+    const auto o = run_scout({"validate", config});
+    EXPECT_EQ(o.exit_code, 2) << c.written;
+    const long line = std::count(named.begin(), named.begin() + static_cast<long>(at), '\n') + 1;
+    EXPECT_EQ(o.err, "scout: error: " + config + ":" + std::to_string(line) +
+                         ": <environment> name must not contain control characters, got \"" +
+                         c.shown + "\" (" + c.code + ")\n");
+  }
+  // A suite's name too, and a name taken from a file's name.
+  const std::string suite = dir.file("suite.xml");
+  fs::copy_file(source_path("configs/example.xml"), dir.file("example.xml"));
+  testing::write_file(suite,
+                      "<?xml version=\"1.0\"?>\n<suite name=\"s&#27;[31m\">\n"
+                      "<base file=\"example.xml\"/>\n"
+                      "<environments><environment width=\"50\" height=\"50\"/></environments>\n"
+                      "<strategies><strategy>random-walk</strategy></strategies>\n</suite>\n");
+  const auto o = run_scout({"batch", suite, "--db", dir.file("x.db")});
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.err, "scout: error: " + suite +
+                       ":2: <suite> name must not contain control characters, got "
+                       "\"s\\x1B[31m\" (U+001B)\n");
+  const std::string odd = dir.file("new\nline.xml");
+  fs::copy_file(source_path("configs/example.xml"), odd);
+  const auto stem = run_scout({"batch", odd, "--db", dir.file("y.db")});
+  EXPECT_EQ(stem.exit_code, 2);
+  EXPECT_NE(stem.err.find("must not contain control characters, got \"new\\nline\" (U+000A)"),
+            std::string::npos)
+      << stem.err;
+  EXPECT_FALSE(fs::exists(dir.file("x.db")));
+  EXPECT_FALSE(fs::exists(dir.file("y.db")));
+}
+
+TEST(Hardening, ResultsFilesStayInsideTheConfigsFolderAndValidateSaysWhere) {
+  TempDir dir;
+  fs::create_directory(dir.path() / "configs");
+  fs::create_directory(dir.path() / "elsewhere");
+  fs::create_directory_symlink(dir.path() / "elsewhere", dir.path() / "configs" / "link");
+  const std::string text = testing::read_file(source_path("configs/example.xml"));
+  const std::string config = dir.file("configs/c.xml");
+  const auto with_results = [&](const std::string& target) {
+    std::string t = text;
+    t.insert(t.find("</root>"), "<results>" + target + "</results>\n");
+    testing::write_file(config, t);
+    return static_cast<long>(
+        std::count(t.begin(), t.begin() + static_cast<long>(t.find("<results>")), '\n') + 1);
+  };
+  const std::string folder = fs::weakly_canonical(dir.path() / "configs").string();
+  for (const std::string target :
+       {std::string("/etc/scout-results"), std::string("../elsewhere/r.txt"),
+        std::string("link/r.txt"), std::string("sub/../../r.txt")}) {
+    const long line = with_results(target);
+    const auto o = run_scout({"validate", config});
+    EXPECT_EQ(o.exit_code, 2) << target;
+    EXPECT_EQ(o.err, "scout: error: " + config + ":" + std::to_string(line) +
+                         ": <results> must name a file inside the config's folder (" + folder +
+                         "), got \"" + target + "\"; name another file with run --results FILE\n");
+    EXPECT_EQ(run_scout({"run", config, "--headless", "--runtime", "1"}).exit_code, 2);
+  }
+  EXPECT_TRUE(fs::is_empty(dir.path() / "elsewhere"));
+  with_results("out/../r.txt");
+  const auto ok = run_scout({"validate", config});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("\nresults: a run of every test appends one line per test to " +
+                        dir.file("configs/out/../r.txt") + "\n"),
+            std::string::npos)
+      << ok.out;
+  // A file named on the command line may be anywhere; it wins over the config's.
+  const std::string named = dir.file("elsewhere/named.txt");
+  const auto run = run_scout({"run", config, "--headless", "--runtime", "1", "--results", named});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(lines_of(testing::read_file(named)), 1u);
+  EXPECT_FALSE(fs::exists(dir.file("configs/r.txt")));
+}
+
+/// Runs scout with `args` (output discarded) and returns its exit status and peak resident
+/// memory, kB.
+std::pair<int, long> status_and_peak_kb(const std::vector<std::string>& args) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const int null = ::open("/dev/null", O_RDWR);
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+    std::vector<std::string> copy = args;
+    std::string binary = SCOUT_BINARY;
+    std::vector<char*> argv{binary.data()};
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(SCOUT_BINARY, argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  ::wait4(child, &status, 0, &usage);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), usage.ru_maxrss};
+}
+
+TEST(Hardening, HugeNoiseWithALongStuckTimeRunsInBoundedMemory) {
+  // The seed config with noise 10⁶ and no early exit: each step's variance grows by 10⁶ · r,
+  // and every measured point's 3σ box used to claim millions of cells (3.5 GB in one test).
+  TempDir dir;
+  std::string text = testing::read_file(source_path("configs/example.xml"));
+  const std::size_t from = text.find("<noise>");
+  ASSERT_NE(from, std::string::npos);
+  text.replace(from, text.find("</noise>") - from, "<noise>1000000");
+  const std::string config = dir.file("noisy.xml");
+  testing::write_file(config, text);
+  const auto [status, peak_kb] = status_and_peak_kb(
+      {"run", config, "--headless", "--runtime", "120", "--set", "stuckTime=1000000"});
+  EXPECT_EQ(status, 0);
+  EXPECT_LT(peak_kb, 256 * 1024);
 }
 
 }  // namespace
