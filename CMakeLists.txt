@@ -15,6 +15,7 @@ option(SCOUT_TSAN "Build with ThreadSanitizer (for the batch runner's threads)" 
 option(SCOUT_BUILD_TESTS "Build the tests" ON)
 option(SCOUT_BUILD_BENCH "Build the benchmarks" ON)
 option(SCOUT_BUILD_VIEWER "Build the viewer (GLFW, OpenGL 3.3, Dear ImGui)" ON)
+option(SCOUT_FUZZ "Build the libFuzzer targets under ASan + UBSan (clang only; fuzz/)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -28,6 +29,19 @@ if(SCOUT_WERROR)
 endif()
 if(SCOUT_SANITIZE)
   target_compile_options(scout_flags INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(scout_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(SCOUT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SCOUT_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  if(SCOUT_SANITIZE OR SCOUT_TSAN)
+    message(FATAL_ERROR "SCOUT_FUZZ brings its own sanitizers; leave SCOUT_SANITIZE and SCOUT_TSAN off")
+  endif()
+  # Every library is instrumented for coverage; only the fuzz targets link libFuzzer's main.
+  target_compile_options(scout_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(scout_flags INTERFACE -fsanitize=address,undefined)
 endif()
@@ -132,6 +146,9 @@ if(SCOUT_BUILD_TESTS)
   if(SCOUT_BUILD_VIEWER)
     add_subdirectory(tests/viewer)
   endif()
+endif()
+if(SCOUT_FUZZ OR SCOUT_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 if(SCOUT_BUILD_BENCH)
   find_package(benchmark REQUIRED)
