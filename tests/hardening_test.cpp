@@ -452,7 +452,7 @@ TEST(Hardening, NamesWithControlCharactersAreRefusedNamingTheAttribute) {
   const std::string suite = dir.file("suite.xml");
   fs::copy_file(source_path("configs/example.xml"), dir.file("example.xml"));
   testing::write_file(suite,
-                      "<?xml version=\"1.0\"?>\n<suite name=\"s&#27;[31m\">\n"
+                      "<?xml version=\"1.0\"?>\n<suite name=\"s&#127;x\">\n"
                       "<base file=\"example.xml\"/>\n"
                       "<environments><environment width=\"50\" height=\"50\"/></environments>\n"
                       "<strategies><strategy>random-walk</strategy></strategies>\n</suite>\n");
@@ -460,7 +460,7 @@ TEST(Hardening, NamesWithControlCharactersAreRefusedNamingTheAttribute) {
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_EQ(o.err, "scout: error: " + suite +
                        ":2: <suite> name must not contain control characters, got "
-                       "\"s\\x1B[31m\" (U+001B)\n");
+                       "\"s\\x7Fx\" (U+007F)\n");
   const std::string odd = dir.file("new\nline.xml");
   fs::copy_file(source_path("configs/example.xml"), odd);
   const auto stem = run_scout({"batch", odd, "--db", dir.file("y.db")});
@@ -487,7 +487,7 @@ TEST(Hardening, ResultsFilesStayInsideTheConfigsFolderAndValidateSaysWhere) {
         std::count(t.begin(), t.begin() + static_cast<long>(t.find("<results>")), '\n') + 1);
   };
   const std::string folder = fs::weakly_canonical(dir.path() / "configs").string();
-  for (const std::string target :
+  for (const std::string& target :
        {std::string("/etc/scout-results"), std::string("../elsewhere/r.txt"),
         std::string("link/r.txt"), std::string("sub/../../r.txt")}) {
     const long line = with_results(target);
@@ -503,7 +503,7 @@ TEST(Hardening, ResultsFilesStayInsideTheConfigsFolderAndValidateSaysWhere) {
   const auto ok = run_scout({"validate", config});
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_NE(ok.out.find("\nresults: a run of every test appends one line per test to " +
-                        dir.file("configs/out/../r.txt") + "\n"),
+                        dir.file("configs/r.txt") + "\n"),
             std::string::npos)
       << ok.out;
   // A file named on the command line may be anywhere; it wins over the config's.
