@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -213,6 +215,30 @@ TEST(ConfigurationIdentity, ListsEveryParameterByItsIdentityKey) {
             "detector.max_range=inf\ndetector.range_noise=0\ngrid.start_gran=2\n"
             "grid.min_gran=0.5\ngrid.split=0.5\ncollision_threshold=0\nstep_rate=60\n"
             "runtime=120\nstuck_distance=robot.width\nstuck_time=10\nbase_seed=1\n");
+}
+
+}  // namespace
+}  // namespace scout::eval
+
+namespace scout::eval {
+namespace {
+
+TEST_F(Batch, AStopSignalEndsTheBatchWithWhatItFinishedCommitted) {
+  // Already set: nothing runs, and the summary says it stopped.
+  std::atomic<int> stop{SIGTERM};
+  BatchOptions options;
+  options.jobs = 2;
+  options.stop = &stop;
+  const BatchSummary none = run_batch(suite_, db("stopped.db"), options);
+  EXPECT_TRUE(none.stopped);
+  EXPECT_EQ(none.ran, 0u);
+  EXPECT_TRUE(keys(db("stopped.db")).empty());
+  // Cleared: the same database completes, as a resumed batch does.
+  stop = 0;
+  const BatchSummary all = run_batch(suite_, db("stopped.db"), options);
+  EXPECT_FALSE(all.stopped);
+  EXPECT_EQ(all.ran, 18u);
+  EXPECT_EQ(keys(db("stopped.db")).size(), 18u);
 }
 
 }  // namespace
