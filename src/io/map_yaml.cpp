@@ -9,8 +9,10 @@
 #include <yaml-cpp/mark.h>
 #include <yaml-cpp/parser.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -242,11 +244,35 @@ GreyImage decode_pgm(const std::string& b, const std::string& file, long line) {
   return out;
 }
 
+/// The first PNG chunk (after the 8-byte signature) whose length runs past the end of `b`, as a
+/// message, or "" when every chunk up to IEND (or the end) fits. stb_image sizes its buffers from
+/// these lengths: a few bytes claiming a gigabyte chunk would make it allocate one.
+std::string png_chunk_overrun(const std::string& b) {
+  std::size_t at = 8;
+  while (at + 8 <= b.size()) {
+    std::uint32_t length = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      length = (length << 8) | static_cast<unsigned char>(b[at + k]);
+    }
+    const std::string type = b.substr(at + 4, 4);
+    if (length > b.size() - at - 8 || b.size() - at - 8 - length < 4) {
+      std::string shown;
+      for (const char c : type) shown += std::isalpha(static_cast<unsigned char>(c)) ? c : '?';
+      return "cannot read the PNG: its " + shown + " chunk claims " + std::to_string(length) +
+             " bytes, more than the file holds";
+    }
+    if (type == "IEND") return "";
+    at += 12 + length;
+  }
+  return "";
+}
+
 GreyImage decode_png(const std::string& b, const std::string& file, long line) {
   const auto fail = [&](const std::string& what) {
     throw InputError(file, line, "image: " + what);
   };
   if (b.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) fail("too large");
+  if (const std::string overrun = png_chunk_overrun(b); !overrun.empty()) fail(overrun);
   const auto* data = reinterpret_cast<const stbi_uc*>(b.data());
   const int size = static_cast<int>(b.size());
   int w = 0, h = 0, channels = 0;

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -233,6 +234,30 @@ TEST_F(MapYamlTest, BadYamlIsRefusedNamingTheKey) {
   // Deep nesting is refused at the first level too deep, never recursed into.
   EXPECT_TRUE(contains(with("origin: " + std::string(60000, '[') + "\n"), "nested deeper"));
   EXPECT_TRUE(contains(with(std::string(70000, '#')), "is larger than"));
+}
+
+}  // namespace
+}  // namespace scout::io
+
+namespace scout::io {
+namespace {
+
+// Found by the map_image fuzz target: 83 bytes whose IDAT chunk claims 1.3 GB made stb_image
+// allocate that much before failing. A chunk must fit in the file.
+TEST(MapImageFuzzRegression, APngChunkLongerThanTheFileIsRefusedBeforeDecoding) {
+  std::ifstream in(
+      std::string(SCOUT_SOURCE_DIR) + "/fuzz/regressions/map_image/png-chunk-claims-1.3-gb",
+      std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.size(), 83u);
+  try {
+    decode_map_image(bytes, "map.yaml", 3);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.located(),
+              "map.yaml:3: image: cannot read the PNG: its IDAT chunk claims 1392508954 bytes, "
+              "more than the file holds");
+  }
 }
 
 }  // namespace
