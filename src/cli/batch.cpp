@@ -12,6 +12,8 @@
 
 #include "cli/command.h"
 #include "eval/batch.h"
+#include "eval/batch_lock.h"
+#include "io/atomic_file.h"
 #include "io/config.h"
 #include "io/suite.h"
 #include "io/values.h"
@@ -106,6 +108,10 @@ int batch_command(const BatchCliOptions& opt) {
     }
     options.maps_dir = opt.maps_dir;
   }
+  // SIGINT and SIGTERM stop the batch after committing what is done (a second one at once).
+  io::install_cooperative_stop();
+  options.stop = &io::stop_signal();
+  const eval::BatchLock lock(opt.db);
   eval::prepare_database(suite, opt.db);
   std::fprintf(stderr,
                "batch: suite \"%s\": %zu environment%s × %zu strateg%s × %d tests × %g s, "
@@ -123,6 +129,12 @@ int batch_command(const BatchCliOptions& opt) {
               opt.db.c_str(), static_cast<unsigned long long>(s.total),
               static_cast<unsigned long long>(s.resumed), static_cast<unsigned long long>(s.ran),
               s.wall_seconds);
+  if (s.stopped) {
+    std::fprintf(stderr, "stopped: %llu of %llu tests done; run the same command to resume\n",
+                 static_cast<unsigned long long>(s.resumed + s.ran),
+                 static_cast<unsigned long long>(s.total));
+    return 128 + io::stop_signal().load();
+  }
   return 0;
 }
 

@@ -419,13 +419,16 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
   std::mutex wait_mutex;
   std::condition_variable wake;
   int running = std::max(1, options.jobs);
+  const auto stopping = [&] {
+    return options.stop != nullptr && options.stop->load(std::memory_order_relaxed) != 0;
+  };
   {
     Writer writer(db_path, failure);
     std::vector<std::thread> workers;
     for (int j = 0; j < std::max(1, options.jobs); ++j) {
       workers.emplace_back([&] {
         try {
-          while (!failure.failed()) {
+          while (!failure.failed() && !stopping()) {
             const std::optional<Item> item = source.next();
             if (!item) break;
             const ScenarioSpec& spec = *scenarios[item->pair];
@@ -436,7 +439,8 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
             Simulation sim(scenarios[item->pair],
                            environments[item->pair / suite.strategies.size()], seed,
                            truths[item->pair]);
-            while (!sim.finished()) sim.step();
+            while (!sim.finished() && !stopping()) sim.step();
+            if (!sim.finished()) break;  // stopped: the test is abandoned, not recorded
             if (!options.maps_dir.empty()) {
               io::write_map(map_file_prefix(options.maps_dir, spec.environment.name, spec.strategy,
                                             item->test),
@@ -483,6 +487,7 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
     summary.ran = writer.committed();
   }
   failure.rethrow();
+  summary.stopped = summary.resumed + summary.ran < summary.total && stopping();
   summary.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
   if (progress)
     progress({summary.resumed + summary.ran, summary.total, summary.resumed, summary.wall_seconds});

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -29,6 +30,9 @@ struct BatchOptions {
   /// When not empty, an existing folder: each test run writes its maps there
   /// (map_file_prefix), as `run --map-out` does.
   std::string maps_dir = {};
+  /// When it becomes non-zero (a stop signal, io::stop_signal()), the batch stops: tests under
+  /// way are abandoned, finished ones are committed, run_batch returns with `stopped` set.
+  const std::atomic<int>* stop = nullptr;
 };
 
 /// The path prefix of a test's maps in `dir`: DIR/ENVIRONMENT-STRATEGY-TEST, every character of
@@ -49,6 +53,7 @@ struct BatchSummary {
   std::uint64_t resumed = 0;  ///< Already in the database, skipped.
   std::uint64_t ran = 0;      ///< Run and committed now.
   double wall_seconds = 0;
+  bool stopped = false;  ///< Stopped by BatchOptions::stop before every test was done.
 };
 
 /// The canonical text of everything that determines a suite's rows except the number of tests
@@ -67,7 +72,8 @@ void prepare_database(const io::Suite& suite, const std::string& db_path);
 /// Runs every test of `suite` in `options.shard` that `db_path` does not hold yet, on
 /// `options.jobs` threads, committing finished tests in batched transactions from one writer
 /// thread, after prepare_database. Calls `progress` from the calling thread a few times a second
-/// and at the end.
+/// and at the end. The caller holds the database's BatchLock (eval/batch_lock.h) when other
+/// processes might use it.
 BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
                        const BatchOptions& options,
                        const std::function<void(const BatchProgress&)>& progress = {});

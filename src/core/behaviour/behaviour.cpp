@@ -41,6 +41,11 @@ void Behaviour::update(std::uint64_t step, const Command& command, const Motion&
   localisation_.step(step, command, motion, single ? beams[0].range : std::nullopt,
                      single ? beams[0].bearing : 0.0);
   first_point_.push_back(first_point_.back());
+  // History is bounded (docs/model.md#memory): the oldest records go, with their point ranges.
+  if (const std::size_t dropped = localisation_.trim()) {
+    first_point_.erase(first_point_.begin(),
+                       first_point_.begin() + static_cast<std::ptrdiff_t>(dropped));
+  }
   const bool sighted =
       std::any_of(beams.begin(), beams.end(), [](const Beam& b) { return b.range && b.beacon; });
   if (sighted) {
@@ -64,10 +69,11 @@ void Behaviour::update(std::uint64_t step, const Command& command, const Motion&
   }
   const BeliefRecord& now = localisation_.current();
   if (single) {
-    if (const auto p = now.measured_point()) {
+    if (const auto p = now.measured_point(); p && grid_.can_map(*p, now.var_x, now.var_y)) {
       const std::size_t id = grid_.map_point(*p, now.var_x, now.var_y);
       SCOUT_CHECK(id == first_point_.back());
       readings_.emplace_back();
+      point_steps_.push_back(step);
       ++first_point_.back();
     }
     const double* range = beams[0].range ? &*beams[0].range : nullptr;
@@ -79,10 +85,13 @@ void Behaviour::update(std::uint64_t step, const Command& command, const Motion&
     const Vec2 dir = direction(wrap_two_pi(now.heading + b.bearing));
     if (b.range) {
       const Vec2 p = now.position + reading.range * dir;
-      const std::size_t id = grid_.map_point(p, now.var_x, now.var_y);
-      SCOUT_CHECK(id == first_point_.back());
-      readings_.push_back(reading);
-      ++first_point_.back();
+      if (grid_.can_map(p, now.var_x, now.var_y)) {
+        const std::size_t id = grid_.map_point(p, now.var_x, now.var_y);
+        SCOUT_CHECK(id == first_point_.back());
+        readings_.push_back(reading);
+        point_steps_.push_back(step);
+        ++first_point_.back();
+      }
     }
     occupancy_.insert(now.position, dir, b.range ? &*b.range : nullptr);
   }

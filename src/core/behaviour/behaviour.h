@@ -58,6 +58,8 @@ class Behaviour {
   /// The grid point ids of record k's measurements are [first_points()[k],
   /// first_points()[k + 1]) (ids follow the records' order); one entry per record, plus one.
   std::span<const std::size_t> first_points() const { return first_point_; }
+  /// The step of each grid point, by id.
+  const std::vector<std::uint64_t>& point_steps() const { return point_steps_; }
 
  private:
   /// A scan beam's measurement, for re-deriving its point after smoothing.
@@ -73,6 +75,7 @@ class Behaviour {
   std::vector<std::size_t> first_point_;  ///< Per record, its first point id; then the count.
   /// Per point id of a scan record, its reading (points of single-beam records: unused).
   std::vector<ScanReading> readings_;
+  std::vector<std::uint64_t> point_steps_;  ///< Per point id, its step.
   std::vector<PointUpdate> updates_;  ///< Scratch for smoothing.
 
   /// The point of a scan reading from record r's belief.

@@ -151,6 +151,11 @@ const StepRecord& Simulation::step(std::optional<Command> command) {
   r.coverage = truth_.coverage();
 
   // 4. The behaviour: belief, beacon fix and smoothing, mapping.
+  // The localisation keeps a bounded history (docs/model.md#memory): a belief about to leave it
+  // is as final as it will get, so it is settled into ate_smoothed first.
+  if (pending_truth_.size() >= Localisation::kMaxRecords) {
+    settle_smoothed(pending_first_ + (pending_truth_.size() - Localisation::kMaxRecords));
+  }
   behaviour_.update(r.step, c, r.motion, beams_, pose_);
   const BeliefRecord& belief = behaviour_.current();
   r.belief = {belief.position, belief.heading};
@@ -173,9 +178,16 @@ const StepRecord& Simulation::step(std::optional<Command> command) {
   const auto second = [&](std::uint64_t k) {
     return static_cast<std::uint64_t>(std::floor(static_cast<double>(k) * dt_ + 1e-9));
   };
-  if (second(r.step) > second(r.step - 1)) {
-    samples_.push_back(
-        {static_cast<double>(second(r.step)), r.completeness, r.accuracy, r.coverage});
+  if (const std::uint64_t now = second(r.step);
+      now > second(r.step - 1) && now % sample_every_ == 0) {
+    samples_.push_back({static_cast<double>(now), r.completeness, r.accuracy, r.coverage});
+    if (samples_.size() >= kMaxSamples) {
+      // Bounded: keep the samples at multiples of twice the interval, then sample at that.
+      sample_every_ *= 2;
+      std::erase_if(samples_, [&](const MapSample& m) {
+        return static_cast<std::uint64_t>(m.time) % sample_every_ != 0;
+      });
+    }
   }
   metrics_.steps = r.step;
   metrics_.sim_time = r.time;

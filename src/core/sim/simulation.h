@@ -98,8 +98,11 @@ class Simulation {
   /// The stuck detector's state (its anchor), for display.
   const StuckDetector& stuck() const { return stuck_; }
   /// Completeness, accuracy and coverage at each whole simulated second
-  /// (docs/overview.md#metrics-of-a-run, docs/truth.md).
+  /// (docs/overview.md#metrics-of-a-run, docs/truth.md); past kMaxSamples of them, every other
+  /// one is dropped and the interval doubles (docs/model.md#memory).
   const std::vector<MapSample>& samples() const { return samples_; }
+  /// The most map samples kept (≈ 18 simulated hours at one a second).
+  static constexpr std::size_t kMaxSamples = std::size_t{1} << 16;
   /// The ground truth's grid: which cells are reachable and which some beam has observed.
   const TruthGrid& truth() const { return truth_; }
   const ScenarioSpec& spec() const { return *spec_; }
@@ -125,6 +128,7 @@ class Simulation {
   StepRecord last_;
   RunMetrics metrics_;
   std::vector<MapSample> samples_;
+  std::uint64_t sample_every_ = 1;  ///< Seconds between samples (doubles at kMaxSamples).
   TruthGrid truth_;
   CoverageSeries coverage_;
   AteAccumulator ate_;
