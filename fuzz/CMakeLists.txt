@@ -11,7 +11,7 @@ set(SCOUT_FUZZ_SEEDS_environment ${src}/configs/environments ${src}/src/io/testd
 set(SCOUT_FUZZ_SEEDS_map_yaml ${src}/fuzz/seeds/map_yaml)
 set(SCOUT_FUZZ_SEEDS_map_image ${src}/fuzz/seeds/map_image)
 set(SCOUT_FUZZ_SEEDS_stats_csv ${src}/tests/data/thesis-tables.csv)
-set(SCOUT_FUZZ_SEEDS_results_db ${src}/tests/data/results-v1.db ${src}/fuzz/seeds/results_db)
+set(SCOUT_FUZZ_SEEDS_results_db ${src}/tests/data/results-v1.db)
 
 foreach(name IN LISTS SCOUT_FUZZ_TARGETS)
   set(sources ${name}_fuzz.cpp workspace.cpp)

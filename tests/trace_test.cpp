@@ -272,7 +272,10 @@ TEST(Trace, GoldenHashOfALidarConfig) {
   const auto env = build_environment(spec->environment);
   Simulation sim(spec, env, test_seed(spec->base_seed, spec->environment.name, spec->strategy, 0));
   std::uint64_t hash = fnv1a64(io::trace_header(*spec, sim.seed()));
-  while (!sim.finished()) hash = fnv1a64(io::trace_line(sim.step()), hash);
+  while (!sim.finished()) {
+    const std::string line = without_coverage(io::trace_line(sim.step()) + "\n");
+    hash = fnv1a64(line.substr(0, line.size() - 1), hash);
+  }
   EXPECT_EQ(hash, 0xc41b6bc58a0e8c86ULL) << "0x" << std::hex << hash;
 }
 
