@@ -161,9 +161,9 @@ class ExplorationEnv(_Base):
         self._coverage_before = self._coverage()
 
     def _coverage(self):
-        """The coverage the reward is the gain of: the one place that defines it. For now the
-        thesis grid's completeness (docs/python.md#explorationenv)."""
-        return self._sim.completeness
+        """The coverage the reward is the gain of: the one place that defines it. The ground
+        truth's coverage, observed / reachable cells (docs/truth.md)."""
+        return self._sim.coverage
 
     def _observation(self):
         scan, belief = self._sim._observation(self.scan_beams)

@@ -115,14 +115,39 @@ py::dict read_runs(const std::string& db) {
   return d;
 }
 
-/// The per-second series of a results database's runs. No version of the database stores any
-/// yet, so after checking the file is a results database this refuses it, naming it
-/// (docs/python.md#results).
+/// The per-second series of a results database's runs (its `series` table, docs/formats.md),
+/// one row per sample ordered by (environment, strategy, test, time); empty arrays for a
+/// database made before version 2 (docs/python.md#results).
 py::dict read_series(const std::string& db) {
-  { results::ResultsDb file(db, results::ResultsDb::Mode::read_only); }
-  throw io::InputError(db, 0,
-                       "holds no per-second series (results databases of this version of Scout "
-                       "store one row of final metrics per test; see Simulation.series())");
+  std::vector<results::SeriesRow> rows;
+  {
+    py::gil_scoped_release release;
+    results::ResultsDb file(db, results::ResultsDb::Mode::read_only);
+    rows = file.series();
+  }
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  py::list environment, strategy;
+  py::array_t<std::int64_t> test(n);
+  py::array_t<double> time(n), completeness(n), accuracy(n), coverage(n);
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const results::SeriesRow& r = rows[static_cast<std::size_t>(k)];
+    environment.append(r.environment);
+    strategy.append(r.strategy);
+    test.mutable_data()[k] = r.test;
+    time.mutable_data()[k] = r.sample.time;
+    completeness.mutable_data()[k] = r.sample.completeness;
+    accuracy.mutable_data()[k] = r.sample.accuracy;
+    coverage.mutable_data()[k] = r.sample.coverage;
+  }
+  py::dict d;
+  d["environment"] = py::array(environment);
+  d["strategy"] = py::array(strategy);
+  d["test"] = test;
+  d["time"] = time;
+  d["completeness"] = completeness;
+  d["accuracy"] = accuracy;
+  d["coverage"] = coverage;
+  return d;
 }
 
 }  // namespace
@@ -137,8 +162,8 @@ void bind_results(py::module_& m) {
         "Every row of a results database's runs table, ordered by (environment, strategy, "
         "test): a dict of the run schema's columns as NumPy arrays.");
   m.def("read_series", &read_series, py::arg("db"),
-        "A results database's per-second series as a dict of NumPy arrays (none are stored "
-        "yet: raises scout.InputError).");
+        "A results database's per-second series (environment, strategy, test, time, "
+        "completeness, accuracy, coverage) as a dict of NumPy arrays.");
 }
 
 }  // namespace scout::python

@@ -161,17 +161,19 @@ class PythonSimulation {
   py::object series() const {
     const auto& samples = sim_->samples();
     const auto n = static_cast<py::ssize_t>(samples.size());
-    py::array_t<double> time(n), completeness(n), accuracy(n);
+    py::array_t<double> time(n), completeness(n), accuracy(n), coverage(n);
     for (py::ssize_t k = 0; k < n; ++k) {
       const MapSample& s = samples[static_cast<std::size_t>(k)];
       time.mutable_data()[k] = s.time;
       completeness.mutable_data()[k] = s.completeness;
       accuracy.mutable_data()[k] = s.accuracy;
+      coverage.mutable_data()[k] = s.coverage;
     }
     py::dict d;
     d["time"] = time;
     d["completeness"] = completeness;
     d["accuracy"] = accuracy;
+    d["coverage"] = coverage;
     return d;
   }
 
@@ -338,7 +340,10 @@ void bind_simulation(py::module_& m) {
           "The grid's completeness after the last step.")
       .def_property_readonly(
           "accuracy", [](const PythonSimulation& s) { return s.sim().last().accuracy; },
-          "The grid's accuracy after the last step.");
+          "The grid's accuracy after the last step.")
+      .def_property_readonly(
+          "coverage", [](const PythonSimulation& s) { return s.sim().last().coverage; },
+          "The ground truth's coverage after the last step: observed / reachable cells.");
 }
 
 }  // namespace scout::python

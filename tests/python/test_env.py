@@ -57,7 +57,7 @@ def test_later_resets_run_the_next_tests():
 def test_summed_reward_is_the_final_coverage():
     env = scout.ExplorationEnv(str(CONFIGS / "example.xml"), runtime=30)
     observations, rewards, info, terminated, truncated = episode(env, cycle, seed=5)
-    final = env.simulation.completeness
+    final = env.simulation.coverage
     assert final > 0
     # The rewards are differences of the coverage, which starts at 0: their sum telescopes to
     # the final coverage up to the rounding of each difference (len(rewards) · 2⁻⁵² relative).

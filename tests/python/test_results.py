@@ -59,8 +59,18 @@ def test_shards_make_the_whole(tmp_path):
     assert np.array_equal(a["completeness"], b["completeness"])
 
 
-def test_read_series_says_none_are_stored(tmp_path):
+def test_read_series_equals_each_tests_own_series(tmp_path):
     db = tmp_path / "r.db"
-    scout.batch(str(CONFIGS / "referenced.xml"), str(db), runtime=2)
-    with pytest.raises(scout.InputError, match="holds no per-second series"):
-        scout.read_series(str(db))
+    scout.batch(str(CONFIGS / "referenced.xml"), str(db), runtime=3)
+    s = scout.read_series(str(db))
+    runs = scout.read_runs(str(db))
+    config = scout.load_config(str(CONFIGS / "referenced.xml"))
+    assert len(runs["test"]) > 0
+    for k, test in enumerate(runs["test"]):
+        mine = s["test"] == test
+        sim = scout.Simulation(config, test=int(test), runtime=3)
+        sim.run()
+        own = sim.series()
+        assert np.array_equal(s["time"][mine], own["time"])
+        assert np.array_equal(s["coverage"][mine], own["coverage"])
+        assert s["coverage"][mine][-1] == runs["coverage"][k]
