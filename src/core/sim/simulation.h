@@ -130,7 +130,7 @@ class Simulation {
   std::vector<MapSample> samples_;
   std::uint64_t sample_every_ = 1;  ///< Seconds between samples (doubles at kMaxSamples).
   TruthGrid truth_;
-  CoverageSeries coverage_;
+  CoverageSeries coverage_{1.0, false};  ///< Passage times only: samples_ holds the series.
   AteAccumulator ate_;
   // ate_smoothed: the steps whose beliefs are final (up to the last fix) are summed as they
   // become so; the true positions of the later ones wait here, from step pending_first_.

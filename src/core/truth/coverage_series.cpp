@@ -6,7 +6,8 @@
 
 namespace scout {
 
-CoverageSeries::CoverageSeries(double interval) : interval_(interval) {
+CoverageSeries::CoverageSeries(double interval, bool keep_samples)
+    : interval_(interval), keep_samples_(keep_samples) {
   SCOUT_CHECK(std::isfinite(interval) && interval > 0.0);
 }
 
@@ -19,6 +20,7 @@ void CoverageSeries::record(double time, std::size_t observed, std::size_t reach
       passage_[k] = time;
     }
   }
+  if (!keep_samples_) return;
   const double tolerance = 1e-9 * interval_;
   while (static_cast<double>(samples_.size()) * interval_ <= time + tolerance) {
     samples_.push_back({static_cast<double>(samples_.size()) * interval_, last_});

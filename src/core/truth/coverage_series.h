@@ -24,8 +24,9 @@ struct CoverageSample {
 /// sample's. Times must not decrease.
 class CoverageSeries {
  public:
-  /// A series sampled every `interval` seconds (> 0).
-  explicit CoverageSeries(double interval = 1.0);
+  /// A series sampled every `interval` seconds (> 0); without `keep_samples` it keeps only the
+  /// final coverage and the first-passage times (constant memory, for a run of any length).
+  explicit CoverageSeries(double interval = 1.0, bool keep_samples = true);
 
   /// Records the state after a step at `time` seconds: `observed` of `reachable` cells.
   void record(double time, std::size_t observed, std::size_t reachable);
@@ -44,6 +45,7 @@ class CoverageSeries {
  private:
   static constexpr std::size_t kPercent[3] = {50, 90, 99};
   double interval_;
+  bool keep_samples_ = true;
   double last_ = 0.0;
   double last_time_ = 0.0;
   std::vector<CoverageSample> samples_;

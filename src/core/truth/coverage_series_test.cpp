@@ -52,6 +52,22 @@ TEST(CoverageSeries, ReachedAtTheLastStepAndExactLevels) {
   EXPECT_DOUBLE_EQ(s.final_coverage(), 0.99);
 }
 
+TEST(CoverageSeries, WithoutSamplesTheSamePassageTimesInConstantMemory) {
+  CoverageSeries kept, passage_only(1.0, false);
+  for (int n = 1; n <= 7200; ++n) {
+    const std::size_t observed = n >= 5000 ? 95 : (n >= 700 ? 60 : 10);
+    kept.record(n * kDt, observed, 100);
+    passage_only.record(n * kDt, observed, 100);
+  }
+  EXPECT_EQ(kept.t50(), 700 * kDt);
+  EXPECT_EQ(passage_only.t50(), kept.t50());
+  EXPECT_EQ(passage_only.t90(), 5000 * kDt);
+  EXPECT_FALSE(passage_only.t99().has_value());
+  EXPECT_EQ(passage_only.final_coverage(), 0.95);
+  EXPECT_EQ(kept.samples().size(), 121u);
+  EXPECT_TRUE(passage_only.samples().empty());
+}
+
 TEST(CoverageSeries, NothingReachableNeverPasses) {
   CoverageSeries s(0.5);
   s.record(0.0, 0, 0);
