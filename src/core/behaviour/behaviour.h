@@ -76,7 +76,7 @@ class Behaviour {
   /// Per point id of a scan record, its reading (points of single-beam records: unused).
   std::vector<ScanReading> readings_;
   std::vector<std::uint64_t> point_steps_;  ///< Per point id, its step.
-  std::vector<PointUpdate> updates_;  ///< Scratch for smoothing.
+  std::vector<PointUpdate> updates_;        ///< Scratch for smoothing.
 
   /// The point of a scan reading from record r's belief.
   static Vec2 scan_point(const BeliefRecord& r, const ScanReading& s) {
