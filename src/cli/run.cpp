@@ -65,6 +65,7 @@ int run_command(const RunOptions& opt) {
   }
 #endif
 
+  if (!opt.map_out.empty()) spec.build_occupancy = true;
   const auto shared_spec = std::make_shared<const ScenarioSpec>(spec);
   const auto env = build_environment(spec.environment);
   const auto truth = build_truth(spec, *env);

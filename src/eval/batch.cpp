@@ -402,7 +402,9 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
   std::vector<std::shared_ptr<const TruthGrid>> truths;  // built once, copied by each test
   for (std::size_t e = 0; e < suite.environments.size(); ++e) {
     for (std::size_t s = 0; s < suite.strategies.size(); ++s) {
-      scenarios.push_back(std::make_shared<const ScenarioSpec>(suite.scenario(e, s)));
+      ScenarioSpec spec = suite.scenario(e, s);
+      if (!options.maps_dir.empty()) spec.build_occupancy = true;  // every test's map is written
+      scenarios.push_back(std::make_shared<const ScenarioSpec>(std::move(spec)));
       truths.push_back(build_truth(*scenarios.back(), *environments[e]));
     }
   }

@@ -494,7 +494,10 @@ bool display_available() {
 
 int run_viewer(const ViewerOptions& options) {
   const io::Config& config = options.config;
-  const auto spec = std::make_shared<const ScenarioSpec>(config.scenario);
+  // The occupancy overlay and the export key need the map whatever the run reads.
+  ScenarioSpec viewed = config.scenario;
+  viewed.build_occupancy = true;
+  const auto spec = std::make_shared<const ScenarioSpec>(std::move(viewed));
   const auto env = build_environment(spec->environment);
   const double world_w = spec->environment.width, world_h = spec->environment.height;
   const Vec2 lower_left = env->lower_left();  // a map world's origin; (0, 0) for polygons

@@ -17,11 +17,12 @@ OccupancyParams default_occupancy(const GridParams& grid) {
 }  // namespace
 
 Behaviour::Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid,
-                     const OccupancyParams& occupancy)
+                     const std::optional<OccupancyParams>& occupancy)
     : robot_(robot),
       localisation_(start, robot.noise),
       grid_(grid),
-      occupancy_(occupancy),
+      occupancy_(occupancy.value_or(default_occupancy(grid))),
+      builds_occupancy_(occupancy.has_value()),
       first_point_{0, 0} {}
 
 Behaviour::Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid)
@@ -76,8 +77,10 @@ void Behaviour::update(std::uint64_t step, const Command& command, const Motion&
       point_steps_.push_back(step);
       ++first_point_.back();
     }
-    const double* range = beams[0].range ? &*beams[0].range : nullptr;
-    occupancy_.insert(now.position, direction(now.beam_angle), range);
+    if (builds_occupancy_) {
+      const double* range = beams[0].range ? &*beams[0].range : nullptr;
+      occupancy_.insert(now.position, direction(now.beam_angle), range);
+    }
     return;
   }
   for (const Beam& b : beams) {
@@ -93,7 +96,7 @@ void Behaviour::update(std::uint64_t step, const Command& command, const Motion&
         ++first_point_.back();
       }
     }
-    occupancy_.insert(now.position, dir, b.range ? &*b.range : nullptr);
+    if (builds_occupancy_) occupancy_.insert(now.position, dir, b.range ? &*b.range : nullptr);
   }
 }
 

@@ -19,9 +19,10 @@ namespace scout {
 /// fixes.
 class Behaviour {
  public:
-  /// The occupancy map is built with `occupancy` (docs/sensors.md).
+  /// The occupancy map is built with `occupancy` (docs/sensors.md); nullopt: not built (it
+  /// stays empty, every cell unknown).
   Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid,
-            const OccupancyParams& occupancy);
+            const std::optional<OccupancyParams>& occupancy);
   /// With an occupancy map of the grid's minGran cells over [−10⁴, 10⁴]², no free range.
   Behaviour(const RobotParams& robot, const Pose& start, const GridParams& grid);
 
@@ -42,8 +43,11 @@ class Behaviour {
   const BeliefRecord& current() const { return localisation_.current(); }
   const Localisation& localisation() const { return localisation_; }
   const GridModel& grid() const { return grid_; }
-  /// The log-odds occupancy map built from the believed poses (docs/sensors.md).
+  /// The log-odds occupancy map built from the believed poses (docs/sensors.md); empty when
+  /// not built.
   const OccupancyGrid& occupancy() const { return occupancy_; }
+  /// Whether the occupancy map is built.
+  bool builds_occupancy() const { return builds_occupancy_; }
 
   /// The collision query (docs/overview.md#collision-query, eqs. 3.12–3.13) for a move from the
   /// believed pose: min(1, Σ p over the cells the footprint would newly cover). 0 for `none`.
@@ -72,6 +76,7 @@ class Behaviour {
   Localisation localisation_;
   GridModel grid_;
   OccupancyGrid occupancy_;
+  bool builds_occupancy_;
   std::vector<std::size_t> first_point_;  ///< Per record, its first point id; then the count.
   /// Per point id of a scan record, its reading (points of single-beam records: unused).
   std::vector<ScanReading> readings_;

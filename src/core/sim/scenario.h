@@ -58,6 +58,9 @@ struct ScenarioSpec {
   LidarParams lidar;
   /// The occupancy map's cell size (docs/sensors.md); nullopt: the grid's minGran.
   std::optional<double> occupancy_cell;
+  /// Build the occupancy map even when nothing in the run reads it (an export, the viewer's
+  /// overlay); see occupancy_wanted(). A run option, not a parameter: it changes no result.
+  bool build_occupancy = false;
   GridParams grid;
   std::string strategy = "random-walk";  ///< Canonical registered name.
   StrategyParams strategy_params;        ///< Resolved, defaults filled in.

@@ -67,6 +67,12 @@ OccupancyParams occupancy_params(const ScenarioSpec& spec) {
   return p;
 }
 
+bool occupancy_wanted(const ScenarioSpec& spec) {
+  if (spec.lidar_beams || spec.occupancy_cell || spec.build_occupancy) return true;
+  const StrategyInfo* info = find_strategy(spec.strategy);
+  return info != nullptr && info->needs_occupancy;
+}
+
 namespace {
 /// The spec, after the checks every later member initialiser relies on. The environment is the
 /// one built from it, so the start pose is checked without building it again for every test.
@@ -101,7 +107,9 @@ Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
       lidar_(dynamic_cast<const Lidar*>(sensor_.get())),
       sensor_state_(sensor_->start()),
       pose_(spec_->start),
-      behaviour_(spec_->robot, spec_->start, spec_->grid, occupancy_params(*spec_)),
+      behaviour_(spec_->robot, spec_->start, spec_->grid,
+                 occupancy_wanted(*spec_) ? std::optional(occupancy_params(*spec_))
+                                          : std::nullopt),
       stuck_(spec_->start.position, spec_->stuck_distance.value_or(spec_->robot.width),
              static_cast<std::uint64_t>(
                  std::clamp(std::round(spec_->stuck_time * spec_->step_rate), 1.0, 0x1p53))),

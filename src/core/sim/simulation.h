@@ -36,6 +36,9 @@ std::unique_ptr<const Sensor> make_sensor(const ScenarioSpec& spec);
 /// the sensor's maximum range as free range, and the environment's extent grown by half its size
 /// on each side as the memory guard.
 OccupancyParams occupancy_params(const ScenarioSpec& spec);
+/// Whether a run of `spec` builds the occupancy map (docs/sensors.md): with the lidar, an
+/// `<occupancy>` element, a strategy that reads it, or build_occupancy.
+bool occupancy_wanted(const ScenarioSpec& spec);
 
 /// The ground truth's grid of a validated scenario in `env` (built from spec.environment), before
 /// any observation (docs/truth.md). Building it costs a pass over its cells; a batch builds it

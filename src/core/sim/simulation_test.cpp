@@ -359,6 +359,40 @@ namespace {
 // Past kMaxSamples per-second samples (docs/model.md#memory), every other one goes and the
 // interval doubles: at 1 Hz, 2^16 + 10 seconds leave the even seconds up to 2^16, then every
 // second one after.
+// The occupancy map is built only when something needs it (docs/sensors.md); it never changes
+// a run: the same seed gives the same steps and metrics with it and without.
+TEST(Simulation, TheOccupancyMapIsBuiltOnlyWhenWantedAndChangesNothing) {
+  const auto spec = small_world();
+  spec->runtime = 20;
+  const auto env = build_environment(spec->environment);
+  EXPECT_FALSE(occupancy_wanted(*spec));
+  auto with = std::make_shared<ScenarioSpec>(*spec);
+  with->build_occupancy = true;
+  EXPECT_TRUE(occupancy_wanted(*with));
+  auto cell = std::make_shared<ScenarioSpec>(*spec);
+  cell->occupancy_cell = 0.25;
+  EXPECT_TRUE(occupancy_wanted(*cell));
+  auto lidar = std::make_shared<ScenarioSpec>(*spec);
+  lidar->lidar_beams = 8;
+  EXPECT_TRUE(occupancy_wanted(*lidar));
+
+  Simulation a(spec, env, 7), b(with, env, 7);
+  while (!a.finished()) {
+    const StepRecord ra = a.step();
+    const StepRecord& rb = b.step();
+    ASSERT_TRUE(same_bits(ra.pose.position.x, rb.pose.position.x)) << ra.step;
+    ASSERT_TRUE(same_bits(ra.belief.position.y, rb.belief.position.y)) << ra.step;
+  }
+  ASSERT_TRUE(b.finished());
+  EXPECT_FALSE(a.behaviour().builds_occupancy());
+  EXPECT_EQ(a.behaviour().occupancy().known_cells(), 0u);
+  EXPECT_TRUE(b.behaviour().builds_occupancy());
+  EXPECT_GT(b.behaviour().occupancy().known_cells(), 100u);
+  EXPECT_TRUE(same_bits(a.metrics().completeness, b.metrics().completeness));
+  EXPECT_TRUE(same_bits(a.metrics().accuracy, b.metrics().accuracy));
+  EXPECT_TRUE(same_bits(a.metrics().coverage, b.metrics().coverage));
+}
+
 TEST(SimulationMemory, MapSamplesAreThinnedToHalfTheRateAtTheirCap) {
   auto spec = small_world();
   spec->step_rate = 1;

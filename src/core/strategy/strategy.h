@@ -79,6 +79,9 @@ struct StrategyInfo {
   /// What it draws (its overlays), in the order of the indices its draw() receives; the viewer's
   /// overlay list, its keys and the config's <default> names include them.
   std::vector<DrawLayer> layers;
+  /// Whether it reads the occupancy map (the simulation builds the map only when something
+  /// needs it, docs/sensors.md).
+  bool needs_occupancy = false;
   /// Checks relations between parameters; returns what is wrong, or nullopt.
   std::function<std::optional<std::string>(const StrategyParams&)> check;
   std::function<std::unique_ptr<Strategy>(const StrategyParams&)> make;
