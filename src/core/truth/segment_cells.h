@@ -90,18 +90,27 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
   // y (a few roundings of terms bounded by those magnitudes); `tolerance` is generous above it.
   const double tolerance = 1e-14 * (std::abs(a.y) + 2.0 * std::abs(b.y - a.y)) + 1e-300;
   // The row whose open range holds every y within `tolerance` of `y`, or −1 (near an edge or
-  // outside the lattice).
+  // outside the lattice). Decided from the estimate's fraction, without computing the edges: the
+  // estimate is within 3ε·|y − origin.y| / cell rows of the true quotient and each computed edge
+  // within 2ε·(|origin.y| + rows·cell) of its true place, so a fraction farther than `margin`
+  // rows from 0 and 1 puts y farther than `tolerance` from both computed edges of row j.
+  const double extent = std::abs(l.origin.y) + (static_cast<double>(l.rows) + 1.0) * l.cell;
+  const double margin =
+      (tolerance + 1e-15 * (extent + std::abs(a.y) + std::abs(b.y))) * inv + 1e-12;
+  const double rows = static_cast<double>(l.rows);
   const auto row_inside = [&](double y) {
     const double estimate = (y - l.origin.y) * inv;
-    if (!(estimate >= 0.0 && estimate < static_cast<double>(l.rows))) return -1;
+    if (!(estimate >= 0.0 && estimate < rows)) return -1;
     const int j = static_cast<int>(estimate);
-    return l.edge_y(j) + tolerance < y && y + tolerance < l.edge_y(j + 1) ? j : -1;
+    const double fraction = estimate - static_cast<double>(j);  // exact (Sterbenz)
+    return fraction > margin && fraction < 1.0 - margin ? j : -1;
   };
   const auto line_y = [&](double x) { return a.y + (x - a.x) * slope; };
   // The left end of the current column: a in the first column when it lies inside it, else the
   // line at the column's left edge; each column's right end is the next one's left end.
   double left_y = l.edge_x(i_first) <= a.x ? a.y : line_y(l.edge_x(i_first));
   int left_row = row_inside(left_y);
+  double left_x = l.edge_x(i_first);  // edge_x(i) of the current column
   // The end of the current chunk; chunk ≤ 0 makes the whole walk one chunk that is never asked.
   int chunk_past = chunk > 0 ? i_first : i_past;
   for (int i = i_first; i < i_past; ++i) {
@@ -117,7 +126,8 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
       if (skip(i, chunk_past, j_lo, j_hi)) {
         i = chunk_past - 1;
         if (chunk_past < i_past) {
-          left_y = line_y(l.edge_x(chunk_past));
+          left_x = l.edge_x(chunk_past);
+          left_y = line_y(left_x);
           left_row = row_inside(left_y);
         }
         continue;
@@ -127,8 +137,9 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
     // the line's y at those two ends: an end point's y (exact) or the line's y at a lattice edge,
     // compared with a row edge by the exact orientation (a point lies above the line, to the
     // left of a → b, when orient > 0).
-    const double x0 = l.edge_x(i);
+    const double x0 = left_x;
     const double x1 = l.edge_x(i + 1);
+    left_x = x1;
     const bool left_is_a = x0 <= a.x;
     const bool right_is_b = x1 >= b.x;
     const double right_y = right_is_b ? b.y : line_y(x1);

@@ -1,7 +1,6 @@
 #include "core/truth/truth_grid.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -173,6 +172,14 @@ constexpr BlockMasks kMasks;
 std::uint64_t block_mask(int c0, int c1, int r0, int r1) {
   return kMasks.columns[c0][c1] & kMasks.rows[r0][r1];
 }
+
+/// The number of set bits, inline on any x86-64 (std::popcount without -mpopcnt is a call).
+int bit_count(std::uint64_t v) {
+  v -= (v >> 1) & 0x5555555555555555u;
+  v = (v & 0x3333333333333333u) + ((v >> 2) & 0x3333333333333333u);
+  v = (v + (v >> 4)) & 0x0f0f0f0f0f0f0f0fu;
+  return static_cast<int>((v * 0x0101010101010101u) >> 56);
+}
 }  // namespace
 
 void TruthGrid::reset_left() {
@@ -190,7 +197,7 @@ std::size_t TruthGrid::take(std::size_t b, int c0, int c1, int r0, int r1) {
   const std::uint64_t taken = left_[b] & block_mask(c0, c1, r0, r1);
   if (taken == 0) return 0;  // the usual case in explored space
   left_[b] &= ~taken;
-  return static_cast<std::size_t>(std::popcount(taken));
+  return static_cast<std::size_t>(bit_count(taken));
 }
 
 bool TruthGrid::band_done(int i0, int i1, int j_lo, int j_hi) const {
