@@ -1,8 +1,6 @@
-// `scout rank --stats CSV [--application NAME | --weights w1,…,w6] [--json]`: rank sums and
-// application scores from a statistics table (docs/formats.md#statistics-csv, #rank-json;
-// docs/statistics.md).
-#include <charconv>
-#include <cmath>
+// `scout rank --stats CSV [--application NAME | --weights w1,…,w6 | --weights NAME=W,…] [--json]`:
+// rank sums and application scores from a statistics table (docs/formats.md#statistics-csv,
+// #rank-json; docs/statistics.md).
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -30,33 +28,6 @@ std::string application_names() {
   return out;
 }
 
-/// Six comma-separated finite non-negative numbers.
-stats::Weights parse_weights(const std::string& text) {
-  stats::Weights w{};
-  std::size_t count = 0;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',', start);
-    const std::string item =
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    double v = 0.0;
-    const char* end = item.data() + item.size();
-    const auto r = std::from_chars(item.data(), end, v);
-    if (item.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || v < 0) {
-      usage_error("--weights: \"" + item + "\" is not a finite non-negative number");
-    }
-    if (count < w.size()) w[count] = v;
-    ++count;
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (count != w.size()) {
-    usage_error("--weights needs 6 numbers (c_mean, c_var, a_mean, a_var, e_mean, e_frac), got " +
-                std::to_string(count));
-  }
-  return w;
-}
-
 }  // namespace
 
 Subcommand add_rank(CLI::App& app) {
@@ -69,8 +40,9 @@ Subcommand add_rank(CLI::App& app) {
   auto* application = cmd->add_option("--application", o->application,
                                       "score one built-in application: " + application_names());
   auto* weights = cmd->add_option("--weights", o->weights,
-                                  "score custom weights w1,…,w6 for c_mean, c_var, a_mean, a_var, "
-                                  "e_mean, e_frac");
+                                  "score custom weights: w1,…,w6 for c_mean, c_var, a_mean, a_var, "
+                                  "e_mean, e_frac, or NAME=W,… over those and coverage, t90, ate, "
+                                  "map_f1 (the rest 0)");
   application->excludes(weights);
   cmd->add_flag("--json", o->json,
                 "print the JSON object of docs/formats.md#rank-json instead of text");
@@ -87,9 +59,17 @@ Subcommand add_rank(CLI::App& app) {
               }
               selection = report::Selection{a->name, a->weights};
             } else if (!o->weights.empty()) {
-              selection = report::Selection{"custom", parse_weights(o->weights)};
+              selection = report::Selection{"custom", report::parse_weights(o->weights)};
             }
             const stats::RankTable table = stats::rank(report::read_stats_csv(o->stats));
+            if (selection) {
+              if (const auto c = stats::unranked(table, selection->weights)) {
+                throw io::InputError(o->stats, 0,
+                                     "--weights: " + std::string(stats::criterion_name(*c)) +
+                                         " is not in this statistics table (it has no "
+                                         "ground-truth columns)");
+              }
+            }
             const std::string out =
                 o->json ? report::rank_json(table, selection) : report::rank_text(table, selection);
             std::fwrite(out.data(), 1, out.size(), stdout);

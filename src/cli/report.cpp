@@ -1,9 +1,10 @@
-// `scout report DB [--out DIR]`: statistics, significance, rankings, application scores and
-// figures from a results database, as a Markdown report with CSVs and SVG/PNG plots.
+// `scout report DB [--out DIR] [--weights W]`: statistics, significance, rankings, application
+// scores and figures from a results database, as a Markdown report with CSVs and SVG/PNG plots.
 #include <cstdio>
 #include <memory>
 
 #include "cli/command.h"
+#include "report/rank_output.h"
 #include "report/report.h"
 #include "report/runs_db.h"
 
@@ -25,6 +26,7 @@ namespace {
 struct ReportOptions {
   std::string db;
   std::string out = "report";
+  std::string weights;
 };
 
 }  // namespace
@@ -35,14 +37,32 @@ Subcommand add_report(CLI::App& app) {
       "report", "Write statistics, rankings, application scores and plots for a results database.");
   cmd->add_option("DB", o->db, "results database (SQLite) with a runs table")->required();
   cmd->add_option("--out", o->out, "output directory (created if missing)")->capture_default_str();
+  cmd->add_option("--weights", o->weights,
+                  "score custom weights beside the applications, as `scout rank --weights`: "
+                  "w1,…,w6 or NAME=W,… (criteria c_mean … e_frac, coverage, t90, ate, map_f1)");
   cmd->footer(
       "Writes DIR/report.md, DIR/stats.csv, DIR/stats-combined.csv and the figures "
       "DIR/*.svg, DIR/*.png.");
   return {cmd, [o] {
             report::ReportInput input;
             input.source = o->db;
+            if (!o->weights.empty()) {
+              input.selection = report::Selection{"custom", report::parse_weights(o->weights)};
+            }
             input.runs = report::read_runs(o->db);
             input.suites = report::read_suites(o->db);
+            input.coverage = report::read_coverage(o->db);
+            if (input.selection && !input.runs.column("coverage")) {
+              for (int c = stats::kThesisCriterionCount; c < stats::kCriterionCount; ++c) {
+                if (input.selection->weights[static_cast<std::size_t>(c)] != 0.0) {
+                  throw io::InputError(
+                      o->db, 0,
+                      "--weights: " + std::string(stats::criterion_name(stats::kCriteria[c])) +
+                          " needs the ground truth, which this database (version "
+                          "1) lacks");
+                }
+              }
+            }
             std::fprintf(stderr, "scout report: %zu tests from %s\n", input.runs.rows.size(),
                          o->db.c_str());
             const auto files = report::write_report(input, o->out);

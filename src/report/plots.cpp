@@ -26,11 +26,18 @@ constexpr std::array<std::array<int, 3>, 8> kPalette = {{{0, 114, 178},
                                                          {90, 90, 90}}};
 constexpr int kFirstSeriesColour = 2;
 constexpr int kGridColour = kFirstSeriesColour + static_cast<int>(kPalette.size());
+/// The series colours again, faint, for bands.
+constexpr int kFirstBandColour = kGridColour + 1;
+constexpr int kColourCount = kFirstBandColour + static_cast<int>(kPalette.size());
 /// Marker glyphs per series, paired with the colours so that print in grey still separates them.
 constexpr std::array<const char*, 8> kMarkers = {"●", "■", "▲", "◆", "▼", "★", "⬟", "✚"};
 
 int series_colour(std::size_t i) {
   return kFirstSeriesColour + static_cast<int>(i % kPalette.size());
+}
+
+int band_colour(std::size_t i) {
+  return kFirstBandColour + static_cast<int>(i % kPalette.size());
 }
 
 /// PLplot treats '#' as the start of an escape sequence: "##" is a literal '#'.
@@ -66,12 +73,16 @@ class Figure {
     plsdev(device.c_str());
     plsfnam(temp_.c_str());
     plspage(0.0, 0.0, 1000, 700, 0, 0);
+    plscmap0n(kColourCount);
     plscolbg(255, 255, 255);
     plscol0(1, 0, 0, 0);
     for (std::size_t i = 0; i < kPalette.size(); ++i) {
       plscol0a(series_colour(i), kPalette[i][0], kPalette[i][1], kPalette[i][2], alpha);
     }
     plscol0(kGridColour, 215, 215, 215);
+    for (std::size_t i = 0; i < kPalette.size(); ++i) {
+      plscol0a(band_colour(i), kPalette[i][0], kPalette[i][1], kPalette[i][2], 0.18);
+    }
     plinit();
     plfontld(1);
     pladv(0);
@@ -117,11 +128,16 @@ void frame(const Labels& labels, double x0, double x1, double y0, double y1, con
   pllab(plot_text(labels.x).c_str(), plot_text(labels.y).c_str(), plot_text(labels.title).c_str());
 }
 
-/// A legend of `names` outside the viewport on the right: symbols or colour boxes.
-void legend(const std::vector<std::string>& names, bool boxes) {
+/// How a legend entry shows its series.
+enum class Key { symbol, box, line };
+
+/// A legend of `names` outside the viewport on the right: symbols, colour boxes or lines.
+void legend(const std::vector<std::string>& names, Key key) {
   const PLINT n = static_cast<PLINT>(names.size());
   if (n == 0) return;
-  std::vector<PLINT> opt(n, boxes ? PL_LEGEND_COLOR_BOX : PL_LEGEND_SYMBOL);
+  std::vector<PLINT> opt(n, key == Key::box    ? PL_LEGEND_COLOR_BOX
+                            : key == Key::line ? PL_LEGEND_LINE
+                                               : PL_LEGEND_SYMBOL);
   std::vector<PLINT> colours(n);
   std::vector<std::string> texts(n);
   std::vector<const char*> text_ptrs(n);
@@ -136,8 +152,9 @@ void legend(const std::vector<std::string>& names, bool boxes) {
   std::vector<PLINT> patterns(n, 0);
   std::vector<PLFLT> box_scales(n, 0.8);
   std::vector<PLFLT> box_widths(n, 1.0);
-  std::vector<PLINT> line_styles(n, 1);
-  std::vector<PLFLT> line_widths(n, 1.0);
+  std::vector<PLINT> line_styles(n);
+  for (PLINT i = 0; i < n; ++i) line_styles[i] = 1 + i % 8;
+  std::vector<PLFLT> line_widths(n, 2.5);
   std::vector<PLFLT> symbol_scales(n, 1.0);
   std::vector<PLINT> symbol_numbers(n, 1);
   PLFLT width = 0.0;
@@ -194,7 +211,7 @@ void draw_scatter(const std::string& device, const std::string& path, const Labe
                kMarkers[i % kMarkers.size()]);
     }
   }
-  legend(names, false);
+  legend(names, Key::symbol);
   figure.finish();
 }
 
@@ -243,11 +260,56 @@ void draw_bars(const std::string& device, const std::string& path, const Labels&
       plptex(mid, *v + top * 0.03, 1.0, 0.0, 0.5, text);
     }
   }
-  legend(data.series, true);
+  legend(data.series, Key::box);
+  figure.finish();
+}
+
+void draw_bands(const std::string& device, const std::string& path, const Labels& labels,
+                const std::vector<BandCurve>& curves) {
+  double x_hi = 0.0;
+  for (const BandCurve& c : curves) {
+    for (const double x : c.x) x_hi = std::max(x_hi, x);
+  }
+  if (x_hi <= 0.0) x_hi = 1.0;
+  Figure figure(device, path, 1.0);
+  frame(labels, 0.0, x_hi, 0.0, 1.0, "g");
+  // Bands first, so that no band hides a curve.
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const BandCurve& c = curves[i];
+    if (c.x.size() < 2) continue;
+    std::vector<PLFLT> px(c.x.begin(), c.x.end());
+    std::vector<PLFLT> py;
+    for (const double v : c.high) py.push_back(std::clamp(v, 0.0, 1.0));
+    for (std::size_t k = c.x.size(); k-- > 0;) {
+      px.push_back(c.x[k]);
+      py.push_back(std::clamp(c.low[k], 0.0, 1.0));
+    }
+    plcol0(band_colour(i));
+    plfill(static_cast<PLINT>(px.size()), px.data(), py.data());
+  }
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const BandCurve& c = curves[i];
+    names.push_back(c.label);
+    if (c.x.empty()) continue;
+    plcol0(series_colour(i));
+    pllsty(static_cast<PLINT>(1 + i % 8));
+    plwidth(2.5);
+    plline(static_cast<PLINT>(c.x.size()), c.x.data(), c.y.data());
+  }
+  pllsty(1);
+  plwidth(1.0);
+  legend(names, Key::line);
   figure.finish();
 }
 
 }  // namespace
+
+void band_plot(const std::string& stem, const Labels& labels,
+               const std::vector<BandCurve>& curves) {
+  draw_bands("svgcairo", stem + ".svg", labels, curves);
+  draw_bands("pngcairo", stem + ".png", labels, curves);
+}
 
 void scatter_plot(const std::string& stem, const Labels& labels,
                   const std::vector<ScatterSeries>& series) {

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "report/curves.h"
+
 namespace scout::report {
 
 /// One strategy's points in a scatter plot.
@@ -38,5 +40,9 @@ void scatter_plot(const std::string& stem, const Labels& labels,
 
 /// Draws a grouped bar chart (thesis Figs. 5.4, 5.5) to `stem`.svg and `stem`.png.
 void bar_chart(const std::string& stem, const Labels& labels, const BarData& data);
+
+/// Draws curves with translucent bands (coverage against time, survival curves) to `stem`.svg and
+/// `stem`.png: x from 0 to the largest x, y over [0, 1]; one colour and line style per curve.
+void band_plot(const std::string& stem, const Labels& labels, const std::vector<BandCurve>& curves);
 
 }  // namespace scout::report

@@ -4,6 +4,10 @@
 #include <cstdio>
 #include <vector>
 
+#include <charconv>
+#include <cmath>
+
+#include "io/error.h"
 #include "io/json.h"
 
 namespace scout::report {
@@ -26,12 +30,6 @@ std::string aligned(const std::vector<std::vector<std::string>>& rows) {
     while (!line.empty() && line.back() == ' ') line.pop_back();
     out += line + "\n";
   }
-  return out;
-}
-
-std::string weights_text(const stats::Weights& w) {
-  std::string out;
-  for (std::size_t i = 0; i < w.size(); ++i) out += (i ? "," : "") + format_score(w[i]);
   return out;
 }
 
@@ -71,6 +69,79 @@ std::string format_score(double score) {
   return s;
 }
 
+std::string weights_text(const stats::Weights& w) {
+  const bool thesis_only = std::all_of(w.begin() + stats::kThesisCriterionCount, w.end(),
+                                       [](double x) { return x == 0.0; });
+  std::string out;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (thesis_only) {
+      if (i >= stats::kThesisCriterionCount) continue;
+      if (i) out += ',';
+      out += format_score(w[i]);
+    } else if (w[i] != 0.0) {
+      if (!out.empty()) out += ',';
+      out += stats::criterion_name(stats::kCriteria[i]);
+      out += '=';
+      out += format_score(w[i]);
+    }
+  }
+  return out;
+}
+
+stats::Weights parse_weights(const std::string& text) {
+  const auto fail = [](const std::string& message) { throw io::InputError("", 0, message); };
+  const auto number = [&](const std::string& item) {
+    double v = 0.0;
+    const char* end = item.data() + item.size();
+    const auto r = std::from_chars(item.data(), end, v);
+    if (item.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || v < 0) {
+      fail("--weights: \"" + item + "\" is not a finite non-negative number");
+    }
+    return v;
+  };
+  std::vector<std::string> items;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text.find(',', start);
+    items.push_back(
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  stats::Weights w{};
+  const bool named = text.find('=') != std::string::npos;
+  if (!named) {
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const double v = number(items[i]);
+      if (i < stats::kThesisCriterionCount) w[i] = v;
+    }
+    if (items.size() != stats::kThesisCriterionCount) {
+      fail(
+          "--weights needs 6 numbers (c_mean, c_var, a_mean, a_var, e_mean, e_frac) or "
+          "NAME=W items, got " +
+          std::to_string(items.size()));
+    }
+    return w;
+  }
+  std::vector<bool> seen(w.size(), false);
+  for (const std::string& item : items) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) fail("--weights: \"" + item + "\" is not NAME=W");
+    const std::optional<stats::Criterion> c = stats::find_criterion(item.substr(0, eq));
+    if (!c) {
+      std::string names;
+      for (const stats::Criterion k : stats::kCriteria) {
+        names += (names.empty() ? "" : ", ") + std::string(stats::criterion_name(k));
+      }
+      fail("--weights: unknown criterion \"" + item.substr(0, eq) + "\" (one of " + names + ")");
+    }
+    const auto i = static_cast<std::size_t>(*c);
+    if (seen[i]) fail("--weights: " + item.substr(0, eq) + " given twice");
+    seen[i] = true;
+    w[i] = number(item.substr(eq + 1));
+  }
+  return w;
+}
+
 std::string rank_text(const stats::RankTable& table, const std::optional<Selection>& selection) {
   std::string envs;
   for (const std::string& e : table.environments) envs += (envs.empty() ? "" : ", ") + e;
@@ -81,8 +152,8 @@ std::string rank_text(const stats::RankTable& table, const std::optional<Selecti
   std::vector<std::string> head = {"criterion"};
   head.insert(head.end(), table.strategies.begin(), table.strategies.end());
   rows.push_back(head);
-  for (int c = 0; c < stats::kCriterionCount; ++c) {
-    std::vector<std::string> row = {std::string(stats::criterion_name(stats::kCriteria[c]))};
+  for (std::size_t c = 0; c < table.criteria.size(); ++c) {
+    std::vector<std::string> row = {std::string(stats::criterion_name(table.criteria[c]))};
     for (const auto& sums : table.sums) row.push_back(std::to_string(sums[c]));
     rows.push_back(row);
   }
@@ -114,9 +185,9 @@ std::string rank_text(const stats::RankTable& table, const std::optional<Selecti
 
 std::string rank_json(const stats::RankTable& table, const std::optional<Selection>& selection) {
   std::string out = "{\"criteria\":[";
-  for (int c = 0; c < stats::kCriterionCount; ++c) {
+  for (std::size_t c = 0; c < table.criteria.size(); ++c) {
     if (c) out += ',';
-    io::append_string(out, stats::criterion_name(stats::kCriteria[c]));
+    io::append_string(out, stats::criterion_name(table.criteria[c]));
   }
   out += "],\"environments\":[";
   for (std::size_t e = 0; e < table.environments.size(); ++e) {
@@ -128,9 +199,9 @@ std::string rank_json(const stats::RankTable& table, const std::optional<Selecti
     if (s) out += ',';
     io::append_string(out, table.strategies[s]);
     out += ":{";
-    for (int c = 0; c < stats::kCriterionCount; ++c) {
+    for (std::size_t c = 0; c < table.criteria.size(); ++c) {
       if (c) out += ',';
-      io::append_string(out, stats::criterion_name(stats::kCriteria[c]));
+      io::append_string(out, stats::criterion_name(table.criteria[c]));
       out += ':' + std::to_string(table.sums[s][c]);
     }
     out += '}';

@@ -111,6 +111,74 @@ std::string leads_table(const std::vector<stats::PairStats>& group, const stats:
   return md;
 }
 
+/// Whether the input holds the ground truth (a database of version 2 or later).
+bool has_truth(const stats::Runs& runs) {
+  return runs.column("coverage") && runs.column("t90");
+}
+
+std::string mean_text(const stats::PairStats& s, const std::string& key, int decimals) {
+  const stats::FieldStats* f = s.field(key);
+  if (f == nullptr || !f->mean) return "—";
+  return with_ci(*f->mean, f->ci, decimals);
+}
+
+/// A Kaplan–Meier median with its interval, "not reached" when S stays above 1/2; a limit the
+/// band never reaches shows as "open".
+std::string median_text(const stats::PairStats& s, const std::string& key) {
+  const stats::FieldStats* f = s.field(key);
+  if (f == nullptr) return "—";
+  const auto limit = [](const std::optional<double>& v) { return v ? fixed(*v, 1) : "open"; };
+  const std::string ci = " (" + limit(f->median_low) + "–" + limit(f->median_high) + ")";
+  return (f->median ? fixed(*f->median, 1) : std::string("not reached")) + ci;
+}
+
+std::string reached_text(const stats::PairStats& s, const std::string& key) {
+  const stats::FieldStats* f = s.field(key);
+  return f == nullptr ? "—" : fixed(100.0 * f->frac, 1) + " %";
+}
+
+std::string truth_table(const std::vector<stats::PairStats>& group) {
+  std::string md =
+      "| strategy | n | coverage (95 % CI) | t50 median s (95 % CI) | t90 median s (95 % CI) | "
+      "t90 reached | ate (95 % CI) | ate_smoothed (95 % CI) | map_f1 (95 % CI) |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const stats::PairStats& s : group) {
+    md += "| " + cell(s.strategy) + " | " + std::to_string(s.n) + " | " +
+          mean_text(s, "coverage", 4) + " | " + median_text(s, "t50") + " | " +
+          median_text(s, "t90") + " | " + reached_text(s, "t90") + " | " + mean_text(s, "ate", 3) +
+          " | " + mean_text(s, "ates", 3) + " | " + mean_text(s, "f1", 4) + " |\n";
+  }
+  return md;
+}
+
+std::string survival_table(const std::vector<stats::PairStats>& group, const stats::Runs& runs) {
+  const std::vector<stats::SurvivalComparison> tests = stats::survival_comparisons(group, runs);
+  if (tests.empty()) return "";
+  std::string md =
+      "| best on t90 | against | reached / expected (best) | reached / expected (other) | χ² | p "
+      "| significant (α = 0.05) |\n|---|---|---:|---:|---:|---:|---|\n";
+  for (const stats::SurvivalComparison& c : tests) {
+    const stats::LogRank& r = c.test;
+    md += "| " + cell(c.best) + " | " + cell(c.other) + " | " + fixed(r.observed_a, 0) + " / " +
+          fixed(r.expected_a, 1) + " | " + fixed(r.observed_b, 0) + " / " + fixed(r.expected_b, 1) +
+          " | " + fixed(r.chi_square, 2) + " | " + p_text(r.p_value) + " | " +
+          (r.variance == 0.0           ? "no: no runs reached it"
+           : r.p_value < stats::kAlpha ? "**yes**"
+                                       : "no") +
+          " |\n";
+  }
+  return md;
+}
+
+/// The Kaplan–Meier estimate of the t90 times of `rows`; none when there are none.
+std::optional<stats::KaplanMeier> t90_estimate(const stats::Runs& runs,
+                                               const std::vector<stats::RunRow>& rows) {
+  const std::vector<stats::SurvivalTime> times =
+      stats::survival_times(runs, runs.column("t90").value(), rows);
+  if (times.empty()) return std::nullopt;
+  return stats::kaplan_meier(times);
+}
+
 std::vector<stats::PairStats> of_environment(const std::vector<stats::PairStats>& all,
                                              const std::string& env) {
   std::vector<stats::PairStats> out;
@@ -178,6 +246,40 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
   for (const std::string& e : environments) env_stems.push_back(scatter("Environment " + e, e, e));
   const std::string combined_stem = scatter("All environments", stats::kCombined, "");
 
+  // The ground truth's figures per environment: coverage against time, t90 survival.
+  const bool truth = has_truth(input.runs);
+  std::vector<std::string> coverage_stems(environments.size());
+  std::vector<std::string> survival_stems(environments.size());
+  for (std::size_t i = 0; truth && i < environments.size(); ++i) {
+    const std::string& e = environments[i];
+    if (!input.coverage.empty()) {
+      std::vector<BandCurve> curves;
+      for (const std::string& st : strategies) {
+        curves.push_back(coverage_band(input.coverage, e, st));
+      }
+      coverage_stems[i] = stem_for("coverage-", e, stems);
+      band_plot((dir / coverage_stems[i]).string(),
+                {"Environment " + e + ": coverage of the true world (mean, 95 % CI)",
+                 "simulated time (s)", "coverage"},
+                curves);
+      written.push_back(coverage_stems[i] + ".svg");
+      written.push_back(coverage_stems[i] + ".png");
+    }
+    std::vector<BandCurve> curves;
+    for (const std::string& st : strategies) {
+      const std::optional<stats::KaplanMeier> km =
+          t90_estimate(input.runs, stats::select(input.runs.rows, e, st));
+      curves.push_back(km ? survival_steps(st, *km) : BandCurve{st, {}, {}, {}, {}});
+    }
+    survival_stems[i] = stem_for("t90-", e, stems);
+    band_plot((dir / survival_stems[i]).string(),
+              {"Environment " + e + ": runs below 90 % coverage (Kaplan–Meier, 95 % band)",
+               "simulated time (s)", "fraction of runs not yet at 90 %"},
+              curves);
+    written.push_back(survival_stems[i] + ".svg");
+    written.push_back(survival_stems[i] + ".png");
+  }
+
   BarData exits{environments, strategies, {}, "%.0f"};
   BarData times{environments, strategies, {}, "%.1f"};
   for (const std::string& st : strategies) {
@@ -232,15 +334,48 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
       std::string(stats::kTestRequirements) +
       ". The numbers are also in [stats.csv](stats.csv) and "
       "[stats-combined.csv](stats-combined.csv); `docs/statistics.md` defines them.\n\n";
+  if (truth) {
+    md +=
+        "The ground truth (`docs/truth.md`) measures each run against the true world: coverage, "
+        "the fraction of the reachable cells some beam observed, as a mean with its 95 % CI; "
+        "t50 and t90, the first times coverage reached 0.5 and 0.9, by the Kaplan–Meier "
+        "estimator, since a run that never got there is right-censored at its end or early "
+        "exit: its median with a 95 % CI (— an open limit; not reached when more than half the "
+        "runs never got there) and the estimated fraction that reached 0.9 by the longest run; "
+        "ate and ate_smoothed, the RMS distance between the online and the smoothed belief and "
+        "the true position (environment units, lower is better); map_f1, the F1 score of the "
+        "grid's obstacle cells against the truth. The strategy first on t90 (lowest median; "
+        "without medians, highest fraction reached) is compared with each other one by the "
+        "log-rank test.\n\n";
+  }
   for (std::size_t i = 0; i < environments.size(); ++i) {
     const std::vector<stats::PairStats> group = of_environment(per_env, environments[i]);
-    md += "## Environment " + cell(environments[i]) + "\n\n" + stats_table(group) + "\n" +
-          leads_table(group, input.runs) + "\n![" + cell(environments[i]) +
-          ": completeness vs accuracy](" + env_stems[i] + ".png)\n\n";
+    md += "## Environment " + cell(environments[i]) + "\n\n" + stats_table(group) + "\n";
+    if (truth) md += truth_table(group) + "\n";
+    md += leads_table(group, input.runs) + "\n";
+    if (truth) {
+      const std::string t = survival_table(group, input.runs);
+      if (!t.empty()) md += t + "\n";
+    }
+    md +=
+        "![" + cell(environments[i]) + ": completeness vs accuracy](" + env_stems[i] + ".png)\n\n";
+    if (!coverage_stems[i].empty()) {
+      md += "![" + cell(environments[i]) + ": coverage against time](" + coverage_stems[i] +
+            ".png)\n\n";
+    }
+    if (!survival_stems[i].empty()) {
+      md += "![" + cell(environments[i]) + ": t90 survival](" + survival_stems[i] + ".png)\n\n";
+    }
   }
   md += "## All environments combined\n\nEvery test of a strategy pooled (thesis Table 5.4).\n\n" +
-        stats_table(combined) + "\n" + leads_table(combined, input.runs) +
-        "\n![All environments: completeness vs accuracy](" + combined_stem + ".png)\n\n";
+        stats_table(combined) + "\n";
+  if (truth) md += truth_table(combined) + "\n";
+  md += leads_table(combined, input.runs) + "\n";
+  if (truth) {
+    const std::string t = survival_table(combined, input.runs);
+    if (!t.empty()) md += t + "\n";
+  }
+  md += "![All environments: completeness vs accuracy](" + combined_stem + ".png)\n\n";
   md +=
       "## Early exits\n\n![Tests that exited early](early-exits.png)\n\n"
       "![Mean time of the early exits](exit-times.png)\n\n";
@@ -250,25 +385,33 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
     md += "Not ranked: not every strategy was run in every environment.\n";
   } else {
     const stats::RankTable table = stats::rank(per_env);
+    std::string order;
+    for (const stats::Criterion c : table.criteria) {
+      order += (order.empty() ? "" : ", ") + std::string(stats::criterion_name(c));
+    }
     md += "Within each environment the strategies are ranked 1 … " +
           std::to_string(strategies.size()) +
-          " per criterion (ties share the best rank; no early exit ranks best on e_mean); the "
-          "table sums the ranks over the environments (thesis Table 5.5, eq. 5.2). Lower is "
-          "better.\n\n| criterion |";
+          " per criterion (ties share the best rank; no early exit ranks best on e_mean";
+    if (table.criteria.size() > stats::kThesisCriterionCount) {
+      md +=
+          "; on t90 the lower Kaplan–Meier median is better, a median not reached ranks after "
+          "any reached, and between two not reached the higher fraction reached is better";
+    }
+    md +=
+        "); the table sums the ranks over the environments (thesis Table 5.5, eq. 5.2). Lower is "
+        "better.\n\n| criterion |";
     std::string rule = "|---|";
     for (const std::string& st : table.strategies) {
       md += " " + cell(st) + " |";
       rule += "---:|";
     }
     md += "\n" + rule + "\n";
-    for (int c = 0; c < stats::kCriterionCount; ++c) {
-      md += "| " + std::string(stats::criterion_name(stats::kCriteria[c])) + " |";
+    for (std::size_t c = 0; c < table.criteria.size(); ++c) {
+      md += "| " + std::string(stats::criterion_name(table.criteria[c])) + " |";
       for (const auto& sums : table.sums) md += " " + std::to_string(sums[c]) + " |";
       md += "\n";
     }
-    md +=
-        "\nThe ranks per environment, criteria in the order c_mean, c_var, a_mean, a_var, "
-        "e_mean, e_frac:\n\n| environment |";
+    md += "\nThe ranks per environment, criteria in the order " + order + ":\n\n| environment |";
     rule = "|---|";
     for (const std::string& st : table.strategies) {
       md += " " + cell(st) + " |";
@@ -285,8 +428,9 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
       md += "\n";
     }
     md +=
-        "\n## Application scores\n\nScore = rank sums · weights (criteria in the order "
-        "c_mean, c_var, a_mean, a_var, e_mean, e_frac); lower is better (thesis 5.5.2).\n\n"
+        "\n## Application scores\n\nScore = rank sums · weights (six weights: the criteria "
+        "c_mean, c_var, a_mean, a_var, e_mean, e_frac in order; NAME=W: the criteria named); "
+        "lower is better (thesis 5.5.2).\n\n"
         "| application | weights |";
     rule = "|---|---|";
     for (const std::string& st : table.strategies) {
@@ -294,10 +438,18 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
       rule += "---:|";
     }
     md += " best |\n" + rule + "---|\n";
-    for (const stats::Application& a : stats::builtin_applications()) {
+    std::vector<stats::Application> apps = stats::builtin_applications();
+    if (input.selection && !stats::unranked(table, input.selection->weights)) {
+      apps.push_back({input.selection->name, input.selection->weights});
+    }
+    for (const stats::Application& a : apps) {
       const std::vector<double> s = stats::scores(table, a.weights);
       std::string w;
-      for (const double x : a.weights) w += (w.empty() ? "" : ", ") + format_score(x);
+      const bool thesis_only = weights_text(a.weights).find('=') == std::string::npos;
+      for (int c = 0; thesis_only && c < stats::kThesisCriterionCount; ++c) {
+        w += (w.empty() ? "" : ", ") + format_score(a.weights[static_cast<std::size_t>(c)]);
+      }
+      if (!thesis_only) w = weights_text(a.weights);
       md += "| " + a.name + " | " + w + " |";
       const double best = *std::min_element(s.begin(), s.end());
       std::string winners;

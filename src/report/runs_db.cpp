@@ -1,5 +1,8 @@
 #include "report/runs_db.h"
 
+#include <cmath>
+
+#include "io/error.h"
 #include "results/database.h"
 
 namespace scout::report {
@@ -13,6 +16,8 @@ stats::Summary summary_of(Summary s) {
       return stats::Summary::fraction;
     case Summary::censored_time:
       return stats::Summary::censored_time;
+    case Summary::survival:
+      return stats::Summary::survival;
     case Summary::none:
       break;
   }
@@ -35,7 +40,21 @@ stats::Runs stats_input(const std::vector<RunRecord>& records, const RunSchema& 
   for (const RunField& f : schema) {
     if (f.summary == Summary::none) continue;
     fields.push_back(&f);
-    runs.columns.push_back({f.name, f.key, summary_of(f.summary)});
+    runs.columns.push_back({f.name, f.key, summary_of(f.summary), std::nullopt});
+  }
+  // The censoring times of the survival columns, as unsummarised columns after the others.
+  const std::size_t summarised = fields.size();
+  for (std::size_t i = 0; i < summarised; ++i) {
+    if (fields[i]->censored_at.empty()) continue;
+    std::size_t k = summarised;
+    while (k < fields.size() && fields[k]->name != fields[i]->censored_at) ++k;
+    if (k == fields.size()) {
+      const RunField* censor = find_field(schema, fields[i]->censored_at);
+      if (censor == nullptr) continue;
+      fields.push_back(censor);
+      runs.columns.push_back({censor->name, "", stats::Summary::none, std::nullopt});
+    }
+    runs.columns[i].censored_at = k;
   }
   runs.rows.reserve(records.size());
   for (const RunRecord& r : records) {
@@ -53,12 +72,36 @@ stats::Runs read_runs(const std::string& path, const RunSchema& schema) {
     if (f.summary == Summary::none) continue;
     fields.push_back(f.name);
     if (!f.present_iff.empty()) fields.push_back(f.present_iff);
+    if (!f.censored_at.empty()) fields.push_back(f.censored_at);
   }
   results::ResultsDb db(path, results::ResultsDb::Mode::read_only, schema);
   const std::vector<RunRecord> records = db.rows(fields);
   if (records.empty()) throw io::InputError(path, 0, "the runs table has no rows");
   // A database of an older version has only its version's criteria (docs/evaluation.md).
-  return stats_input(records, schema_up_to(schema, db.version()));
+  stats::Runs runs = stats_input(records, schema_up_to(schema, db.version()));
+  for (std::size_t i = 0; i < runs.columns.size(); ++i) {
+    const std::optional<std::size_t> censor = runs.columns[i].censored_at;
+    if (!censor) continue;
+    for (const stats::RunRow& r : runs.rows) {
+      const std::optional<double>& at = r.values[*censor];
+      if (r.values[i] || (at && std::isfinite(*at) && *at >= 0.0)) continue;
+      throw io::InputError(path, 0,
+                           "runs row (" + r.environment + ", " + r.strategy + ", test " +
+                               std::to_string(r.test) + "): " + runs.columns[i].name +
+                               " is NULL and " + runs.columns[*censor].name +
+                               ", when it was censored, is not a time ≥ 0");
+    }
+  }
+  return runs;
+}
+
+std::vector<CoveragePoint> read_coverage(const std::string& path) {
+  results::ResultsDb db(path, results::ResultsDb::Mode::read_only);
+  std::vector<CoveragePoint> out;
+  for (const results::SeriesRow& r : db.series()) {
+    out.push_back({r.environment, r.strategy, r.test, r.sample.time, r.sample.coverage});
+  }
+  return out;
 }
 
 std::vector<std::string> read_suites(const std::string& path) {

@@ -4,12 +4,14 @@
 #include <vector>
 
 #include "core/sim/run_record.h"
+#include "report/curves.h"
 #include "stats/summary.h"
 
 namespace scout::report {
 
 /// The statistics' input from run records: one column per summarised field of `schema`, in
-/// schema order (key and summary as the schema says), numbers as doubles and NULL as missing.
+/// schema order (key and summary as the schema says), then, unsummarised, the fields the
+/// survival columns are censored at (censored_at); numbers as doubles and NULL as missing.
 stats::Runs stats_input(const std::vector<RunRecord>& records,
                         const RunSchema& schema = run_schema());
 
@@ -19,8 +21,12 @@ stats::Runs stats_input(const std::vector<RunRecord>& records,
 /// file is missing or not a database, has no `runs` table or lacks a column, has no rows, or
 /// holds an invalid value (a completeness or accuracy outside [0, 1] or not a number,
 /// early_exit not 0/1, exit_time NULL for an early exit or set for a complete one, a negative
-/// or non-finite exit time).
+/// or non-finite exit time, a NULL t50/t90/t99 whose sim_time is not a time ≥ 0).
 stats::Runs read_runs(const std::string& path, const RunSchema& schema = run_schema());
+
+/// The `series` table's coverage samples (docs/truth.md), ordered by environment, strategy, test
+/// and time; none for a database before version 2. Throws io::InputError like read_runs.
+std::vector<CoveragePoint> read_coverage(const std::string& path);
 
 /// The distinct suite names of the `runs` table, sorted.
 std::vector<std::string> read_suites(const std::string& path);

@@ -94,6 +94,8 @@ std::vector<std::string> columns_of(const RunField& f) {
       return {f.key + "_frac"};
     case Summary::censored_time:
       return {f.key + "_mean", f.key + "_frac"};
+    case Summary::survival:
+      return {f.key + "_median", f.key + "_low", f.key + "_high", f.key + "_frac"};
     case Summary::none:
       break;
   }
@@ -137,6 +139,12 @@ std::string format_stats_csv(const std::vector<stats::PairStats>& stats, const R
           break;
         case Summary::censored_time:
           append(optional_number(v.mean));
+          append(number(v.frac));
+          break;
+        case Summary::survival:
+          append(optional_number(v.median));
+          append(optional_number(v.median_low));
+          append(optional_number(v.median_high));
           append(number(v.frac));
           break;
         case Summary::none:
@@ -247,6 +255,22 @@ std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std
           }
           v.count = static_cast<int>(std::lround(v.frac * s.n));
           break;
+        case Summary::survival: {
+          v.summary = stats::Summary::survival;
+          std::optional<double>* times[] = {&v.median, &v.median_low, &v.median_high};
+          for (std::size_t k = 0; k < 3; ++k) {
+            if (f[i + k].empty()) continue;
+            *times[k] = read(k);
+            if (**times[k] < 0) throw io::InputError(path, n, names[k] + " is negative");
+          }
+          if ((v.median_low && v.median && *v.median_low > *v.median) ||
+              (v.median_high && v.median && *v.median_high < *v.median)) {
+            throw io::InputError(path, n, names[0] + " lies outside its interval");
+          }
+          v.frac = fraction(3);
+          v.count = static_cast<int>(std::lround(v.frac * s.n));
+          break;
+        }
         case Summary::none:
           break;
       }

@@ -43,11 +43,13 @@ RunRecord record(std::int64_t test, double completeness, double path, bool early
 TEST(StatsCsv, TheHeaderOfTheThesisTables) {
   EXPECT_EQ(stats_header(schema_up_to(run_schema(), 1)),
             "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac");
-  // Version 2 adds the ground truth's criteria (docs/truth.md).
+  // Version 2 adds the ground truth's criteria (docs/truth.md); the first-passage times are
+  // Kaplan–Meier estimates (median, its interval, fraction reached), never a mean.
   EXPECT_EQ(stats_header(),
             "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,coverage_mean,"
-            "coverage_var,t50_mean,t50_frac,t90_mean,t90_frac,t99_mean,t99_frac,ate_mean,ate_var,"
-            "ates_mean,ates_var,f1_mean,f1_var");
+            "coverage_var,t50_median,t50_low,t50_high,t50_frac,t90_median,t90_low,t90_high,"
+            "t90_frac,t99_median,t99_low,t99_high,t99_frac,ate_mean,ate_var,ates_mean,ates_var,"
+            "f1_mean,f1_var");
 }
 
 TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {
@@ -77,6 +79,32 @@ TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {
   EXPECT_EQ(back[0].early_exits, 1);
   // Scout's own schema does not know the column.
   EXPECT_THROW(parse_stats_csv(csv, "stats.csv"), io::InputError);
+}
+
+TEST(StatsCsv, SurvivalColumnsAreChecked) {
+  const RunSchema schema = run_schema();
+  const std::string header = stats_header(schema) + "\n";
+  // The thesis's and the coverage columns, then t50, t90, t99 (median, low, high, frac), then
+  // ate, ates and f1.
+  const std::string head = "e,x,4,0.5,0,0.5,0,,0,0.8,0,";
+  const std::string tail = ",0.2,0,0.1,0,0.7,0\n";
+  const auto csv = [&](const std::string& t90) {
+    return header + head + "20,10,,0.75," + t90 + ",,,,0" + tail;
+  };
+  const std::vector<stats::PairStats> ok = parse_stats_csv(csv("60,30,90,0.5"), "s.csv", schema);
+  const stats::FieldStats* t90 = ok.at(0).field("t90");
+  ASSERT_NE(t90, nullptr);
+  EXPECT_EQ(t90->median, 60.0);
+  EXPECT_EQ(t90->median_low, 30.0);
+  EXPECT_EQ(t90->median_high, 90.0);
+  EXPECT_EQ(t90->frac, 0.5);
+  EXPECT_FALSE(ok.at(0).field("t99")->median.has_value());
+  // Formatting it again gives the same line.
+  EXPECT_EQ(format_stats_csv(ok, schema), csv("60,30,90,0.5"));
+  for (const char* bad : {"60,70,90,0.5", "60,30,50,0.5", "-1,,,0.5", "60,30,90,1.5", "x,,,0.5"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_THROW(parse_stats_csv(csv(bad), "s.csv", schema), io::InputError);
+  }
 }
 
 }  // namespace

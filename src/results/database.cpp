@@ -163,6 +163,10 @@ std::string schema_markdown(const RunSchema& schema) {
       case Summary::censored_time:
         summary = "censored time (`" + f.key + "_mean`, `" + f.key + "_frac`)";
         break;
+      case Summary::survival:
+        summary = "Kaplan–Meier (`" + f.key + "_median`, `" + f.key + "_low`, `" + f.key +
+                  "_high`, `" + f.key + "_frac`)";
+        break;
       case Summary::none:
         break;
     }

@@ -24,9 +24,9 @@ struct Outcome {
 /// The statistics' input of `outcomes`: completeness, accuracy and the censored exit time.
 inline Runs runs_of(const std::vector<Outcome>& outcomes) {
   Runs runs;
-  runs.columns = {{"completeness", "c", Summary::mean_ci},
-                  {"accuracy", "a", Summary::mean_ci},
-                  {"exit_time", "e", Summary::censored_time}};
+  runs.columns = {{"completeness", "c", Summary::mean_ci, std::nullopt},
+                  {"accuracy", "a", Summary::mean_ci, std::nullopt},
+                  {"exit_time", "e", Summary::censored_time, std::nullopt}};
   for (const Outcome& o : outcomes) {
     runs.rows.push_back({o.environment,
                          o.strategy,

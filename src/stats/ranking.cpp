@@ -7,6 +7,25 @@
 
 namespace scout::stats {
 
+namespace {
+
+/// Standard competition ranks of `n` items under the strict order `better(i, j)`.
+template <typename Better>
+std::vector<int> ranks_by(std::size_t n, Better better) {
+  std::vector<int> ranks(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // 1 + the number of strictly better items: ties share the best rank, the next one skips.
+    int r = 1;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (better(j, i)) ++r;
+    }
+    ranks[i] = r;
+  }
+  return ranks;
+}
+
+}  // namespace
+
 std::string_view criterion_name(Criterion c) {
   switch (c) {
     case Criterion::c_mean:
@@ -21,12 +40,51 @@ std::string_view criterion_name(Criterion c) {
       return "e_mean";
     case Criterion::e_frac:
       return "e_frac";
+    case Criterion::coverage:
+      return "coverage";
+    case Criterion::t90:
+      return "t90";
+    case Criterion::ate:
+      return "ate";
+    case Criterion::map_f1:
+      return "map_f1";
   }
   return "";
 }
 
+std::string_view criterion_key(Criterion c) {
+  switch (c) {
+    case Criterion::c_mean:
+    case Criterion::c_var:
+      return "c";
+    case Criterion::a_mean:
+    case Criterion::a_var:
+      return "a";
+    case Criterion::e_mean:
+    case Criterion::e_frac:
+      return "e";
+    case Criterion::coverage:
+      return "coverage";
+    case Criterion::t90:
+      return "t90";
+    case Criterion::ate:
+      return "ate";
+    case Criterion::map_f1:
+      return "f1";
+  }
+  return "";
+}
+
+std::optional<Criterion> find_criterion(std::string_view name) {
+  for (const Criterion c : kCriteria) {
+    if (criterion_name(c) == name) return c;
+  }
+  return std::nullopt;
+}
+
 bool higher_is_better(Criterion c) {
-  return c == Criterion::c_mean || c == Criterion::a_mean || c == Criterion::e_mean;
+  return c == Criterion::c_mean || c == Criterion::a_mean || c == Criterion::e_mean ||
+         c == Criterion::coverage || c == Criterion::map_f1;
 }
 
 std::optional<double> criterion_value(const PairStats& s, Criterion c) {
@@ -43,29 +101,58 @@ std::optional<double> criterion_value(const PairStats& s, Criterion c) {
       return s.e_mean;
     case Criterion::e_frac:
       return s.e_frac;
+    case Criterion::t90: {
+      const FieldStats* f = s.field(std::string(criterion_key(c)));
+      return f ? f->median : std::nullopt;
+    }
+    case Criterion::coverage:
+    case Criterion::ate:
+    case Criterion::map_f1: {
+      const FieldStats* f = s.field(std::string(criterion_key(c)));
+      return f ? f->mean : std::nullopt;
+    }
   }
   return std::nullopt;
+}
+
+bool ranks_better(const PairStats& a, const PairStats& b, Criterion c) {
+  const std::optional<double> va = criterion_value(a, c);
+  const std::optional<double> vb = criterion_value(b, c);
+  if (c == Criterion::t90) {
+    if (va && vb) return *va < *vb;
+    if (va || vb) return va.has_value();
+    // Neither reached its median: the higher fraction reached is better.
+    const FieldStats* fa = a.field(std::string(criterion_key(c)));
+    const FieldStats* fb = b.field(std::string(criterion_key(c)));
+    return fa && fb && fa->frac > fb->frac;
+  }
+  // A missing value (e_mean: never exited early) beats any present one.
+  if (!va) return vb.has_value();
+  if (!vb) return false;
+  return higher_is_better(c) ? *va > *vb : *va < *vb;
+}
+
+std::vector<Criterion> criteria_of(const std::vector<PairStats>& stats) {
+  std::vector<Criterion> out(kCriteria.begin(), kCriteria.begin() + kThesisCriterionCount);
+  const bool truth = !stats.empty() && std::all_of(stats.begin(), stats.end(), [](const auto& s) {
+    return std::all_of(
+        kCriteria.begin() + kThesisCriterionCount, kCriteria.end(),
+        [&s](Criterion c) { return s.field(std::string(criterion_key(c))) != nullptr; });
+  });
+  if (truth) out.insert(out.end(), kCriteria.begin() + kThesisCriterionCount, kCriteria.end());
+  return out;
 }
 
 std::vector<int> competition_ranks(const std::vector<std::optional<double>>& values,
                                    bool higher_better) {
   // a is strictly better than b: a missing value beats any present one.
-  const auto better = [higher_better](const std::optional<double>& a,
-                                      const std::optional<double>& b) {
+  return ranks_by(values.size(), [&](std::size_t i, std::size_t j) {
+    const std::optional<double>& a = values[i];
+    const std::optional<double>& b = values[j];
     if (!a) return b.has_value();
     if (!b) return false;
     return higher_better ? *a > *b : *a < *b;
-  };
-  std::vector<int> ranks(values.size());
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    // 1 + the number of strictly better values: ties share the best rank, the next one skips.
-    int r = 1;
-    for (std::size_t j = 0; j < values.size(); ++j) {
-      if (better(values[j], values[i])) ++r;
-    }
-    ranks[i] = r;
-  }
-  return ranks;
+  });
 }
 
 RankTable rank(const std::vector<PairStats>& stats) {
@@ -80,7 +167,8 @@ RankTable rank(const std::vector<PairStats>& stats) {
     }
   }
   SCOUT_CHECK(stats.size() == t.environments.size() * t.strategies.size());
-  t.sums.assign(t.strategies.size(), {});
+  t.criteria = criteria_of(stats);
+  t.sums.assign(t.strategies.size(), std::vector<int>(t.criteria.size(), 0));
   for (const std::string& env : t.environments) {
     std::vector<const PairStats*> row(t.strategies.size(), nullptr);
     for (const PairStats& s : stats) {
@@ -90,15 +178,13 @@ RankTable rank(const std::vector<PairStats>& stats) {
       SCOUT_CHECK(row[i] == nullptr);
       row[i] = &s;
     }
-    std::vector<std::array<int, kCriterionCount>> env_ranks(t.strategies.size());
-    for (int c = 0; c < kCriterionCount; ++c) {
-      const Criterion criterion = kCriteria[c];
-      std::vector<std::optional<double>> values;
-      for (const PairStats* s : row) {
-        SCOUT_CHECK(s != nullptr);
-        values.push_back(criterion_value(*s, criterion));
-      }
-      const std::vector<int> r = competition_ranks(values, higher_is_better(criterion));
+    for (const PairStats* s : row) SCOUT_CHECK(s != nullptr);
+    std::vector<std::vector<int>> env_ranks(t.strategies.size(),
+                                            std::vector<int>(t.criteria.size(), 0));
+    for (std::size_t c = 0; c < t.criteria.size(); ++c) {
+      const std::vector<int> r = ranks_by(row.size(), [&](std::size_t i, std::size_t j) {
+        return ranks_better(*row[i], *row[j], t.criteria[c]);
+      });
       for (std::size_t i = 0; i < r.size(); ++i) {
         env_ranks[i][c] = r[i];
         t.sums[i][c] += r[i];
@@ -126,11 +212,24 @@ std::optional<Application> find_application(std::string_view name) {
   return std::nullopt;
 }
 
+std::optional<Criterion> unranked(const RankTable& table, const Weights& weights) {
+  for (const Criterion c : kCriteria) {
+    if (weights[static_cast<std::size_t>(c)] != 0.0 &&
+        std::find(table.criteria.begin(), table.criteria.end(), c) == table.criteria.end()) {
+      return c;
+    }
+  }
+  return std::nullopt;
+}
+
 std::vector<double> scores(const RankTable& table, const Weights& weights) {
+  SCOUT_CHECK(!unranked(table, weights).has_value());
   std::vector<double> out;
-  for (const auto& sums : table.sums) {
+  for (const std::vector<int>& sums : table.sums) {
     double score = 0.0;
-    for (int c = 0; c < kCriterionCount; ++c) score += sums[c] * weights[c];
+    for (std::size_t c = 0; c < table.criteria.size(); ++c) {
+      score += sums[c] * weights[static_cast<std::size_t>(table.criteria[c])];
+    }
     // Large scores keep their value: rounding them to 1e-9 would overflow or change nothing.
     out.push_back(std::fabs(score) < 1e6 ? std::round(score * 1e9) / 1e9 : score);
   }

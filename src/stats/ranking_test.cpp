@@ -57,7 +57,9 @@ TEST(StatsRanking, SumsOverEnvironmentsAndScores) {
   const RankTable t = rank(stats);
   ASSERT_EQ(t.environments, (std::vector<std::string>{"one", "two"}));
   ASSERT_EQ(t.strategies, (std::vector<std::string>{"x", "y", "z"}));
-  using R = std::array<int, kCriterionCount>;
+  using R = std::vector<int>;
+  // A table without the ground truth's statistics ranks on the thesis's six criteria only.
+  EXPECT_EQ(t.criteria.size(), 6u);
   EXPECT_EQ(t.ranks[0][0], (R{1, 1, 2, 2, 3, 2}));
   EXPECT_EQ(t.ranks[0][1], (R{1, 3, 3, 1, 1, 1}));
   EXPECT_EQ(t.ranks[0][2], (R{3, 1, 1, 3, 2, 2}));
@@ -70,6 +72,92 @@ TEST(StatsRanking, SumsOverEnvironmentsAndScores) {
   EXPECT_EQ(s, (std::vector<double>{4.6, 3.3, 3.2}));
   EXPECT_FALSE(find_application("no-such").has_value());
   EXPECT_EQ(builtin_applications().size(), 4u);
+}
+
+/// A pair with the ground truth's statistics: coverage, ate and f1 means, a t90 median (none when
+/// not reached) with its fraction reached.
+PairStats truth_pair(std::string env, std::string strategy, double coverage,
+                     std::optional<double> t90, double t90_frac, double ate, double f1) {
+  PairStats s = pair(std::move(env), std::move(strategy), 0.3, 0.01, 0.5, 0.01, std::nullopt, 0.0);
+  const auto mean = [](std::string key, double v) {
+    FieldStats f;
+    f.key = std::move(key);
+    f.summary = Summary::mean_ci;
+    f.mean = v;
+    return f;
+  };
+  FieldStats t;
+  t.key = "t90";
+  t.summary = Summary::survival;
+  t.median = t90;
+  t.frac = t90_frac;
+  s.fields = {mean("coverage", coverage), t, mean("ate", ate), mean("f1", f1)};
+  return s;
+}
+
+TEST(StatsRanking, GroundTruthCriteriaAndTheirWeights) {
+  // Environment one: coverage 0.8, 0.6, 0.8 → ranks 1, 3, 1; t90 medians 50, 40, none (frac 0.3)
+  // → 2, 1, 3; ate 0.2, 0.1, 0.3 → 2, 1, 3; f1 0.5, 0.7, 0.6 → 3, 1, 2.
+  // Environment two: coverage 0.5, 0.7, 0.6 → 3, 1, 2; t90 none (0.4), none (0.2), 90 → 2, 3, 1;
+  // ate 0.2 for all → 1, 1, 1; f1 0.9, 0.8, 0.9 → 1, 3, 1.
+  const std::vector<PairStats> stats = {
+      truth_pair("one", "x", 0.8, 50.0, 0.9, 0.2, 0.5),
+      truth_pair("one", "y", 0.6, 40.0, 0.6, 0.1, 0.7),
+      truth_pair("one", "z", 0.8, std::nullopt, 0.3, 0.3, 0.6),
+      truth_pair("two", "x", 0.5, std::nullopt, 0.4, 0.2, 0.9),
+      truth_pair("two", "y", 0.7, std::nullopt, 0.2, 0.2, 0.8),
+      truth_pair("two", "z", 0.6, 90.0, 0.5, 0.2, 0.9),
+  };
+  const RankTable t = rank(stats);
+  ASSERT_EQ(t.criteria, (std::vector<Criterion>(kCriteria.begin(), kCriteria.end())));
+  // The truth's criteria follow the thesis's six: coverage, t90, ate, map_f1.
+  EXPECT_EQ(std::vector<int>(t.ranks[0][0].begin() + 6, t.ranks[0][0].end()),
+            (std::vector<int>{1, 2, 2, 3}));
+  EXPECT_EQ(std::vector<int>(t.ranks[0][2].begin() + 6, t.ranks[0][2].end()),
+            (std::vector<int>{1, 3, 3, 2}));
+  EXPECT_EQ(std::vector<int>(t.ranks[1][1].begin() + 6, t.ranks[1][1].end()),
+            (std::vector<int>{1, 3, 1, 3}));
+  const auto truth_sums = [&t](std::size_t s) {
+    return std::vector<int>(t.sums[s].begin() + 6, t.sums[s].end());
+  };
+  EXPECT_EQ(truth_sums(0), (std::vector<int>{1 + 3, 2 + 2, 2 + 1, 3 + 1}));
+  EXPECT_EQ(truth_sums(1), (std::vector<int>{3 + 1, 1 + 3, 1 + 1, 1 + 3}));
+  EXPECT_EQ(truth_sums(2), (std::vector<int>{1 + 2, 3 + 1, 3 + 1, 2 + 1}));
+  // Weights on the truth alone: 0.5 coverage + 0.25 t90 + 0.25 map_f1.
+  Weights w{};
+  w[static_cast<std::size_t>(Criterion::coverage)] = 0.5;
+  w[static_cast<std::size_t>(Criterion::t90)] = 0.25;
+  w[static_cast<std::size_t>(Criterion::map_f1)] = 0.25;
+  EXPECT_EQ(scores(t, w),
+            (std::vector<double>{0.5 * 4 + 0.25 * 4 + 0.25 * 4, 0.5 * 4 + 0.25 * 4 + 0.25 * 4,
+                                 0.5 * 3 + 0.25 * 4 + 0.25 * 3}));
+  EXPECT_FALSE(unranked(t, w).has_value());
+  // The thesis's applications give no weight to the truth: their scores are unchanged by it.
+  const RankTable thesis = rank({pair("one", "x", 0.3, 0.01, 0.5, 0.01, std::nullopt, 0.0)});
+  EXPECT_EQ(thesis.criteria.size(), 6u);
+  EXPECT_EQ(unranked(thesis, w), Criterion::coverage);
+  EXPECT_FALSE(unranked(thesis, find_application("cleaning")->weights).has_value());
+}
+
+TEST(StatsRanking, T90MissingMedianRanksWorstThenByFractionReached) {
+  const PairStats fast = truth_pair("e", "fast", 0.5, 30.0, 0.9, 0.1, 0.5);
+  const PairStats slow = truth_pair("e", "slow", 0.5, 60.0, 0.6, 0.1, 0.5);
+  const PairStats most = truth_pair("e", "most", 0.5, std::nullopt, 0.45, 0.1, 0.5);
+  const PairStats few = truth_pair("e", "few", 0.5, std::nullopt, 0.1, 0.1, 0.5);
+  EXPECT_TRUE(ranks_better(fast, slow, Criterion::t90));
+  EXPECT_FALSE(ranks_better(slow, fast, Criterion::t90));
+  EXPECT_TRUE(ranks_better(slow, most, Criterion::t90));
+  EXPECT_TRUE(ranks_better(most, few, Criterion::t90));
+  EXPECT_FALSE(ranks_better(few, most, Criterion::t90));
+  EXPECT_FALSE(ranks_better(few, few, Criterion::t90));
+  EXPECT_EQ(criterion_value(most, Criterion::t90), std::nullopt);
+  EXPECT_EQ(criterion_value(fast, Criterion::ate), 0.1);
+  EXPECT_FALSE(higher_is_better(Criterion::t90));
+  EXPECT_FALSE(higher_is_better(Criterion::ate));
+  EXPECT_TRUE(higher_is_better(Criterion::coverage));
+  EXPECT_TRUE(higher_is_better(Criterion::map_f1));
+  EXPECT_EQ(find_criterion("map_f1"), Criterion::map_f1);
+  EXPECT_FALSE(find_criterion("f1").has_value());
 }
 
 TEST(StatsRanking, IncompleteTableIsABug) {

@@ -10,12 +10,10 @@
 namespace scout::stats {
 namespace {
 
-/// The values a criterion is tested on: the present values of its column (c_…, a_…, e_mean),
-/// or whether each test's value is present (e_frac).
+/// The values a criterion is tested on: the present values of its column (c_…, a_…, e_mean and
+/// the ground truth's means), or whether each test's value is present (e_frac).
 std::vector<double> column(const Runs& runs, const std::vector<RunRow>& rows, Criterion c) {
-  const std::string_view name = criterion_name(c);
-  const std::string key(name.substr(0, name.find('_')));
-  const std::optional<std::size_t> index = runs.column(key);
+  const std::optional<std::size_t> index = runs.column(std::string(criterion_key(c)));
   SCOUT_CHECK(index.has_value());
   std::vector<double> out;
   for (const RunRow& r : rows) {
@@ -54,12 +52,15 @@ bool deviations_spread(const std::vector<double>& x, const std::vector<double>& 
 
 std::vector<Lead> leads(const std::vector<PairStats>& stats, const Runs& runs) {
   std::vector<Lead> out;
-  for (const Criterion c : kCriteria) {
+  for (const Criterion c : criteria_of(stats)) {
     Lead lead;
     lead.criterion = c;
-    std::vector<std::optional<double>> values;
-    for (const PairStats& s : stats) values.push_back(criterion_value(s, c));
-    const std::vector<int> ranks = competition_ranks(values, higher_is_better(c));
+    std::vector<int> ranks(stats.size(), 1);
+    for (std::size_t i = 0; i < stats.size(); ++i) {
+      for (std::size_t j = 0; j < stats.size(); ++j) {
+        if (ranks_better(stats[j], stats[i], c)) ++ranks[i];
+      }
+    }
     // Strategies in rank order, stable in listing order among equals.
     std::vector<std::size_t> order(stats.size());
     std::iota(order.begin(), order.end(), 0);
@@ -85,13 +86,30 @@ std::vector<Lead> leads(const std::vector<PairStats>& stats, const Runs& runs) {
     const std::vector<RunRow> rb = rows_of(runs.rows, best);
     const std::vector<RunRow> rs = rows_of(runs.rows, second);
     SCOUT_CHECK(static_cast<int>(rb.size()) == best.n && static_cast<int>(rs.size()) == second.n);
+    std::optional<TestResult> result;
+    if (c == Criterion::t90) {
+      lead.test = "log-rank";
+      const std::size_t index = runs.column(std::string(criterion_key(c))).value();
+      const std::vector<SurvivalTime> tb = survival_times(runs, index, rb);
+      const std::vector<SurvivalTime> ts = survival_times(runs, index, rs);
+      if (tb.empty() || ts.empty()) {
+        lead.untestable = "no times in a sample";
+      } else {
+        lead.p = log_rank(tb, ts).p_value;
+        lead.significant = *lead.p < kAlpha;
+      }
+      out.push_back(lead);
+      continue;
+    }
     const std::vector<double> xb = column(runs, rb, c);
     const std::vector<double> xs = column(runs, rs, c);
-    std::optional<TestResult> result;
     switch (c) {
       case Criterion::c_mean:
       case Criterion::a_mean:
       case Criterion::e_mean:
+      case Criterion::coverage:
+      case Criterion::ate:
+      case Criterion::map_f1:
         lead.test = "Welch t";
         if (xb.size() < 2 || xs.size() < 2) {
           lead.untestable = "fewer than 2 values in a sample";
@@ -117,12 +135,34 @@ std::vector<Lead> leads(const std::vector<PairStats>& stats, const Runs& runs) {
         lead.test = "Fisher exact";
         result = fisher_exact_test(best.early_exits, best.n, second.early_exits, second.n);
         break;
+      case Criterion::t90:
+        break;
     }
     if (result) {
       lead.p = result->p;
       lead.significant = result->p < kAlpha;
     }
     out.push_back(lead);
+  }
+  return out;
+}
+
+std::vector<SurvivalComparison> survival_comparisons(const std::vector<PairStats>& stats,
+                                                     const Runs& runs) {
+  const std::optional<std::size_t> index = runs.column(std::string(criterion_key(Criterion::t90)));
+  if (stats.size() < 2 || !index) return {};
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < stats.size(); ++i) {
+    if (ranks_better(stats[i], stats[best], Criterion::t90)) best = i;
+  }
+  const std::vector<SurvivalTime> tb =
+      survival_times(runs, *index, rows_of(runs.rows, stats[best]));
+  std::vector<SurvivalComparison> out;
+  for (std::size_t i = 0; i < stats.size(); ++i) {
+    if (i == best) continue;
+    const std::vector<SurvivalTime> to = survival_times(runs, *index, rows_of(runs.rows, stats[i]));
+    if (tb.empty() || to.empty()) continue;
+    out.push_back({stats[best].strategy, stats[i].strategy, log_rank(tb, to)});
   }
   return out;
 }

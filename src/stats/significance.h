@@ -16,7 +16,7 @@ struct Lead {
   std::string best;    ///< strategy ranked first (the first listed when several share rank 1)
   std::string second;  ///< the next strategy in rank order; empty with fewer than two strategies
   bool tied = false;   ///< best and second share rank 1: no lead to test
-  std::string test;    ///< "Welch t", "Brown–Forsythe", "Fisher exact"; empty when untestable
+  std::string test;    ///< "Welch t", "Brown–Forsythe", "Fisher exact", "log-rank"
   std::optional<double> p;  ///< two-sided p-value; none when untested (tie, too few values)
   /// For the means (c_mean, a_mean, e_mean): the two-sided p of the Mann–Whitney U test on the
   /// same samples, a check that does not assume normality; none otherwise or when untested.
@@ -39,11 +39,25 @@ inline constexpr const char* kTestRequirements =
 /// The significance level of the report.
 inline constexpr double kAlpha = 0.05;
 
-/// For one group (an environment, or kCombined) and each criterion in kCriteria order: the
+/// For one group (an environment, or kCombined) and each of its criteria (criteria_of): the
 /// leader, the runner-up and the test of the difference between them on the raw rows. Means
-/// use Welch's t-test, variances the Brown–Forsythe test, e_mean Welch's t-test on the exit
-/// times (both need ≥ 2 early exits), e_frac Fisher's exact test. `stats` are the group's pairs
+/// (the ground truth's too) use Welch's t-test, variances the Brown–Forsythe test, e_mean
+/// Welch's t-test on the exit times (both need ≥ 2 early exits), e_frac Fisher's exact test,
+/// t90 the log-rank test of the censored times. `stats` are the group's pairs
 /// (from summarise or summarise_combined) and `runs` all rows (rows_of() picks each pair's).
 std::vector<Lead> leads(const std::vector<PairStats>& stats, const Runs& runs);
+
+/// The log-rank test of the best strategy's t90 against one other strategy's.
+struct SurvivalComparison {
+  std::string best;
+  std::string other;
+  LogRank test;  ///< group a is `best`
+};
+
+/// For one group: the strategy ranking first on t90 (ranks_better; the first listed among
+/// equals) against each other strategy in listing order, by the log-rank test of their censored
+/// t90 times. Empty when the group has fewer than two strategies or no t90 statistics.
+std::vector<SurvivalComparison> survival_comparisons(const std::vector<PairStats>& stats,
+                                                     const Runs& runs);
 
 }  // namespace scout::stats

@@ -23,7 +23,25 @@ Interval wilson_interval(int k, int n) {
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
-FieldStats field_stats(const Column& column, std::size_t index, const std::vector<RunRow>& rows) {
+/// The Kaplan–Meier summary of a survival column.
+FieldStats survival_stats(const Runs& runs, std::size_t index, const std::vector<RunRow>& rows) {
+  FieldStats f;
+  f.key = runs.columns[index].key;
+  f.summary = Summary::survival;
+  const std::vector<SurvivalTime> times = survival_times(runs, index, rows);
+  if (times.empty()) return f;
+  const KaplanMeier km = kaplan_meier(times);
+  f.count = static_cast<int>(km.events);
+  f.frac = km.fraction_reached;
+  f.median = km.median;
+  f.median_low = km.median_lower;
+  f.median_high = km.median_upper;
+  return f;
+}
+
+FieldStats field_stats(const Runs& runs, std::size_t index, const std::vector<RunRow>& rows) {
+  const Column& column = runs.columns[index];
+  if (column.summary == Summary::survival) return survival_stats(runs, index, rows);
   FieldStats f;
   f.key = column.key;
   f.summary = column.summary;
@@ -49,15 +67,16 @@ FieldStats field_stats(const Column& column, std::size_t index, const std::vecto
   return f;
 }
 
-PairStats pair_stats(const std::string& environment, const std::string& strategy,
-                     const std::vector<Column>& columns, const std::vector<RunRow>& rows) {
+PairStats pair_stats(const std::string& environment, const std::string& strategy, const Runs& runs,
+                     const std::vector<RunRow>& rows) {
+  const std::vector<Column>& columns = runs.columns;
   SCOUT_CHECK(!rows.empty());
   PairStats s;
   s.environment = environment;
   s.strategy = strategy;
   s.n = static_cast<int>(rows.size());
   for (std::size_t i = 0; i < columns.size(); ++i) {
-    if (columns[i].summary != Summary::none) s.fields.push_back(field_stats(columns[i], i, rows));
+    if (columns[i].summary != Summary::none) s.fields.push_back(field_stats(runs, i, rows));
   }
   set_criteria(s);
   return s;
@@ -86,6 +105,20 @@ std::optional<Interval> mean_interval(const MeanVar& mv, int n) {
   if (n < 2) return std::nullopt;
   const double half = student_t_quantile(0.975, n - 1.0) * std::sqrt(mv.var / n);
   return Interval{mv.mean - half, mv.mean + half};
+}
+
+std::vector<SurvivalTime> survival_times(const Runs& runs, std::size_t column,
+                                         const std::vector<RunRow>& rows) {
+  const std::optional<std::size_t> censor = runs.columns.at(column).censored_at;
+  std::vector<SurvivalTime> out;
+  for (const RunRow& r : rows) {
+    if (const std::optional<double>& v = r.values.at(column)) {
+      out.push_back({*v, true});
+    } else if (censor && r.values.at(*censor)) {
+      out.push_back({*r.values.at(*censor), false});
+    }
+  }
+  return out;
 }
 
 std::vector<RunRow> select(const std::vector<RunRow>& rows, const std::string& environment,
@@ -154,7 +187,7 @@ std::vector<PairStats> summarise(const Runs& runs) {
   for (const std::string& e : environments) {
     for (const std::string& s : strategies) {
       std::vector<RunRow> pair = select(runs.rows, e, s);
-      if (!pair.empty()) out.push_back(pair_stats(e, s, runs.columns, pair));
+      if (!pair.empty()) out.push_back(pair_stats(e, s, runs, pair));
     }
   }
   return out;
@@ -165,7 +198,7 @@ std::vector<PairStats> summarise_combined(const Runs& runs) {
   for (const RunRow& r : runs.rows) add_unique(strategies, r.strategy);
   std::vector<PairStats> out;
   for (const std::string& s : strategies) {
-    out.push_back(pair_stats(kCombined, s, runs.columns, select_strategy(runs.rows, s)));
+    out.push_back(pair_stats(kCombined, s, runs, select_strategy(runs.rows, s)));
     out.back().pooled = true;
   }
   return out;

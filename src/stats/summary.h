@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "stats/survival.h"
+
 namespace scout::stats {
 
 /// How a column is summarised (docs/statistics.md).
@@ -14,6 +16,9 @@ enum class Summary {
   fraction,       ///< Fraction of tests with a non-zero value: KEY_frac.
   censored_time,  ///< A time that may be missing (not reached): mean of the present values,
                   ///< KEY_mean, and the fraction present, KEY_frac.
+  survival,       ///< A time to an event, missing when not reached and then right-censored at
+                  ///< the row's value of column `censored_at`: the Kaplan–Meier median with
+                  ///< its 95 % CI (KEY_median, KEY_low, KEY_high) and fraction reached (KEY_frac).
 };
 
 /// One column of the statistics' input.
@@ -21,6 +26,8 @@ struct Column {
   std::string name;  ///< e.g. "completeness"
   std::string key;   ///< prefix of its statistics columns, e.g. "c"
   Summary summary = Summary::none;
+  /// Summary::survival: the column holding each row's censoring time (e.g. sim_time).
+  std::optional<std::size_t> censored_at;
 };
 
 /// One test's outcome as the statistics need it: values[i] belongs to column i of its Runs
@@ -56,6 +63,12 @@ struct FieldStats {
   std::optional<Interval> ci;  ///< 95 % Student-t interval of the mean; none for count < 2
   double frac = 0.0;           ///< fraction / fraction present, of the pair's n tests
   Interval frac_ci;            ///< 95 % Wilson score interval of frac
+  /// Summary::survival: the Kaplan–Meier median and the limits of its 95 % CI, each none when
+  /// not reached; frac is then the estimate's fraction reached 1 − S(t_max), count the events
+  /// and mean none (the reached times alone are never averaged).
+  std::optional<double> median;
+  std::optional<double> median_low;
+  std::optional<double> median_high;
 };
 
 /// The statistics of one (environment, strategy) pair
@@ -109,6 +122,12 @@ std::vector<PairStats> summarise(const Runs& runs);
 /// Statistics per strategy over all environments pooled, with environment kCombined; strategies
 /// in order of first appearance.
 std::vector<PairStats> summarise_combined(const Runs& runs);
+
+/// The times of a survival column (Summary::survival) of `rows`: reached at the value, or
+/// censored at the column's `censored_at` value when it is missing (a row missing both is left
+/// out).
+std::vector<SurvivalTime> survival_times(const Runs& runs, std::size_t column,
+                                         const std::vector<RunRow>& rows);
 
 /// The rows of one (environment, strategy) pair.
 std::vector<RunRow> select(const std::vector<RunRow>& rows, const std::string& environment,

@@ -141,5 +141,51 @@ TEST(StatsSummary, ConfidenceIntervalUsesPublishedTQuantile) {
   EXPECT_NEAR(s.e_frac_ci.low, 0.0162, 1e-4);  // the textbook Wilson 1/11 lower bound
 }
 
+/// Runs with a survival column "t90" censored at column "sim_time", one pair (e, s).
+Runs survival_runs(const std::vector<std::pair<std::optional<double>, double>>& t90_sim) {
+  Runs runs;
+  runs.columns = {{"t90", "t90", Summary::survival, 1},
+                  {"sim_time", "", Summary::none, std::nullopt}};
+  int test = 0;
+  for (const auto& [t90, sim] : t90_sim) runs.rows.push_back({"e", "s", test++, {t90, sim}});
+  return runs;
+}
+
+TEST(StatsSummary, SurvivalColumnIsKaplanMeierNotTheMeanOfTheReached) {
+  // Reached at 10, 20, 30; censored at 25 (an early exit) and 120 (the run's end).
+  // S = 4/5 after 10, 0.8 · 3/4 = 0.6 after 20 (the 25 leaves the risk set), 0.6 · 1/2 = 0.3
+  // after 30: median 30, fraction reached 0.7 (the raw 3/5 and the mean 20 of the reached
+  // ones would understate both). Greenwood's Σ d/(n(n−d)): 1/20 at 10, so the log–log band's
+  // lower edge there is 0.8^exp(z·√0.05/|log 0.8|) = 0.8^7.13 ≈ 0.20 ≤ 1/2: the median's lower
+  // limit is 10; at 30 (Σ = 1/20 + 1/12 + 1/2) its upper edge is 0.3^(1/3.65) ≈ 0.72 > 1/2, so
+  // the upper limit is open.
+  const Runs runs = survival_runs(
+      {{10.0, 120.0}, {std::nullopt, 25.0}, {20.0, 120.0}, {30.0, 120.0}, {std::nullopt, 120.0}});
+  const std::vector<SurvivalTime> times = survival_times(runs, 0, runs.rows);
+  ASSERT_EQ(times.size(), 5u);
+  EXPECT_EQ(times[1].time, 25.0);
+  EXPECT_FALSE(times[1].reached);
+  EXPECT_EQ(times[3].time, 30.0);
+  EXPECT_TRUE(times[3].reached);
+  const PairStats s = summarise(runs).at(0);
+  ASSERT_EQ(s.fields.size(), 1u);
+  const FieldStats* f = s.field("t90");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->summary, Summary::survival);
+  EXPECT_EQ(f->count, 3);
+  EXPECT_NEAR(f->frac, 0.7, 1e-15);
+  EXPECT_EQ(f->median, 30.0);
+  EXPECT_EQ(f->median_low, 10.0);
+  EXPECT_FALSE(f->median_high.has_value());
+  EXPECT_FALSE(f->mean.has_value());
+  // None reached: no median, fraction 0.
+  const FieldStats* none =
+      summarise(survival_runs({{std::nullopt, 120.0}, {std::nullopt, 60.0}})).at(0).field("t90");
+  ASSERT_NE(none, nullptr);
+  EXPECT_EQ(none->frac, 0.0);
+  EXPECT_FALSE(none->median.has_value());
+  EXPECT_EQ(none->count, 0);
+}
+
 }  // namespace
 }  // namespace scout::stats

@@ -38,14 +38,15 @@ RunField added_in(RunField f, int version) {
   return f;
 }
 
-/// A first-passage time of the coverage (docs/truth.md): NULL when never reached.
+/// A first-passage time of the coverage (docs/truth.md): NULL when never reached, then
+/// right-censored at the run's end or early exit (sim_time).
 RunField passage_time(const char* name, std::optional<double> RunMetrics::*m, const char* doc) {
   return RunField{
       .name = name,
       .type = FieldType::real,
       .unit = "s",
       .nullable = true,
-      .summary = Summary::censored_time,
+      .summary = Summary::survival,
       .key = name,
       .json = true,
       .since = 2,
@@ -53,6 +54,7 @@ RunField passage_time(const char* name, std::optional<double> RunMetrics::*m, co
       .max = std::nullopt,
       .present_iff = "",
       .present_doc = "",
+      .censored_at = "sim_time",
       .doc = doc,
       .get = [m](const RunRecord& r) { return r.*m ? FieldValue(*(r.*m)) : FieldValue(); },
       .set =
@@ -83,6 +85,7 @@ RunSchema make_schema() {
       .max = std::nullopt,
       .present_iff = "early_exit",
       .present_doc = "an early exit",
+      .censored_at = "",
       .doc = "when the robot was declared stuck; NULL unless early_exit",
       .get =
           [](const RunRecord& r) { return r.early_exit ? FieldValue(r.exit_time) : FieldValue(); },

@@ -69,6 +69,9 @@ enum class Summary {
   fraction,       ///< Fraction of tests where it is true: CSV column KEY_frac.
   censored_time,  ///< A time that may not be reached (NULL): mean of the reached ones, KEY_mean,
                   ///< and fraction reached, KEY_frac.
+  survival,       ///< A time to an event, right-censored at the field `censored_at` when NULL:
+                  ///< Kaplan–Meier median and CI, KEY_median, KEY_low, KEY_high, and the
+                  ///< fraction reached, KEY_frac.
 };
 
 /// One value of a field: nothing (NULL), or a value of the field's type.
@@ -89,6 +92,7 @@ struct RunField {
   std::optional<double> max;
   std::string present_iff;  ///< A boolean field: this one is non-NULL exactly when that is true.
   std::string present_doc;  ///< What that boolean means, for messages ("an early exit").
+  std::string censored_at;  ///< Summary::survival: the field holding when a NULL was censored.
   std::string doc;          ///< One line for docs/evaluation.md.
   std::function<FieldValue(const RunRecord&)> get;
   std::function<void(RunRecord&, const FieldValue&)> set;  ///< Ignores NULL.
