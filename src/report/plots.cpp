@@ -272,7 +272,8 @@ void draw_bands(const std::string& device, const std::string& path, const Labels
   }
   if (x_hi <= 0.0) x_hi = 1.0;
   Figure figure(device, path, 1.0);
-  frame(labels, 0.0, x_hi, 0.0, 1.0, "g");
+  // A little room above 1 so that a curve at 1 is not hidden by the frame.
+  frame(labels, 0.0, x_hi, 0.0, 1.03, "g");
   // Bands first, so that no band hides a curve.
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const BandCurve& c = curves[i];

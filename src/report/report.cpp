@@ -151,21 +151,40 @@ std::string truth_table(const std::vector<stats::PairStats>& group) {
   return md;
 }
 
-std::string survival_table(const std::vector<stats::PairStats>& group, const stats::Runs& runs) {
-  const std::vector<stats::SurvivalComparison> tests = stats::survival_comparisons(group, runs);
+/// The log-rank tests of the best strategy on `key` against each other; a sentence instead when
+/// no run of the group reached it.
+std::string survival_table(const std::vector<stats::PairStats>& group, const stats::Runs& runs,
+                           const std::string& key, const std::string& what) {
+  const std::vector<stats::SurvivalComparison> tests =
+      stats::survival_comparisons(group, runs, key);
   if (tests.empty()) return "";
-  std::string md =
-      "| best on t90 | against | reached / expected (best) | reached / expected (other) | χ² | p "
-      "| significant (α = 0.05) |\n|---|---|---:|---:|---:|---:|---|\n";
+  const bool none = std::all_of(tests.begin(), tests.end(), [](const auto& c) {
+    return c.test.observed_a + c.test.observed_b == 0.0;
+  });
+  if (none) return "No run reached " + what + ": no " + key + " to compare.\n";
+  std::string md = "| best on " + key + " | against | reached / expected (best) | " +
+                   "reached / expected (other) | χ² | log-rank p | significant (α = 0.05) |\n" +
+                   "|---|---|---:|---:|---:|---:|---|\n";
   for (const stats::SurvivalComparison& c : tests) {
     const stats::LogRank& r = c.test;
     md += "| " + cell(c.best) + " | " + cell(c.other) + " | " + fixed(r.observed_a, 0) + " / " +
           fixed(r.expected_a, 1) + " | " + fixed(r.observed_b, 0) + " / " + fixed(r.expected_b, 1) +
           " | " + fixed(r.chi_square, 2) + " | " + p_text(r.p_value) + " | " +
-          (r.variance == 0.0           ? "no: no runs reached it"
+          (r.variance == 0.0           ? "not testable: no variance"
            : r.p_value < stats::kAlpha ? "**yes**"
                                        : "no") +
           " |\n";
+  }
+  return md;
+}
+
+/// The log-rank tables of t90 and t50 (the second answers "how fast" where 90 % is out of reach).
+std::string survival_tables(const std::vector<stats::PairStats>& group, const stats::Runs& runs) {
+  std::string md;
+  for (const auto& [key, what] :
+       {std::pair<std::string, std::string>{"t90", "90 % coverage"}, {"t50", "50 % coverage"}}) {
+    const std::string t = survival_table(group, runs, key, what);
+    if (!t.empty()) md += t + "\n";
   }
   return md;
 }
@@ -258,10 +277,10 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
         curves.push_back(coverage_band(input.coverage, e, st));
       }
       coverage_stems[i] = stem_for("coverage-", e, stems);
-      band_plot((dir / coverage_stems[i]).string(),
-                {"Environment " + e + ": coverage of the true world (mean, 95 % CI)",
-                 "simulated time (s)", "coverage"},
-                curves);
+      band_plot(
+          (dir / coverage_stems[i]).string(),
+          {e + ": coverage (mean, 95 % CI)", "simulated time (s)", "coverage of the true world"},
+          curves);
       written.push_back(coverage_stems[i] + ".svg");
       written.push_back(coverage_stems[i] + ".png");
     }
@@ -273,8 +292,8 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
     }
     survival_stems[i] = stem_for("t90-", e, stems);
     band_plot((dir / survival_stems[i]).string(),
-              {"Environment " + e + ": runs below 90 % coverage (Kaplan–Meier, 95 % band)",
-               "simulated time (s)", "fraction of runs not yet at 90 %"},
+              {e + ": T90 survival (Kaplan–Meier, 95 % band)", "simulated time (s)",
+               "runs not yet at 90 % coverage"},
               curves);
     written.push_back(survival_stems[i] + ".svg");
     written.push_back(survival_stems[i] + ".png");
@@ -340,23 +359,22 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
         "the fraction of the reachable cells some beam observed, as a mean with its 95 % CI; "
         "t50 and t90, the first times coverage reached 0.5 and 0.9, by the Kaplan–Meier "
         "estimator, since a run that never got there is right-censored at its end or early "
-        "exit: its median with a 95 % CI (— an open limit; not reached when more than half the "
-        "runs never got there) and the estimated fraction that reached 0.9 by the longest run; "
+        "exit: its median with a 95 % CI (open: a limit the confidence band never reaches; not "
+        "reached: "
+        "more than half the runs never got there) and the estimated fraction that reached 0.9 by "
+        "the longest run; "
         "ate and ate_smoothed, the RMS distance between the online and the smoothed belief and "
         "the true position (environment units, lower is better); map_f1, the F1 score of the "
         "grid's obstacle cells against the truth. The strategy first on t90 (lowest median; "
         "without medians, highest fraction reached) is compared with each other one by the "
-        "log-rank test.\n\n";
+        "log-rank test, and likewise on t50.\n\n";
   }
   for (std::size_t i = 0; i < environments.size(); ++i) {
     const std::vector<stats::PairStats> group = of_environment(per_env, environments[i]);
     md += "## Environment " + cell(environments[i]) + "\n\n" + stats_table(group) + "\n";
     if (truth) md += truth_table(group) + "\n";
     md += leads_table(group, input.runs) + "\n";
-    if (truth) {
-      const std::string t = survival_table(group, input.runs);
-      if (!t.empty()) md += t + "\n";
-    }
+    if (truth) md += survival_tables(group, input.runs);
     md +=
         "![" + cell(environments[i]) + ": completeness vs accuracy](" + env_stems[i] + ".png)\n\n";
     if (!coverage_stems[i].empty()) {
@@ -371,10 +389,7 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
         stats_table(combined) + "\n";
   if (truth) md += truth_table(combined) + "\n";
   md += leads_table(combined, input.runs) + "\n";
-  if (truth) {
-    const std::string t = survival_table(combined, input.runs);
-    if (!t.empty()) md += t + "\n";
-  }
+  if (truth) md += survival_tables(combined, input.runs);
   md += "![All environments: completeness vs accuracy](" + combined_stem + ".png)\n\n";
   md +=
       "## Early exits\n\n![Tests that exited early](early-exits.png)\n\n"

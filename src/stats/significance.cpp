@@ -148,12 +148,21 @@ std::vector<Lead> leads(const std::vector<PairStats>& stats, const Runs& runs) {
 }
 
 std::vector<SurvivalComparison> survival_comparisons(const std::vector<PairStats>& stats,
-                                                     const Runs& runs) {
-  const std::optional<std::size_t> index = runs.column(std::string(criterion_key(Criterion::t90)));
+                                                     const Runs& runs, const std::string& key) {
+  const std::optional<std::size_t> index = runs.column(key);
   if (stats.size() < 2 || !index) return {};
+  // The t90 criterion's order on the column's estimates.
+  const auto better = [&key](const PairStats& a, const PairStats& b) {
+    const FieldStats* fa = a.field(key);
+    const FieldStats* fb = b.field(key);
+    if (fa == nullptr || fb == nullptr) return false;
+    if (fa->median && fb->median) return *fa->median < *fb->median;
+    if (fa->median || fb->median) return fa->median.has_value();
+    return fa->frac > fb->frac;
+  };
   std::size_t best = 0;
   for (std::size_t i = 1; i < stats.size(); ++i) {
-    if (ranks_better(stats[i], stats[best], Criterion::t90)) best = i;
+    if (better(stats[i], stats[best])) best = i;
   }
   const std::vector<SurvivalTime> tb =
       survival_times(runs, *index, rows_of(runs.rows, stats[best]));

@@ -47,17 +47,20 @@ inline constexpr double kAlpha = 0.05;
 /// (from summarise or summarise_combined) and `runs` all rows (rows_of() picks each pair's).
 std::vector<Lead> leads(const std::vector<PairStats>& stats, const Runs& runs);
 
-/// The log-rank test of the best strategy's t90 against one other strategy's.
+/// The log-rank test of the best strategy's time (e.g. t90) against one other strategy's.
 struct SurvivalComparison {
   std::string best;
   std::string other;
   LogRank test;  ///< group a is `best`
 };
 
-/// For one group: the strategy ranking first on t90 (ranks_better; the first listed among
-/// equals) against each other strategy in listing order, by the log-rank test of their censored
-/// t90 times. Empty when the group has fewer than two strategies or no t90 statistics.
+/// For one group and the survival column keyed `key` ("t90", "t50"): the strategy first on it
+/// (lowest Kaplan–Meier median; a median not reached after any reached, then the highest
+/// fraction reached: the t90 criterion's order; the first listed among equals) against each
+/// other strategy in listing order, by the log-rank test of their censored times. Empty when the
+/// group has fewer than two strategies or no such column.
 std::vector<SurvivalComparison> survival_comparisons(const std::vector<PairStats>& stats,
-                                                     const Runs& runs);
+                                                     const Runs& runs,
+                                                     const std::string& key = "t90");
 
 }  // namespace scout::stats
