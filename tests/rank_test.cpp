@@ -95,6 +95,64 @@ TEST(Rank, CustomWeights) {
   EXPECT_NE(text.out.find("custom: best implied-quadrants"), std::string::npos) << text.out;
 }
 
+/// A statistics table of version 2 (docs/statistics.md#files): the thesis's columns, then
+/// coverage, t50, t90, t99 (Kaplan–Meier median, low, high, fraction), ate, ates and f1.
+std::string truth_csv() {
+  const std::string header =
+      "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,coverage_mean,coverage_var,"
+      "t50_median,t50_low,t50_high,t50_frac,t90_median,t90_low,t90_high,t90_frac,t99_median,"
+      "t99_low,t99_high,t99_frac,ate_mean,ate_var,ates_mean,ates_var,f1_mean,f1_var\n";
+  // Per row: coverage, t90 (median or empty, fraction), ate, f1; the thesis's columns equal.
+  const auto row = [](const std::string& env, const std::string& strategy, const char* coverage,
+                      const char* t90, const char* t90_frac, const char* ate, const char* f1) {
+    return env + "," + strategy + ",10,0.3,0.01,0.2,0.01,,0," + coverage + ",0.01,20,10,30,1," +
+           t90 + ",,," + t90_frac + ",,,,0," + ate + ",0.01,0.3,0.01," + f1 + ",0.01\n";
+  };
+  // Environment a: coverage ranks x 1, y 2; t90 x 100 (frac 0.6) vs y 80 (0.7): y 1, x 2; ate
+  // x 0.5, y 0.4: y 1, x 2; f1 x 0.3, y 0.2: x 1, y 2. Environment b: coverage tie (1, 1);
+  // t90 neither reached, x reached more (0.4 vs 0.1): x 1, y 2; ate tie; f1 y 1, x 2.
+  return header + row("a", "x", "0.9", "100", "0.6", "0.5", "0.3") +
+         row("a", "y", "0.8", "80", "0.7", "0.4", "0.2") +
+         row("b", "x", "0.5", "", "0.4", "0.6", "0.1") +
+         row("b", "y", "0.5", "", "0.1", "0.6", "0.4");
+}
+
+TEST(Rank, GroundTruthCriteriaAndNamedWeights) {
+  testing::TempDir dir;
+  const std::string csv = dir.file("truth.csv");
+  testing::write_file(csv, truth_csv());
+  const auto o = run_scout(
+      {"rank", "--stats", csv, "--weights", "coverage=0.5,t90=0.25,map_f1=0.25", "--json"});
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  std::vector<std::string> criteria = kCriteria;
+  criteria.insert(criteria.end(), {"coverage", "t90", "ate", "map_f1"});
+  EXPECT_EQ(j["criteria"], nlohmann::json(criteria));
+  const nlohmann::json& r = j["ranks"];
+  EXPECT_EQ(r["x"]["coverage"], 1 + 1);
+  EXPECT_EQ(r["y"]["coverage"], 2 + 1);
+  EXPECT_EQ(r["x"]["t90"], 2 + 1);
+  EXPECT_EQ(r["y"]["t90"], 1 + 2);
+  EXPECT_EQ(r["x"]["ate"], 2 + 1);
+  EXPECT_EQ(r["y"]["ate"], 1 + 1);
+  EXPECT_EQ(r["x"]["map_f1"], 1 + 2);
+  EXPECT_EQ(r["y"]["map_f1"], 2 + 1);
+  // 0.5 · coverage + 0.25 · t90 + 0.25 · map_f1.
+  EXPECT_EQ(j["scores"]["x"].get<double>(), 0.5 * 2 + 0.25 * 3 + 0.25 * 3);
+  EXPECT_EQ(j["scores"]["y"].get<double>(), 0.5 * 3 + 0.25 * 3 + 0.25 * 3);
+  // The thesis's applications are unchanged by the extra criteria: c_… all tie.
+  EXPECT_EQ(j["applications"]["cleaning"]["x"].get<double>(),
+            j["applications"]["cleaning"]["y"].get<double>());
+  const auto text = run_scout({"rank", "--stats", csv, "--weights", "ate=1"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("custom (ate=1)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("custom: best y"), std::string::npos) << text.out;
+  // A thesis table has no ground truth to weigh.
+  expect_one_error_line(run_scout({"rank", "--stats", source_path("tests/data/thesis-tables.csv"),
+                                   "--weights", "t90=1"}),
+                        "t90 is not in this statistics table");
+}
+
 TEST(Rank, TiesAndMissingExitTimeFromCsv) {
   testing::TempDir dir;
   const std::string csv = dir.file("s.csv");
@@ -174,6 +232,14 @@ TEST(Rank, BadWeightsAndUsage) {
                         "\"\" is not a finite");
   expect_one_error_line(run_scout({"rank", "--stats", csv, "--weights", "1,-2,3,4,5,6"}),
                         "\"-2\" is not a finite non-negative");
+  expect_one_error_line(run_scout({"rank", "--stats", csv, "--weights", "coverage=1,speed=2"}),
+                        "unknown criterion \"speed\"");
+  expect_one_error_line(run_scout({"rank", "--stats", csv, "--weights", "ate=1,ate=2"}),
+                        "ate given twice");
+  expect_one_error_line(run_scout({"rank", "--stats", csv, "--weights", "ate=-1"}),
+                        "\"-1\" is not a finite non-negative");
+  expect_one_error_line(run_scout({"rank", "--stats", csv, "--weights", "ate=1,0.5"}),
+                        "\"0.5\" is not NAME=W");
   expect_one_error_line(run_scout({"rank", "--stats", csv, "--application", "mowing"}),
                         "unknown \"mowing\"");
   expect_one_error_line(

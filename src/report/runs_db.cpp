@@ -67,18 +67,19 @@ stats::Runs stats_input(const std::vector<RunRecord>& records, const RunSchema& 
 }
 
 stats::Runs read_runs(const std::string& path, const RunSchema& schema) {
+  results::ResultsDb db(path, results::ResultsDb::Mode::read_only, schema);
+  // A database of an older version has only its version's criteria (docs/evaluation.md).
+  const RunSchema own = schema_up_to(schema, db.version());
   std::vector<std::string> fields;
-  for (const RunField& f : schema) {
+  for (const RunField& f : own) {
     if (f.summary == Summary::none) continue;
     fields.push_back(f.name);
     if (!f.present_iff.empty()) fields.push_back(f.present_iff);
     if (!f.censored_at.empty()) fields.push_back(f.censored_at);
   }
-  results::ResultsDb db(path, results::ResultsDb::Mode::read_only, schema);
   const std::vector<RunRecord> records = db.rows(fields);
   if (records.empty()) throw io::InputError(path, 0, "the runs table has no rows");
-  // A database of an older version has only its version's criteria (docs/evaluation.md).
-  stats::Runs runs = stats_input(records, schema_up_to(schema, db.version()));
+  stats::Runs runs = stats_input(records, own);
   for (std::size_t i = 0; i < runs.columns.size(); ++i) {
     const std::optional<std::size_t> censor = runs.columns[i].censored_at;
     if (!censor) continue;
