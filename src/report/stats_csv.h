@@ -10,7 +10,8 @@ namespace scout::report {
 
 /// The header of the statistics table (docs/statistics.md): environment, strategy, n, then the
 /// columns of each summarised field of `schema` in schema order (KEY_mean and KEY_var for a
-/// mean, KEY_frac for a fraction, KEY_mean and KEY_frac for a censored time).
+/// mean, KEY_frac for a fraction, KEY_mean and KEY_frac for a censored time, KEY_median,
+/// KEY_low, KEY_high and KEY_frac for a survival time).
 std::string stats_header(const RunSchema& schema = run_schema());
 
 /// The statistics table as CSV text: the header, then one line per pair with numbers in their
@@ -21,7 +22,8 @@ std::string format_stats_csv(const std::vector<stats::PairStats>& stats,
 
 /// Parses a statistics table. Checks the header, the number of fields per line, n a positive
 /// integer, finite numbers, variances ≥ 0, fractions in [0, 1], a censored time's mean ≥ 0 and
-/// empty exactly when its fraction is 0, no duplicate (environment, strategy), and a complete
+/// empty exactly when its fraction is 0, a survival time's median and limits ≥ 0 (each may be
+/// empty) with the median inside its interval, no duplicate (environment, strategy), and a complete
 /// table (every environment has the same strategies). Blank lines are skipped. Throws
 /// io::InputError(path, line, …).
 std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std::string& path,
