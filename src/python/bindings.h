@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/occupancy/occupancy.h"
 #include "core/robot/robot.h"
 #include "core/strategy/strategy.h"
 #include "io/suite.h"
@@ -49,5 +50,7 @@ py::object pose_array(double x, double y, double heading);
 
 /// The grid map as {"p": rows × columns array, row 0 the lowest y, "origin": (x0, y0), "cell": g}.
 py::dict grid_dict(const GridModel& grid);
+/// The occupancy map's stored rectangle as NumPy arrays (docs/python.md).
+py::dict occupancy_dict(const OccupancyGrid& map);
 
 }  // namespace scout::python

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -132,6 +133,31 @@ py::dict grid_dict(const GridModel& grid) {
   d["p"] = p;
   d["origin"] = origin;
   d["cell"] = grid.cell_size();
+  return d;
+}
+
+py::dict occupancy_dict(const OccupancyGrid& map) {
+  const int rows = map.rows(), columns = map.columns();
+  py::array_t<std::uint8_t> classes(
+      {static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(columns)});
+  py::array_t<float> log_odds({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(columns)});
+  std::uint8_t* c = classes.mutable_data();
+  float* l = log_odds.mutable_data();
+  for (int j = map.j0(); j < map.j0() + rows; ++j) {
+    for (int i = map.i0(); i < map.i0() + columns; ++i) {
+      *c++ = static_cast<std::uint8_t>(map.classify(i, j));
+      *l++ = map.known(i, j) ? map.log_odds(i, j) : std::numeric_limits<float>::quiet_NaN();
+    }
+  }
+  py::array_t<double> origin(2);
+  const Vec2 o = map.origin();
+  origin.mutable_data()[0] = o.x;
+  origin.mutable_data()[1] = o.y;
+  py::dict d;
+  d["classes"] = classes;
+  d["log_odds"] = log_odds;
+  d["origin"] = origin;
+  d["cell"] = map.cell_size();
   return d;
 }
 

@@ -40,11 +40,12 @@ class PythonSimulation {
  public:
   PythonSimulation(const PythonConfig& config, std::optional<std::uint64_t> seed, std::int64_t test,
                    std::optional<std::string> strategy, py::handle runtime, py::handle set,
-                   std::optional<std::uint64_t> test_seed_override)
+                   std::optional<std::uint64_t> test_seed_override, bool occupancy)
       : config_(config.config) {
     const std::vector<io::Setting> settings = settings_from_python(runtime, set);
     ScenarioSpec spec = config_->scenario;
     if (seed) spec.base_seed = *seed;
+    spec.build_occupancy = occupancy;
     if (strategy) {
       const StrategyInfo* info = find_strategy(*strategy);
       if (info == nullptr) {
@@ -252,15 +253,16 @@ void bind_simulation(py::module_& m) {
                                "One test of a config, stepped or run (docs/python.md).")
       .def(py::init<const PythonConfig&, std::optional<std::uint64_t>, std::int64_t,
                     std::optional<std::string>, py::handle, py::handle,
-                    std::optional<std::uint64_t>>(),
+                    std::optional<std::uint64_t>, bool>(),
            py::arg("config"), py::arg("seed") = py::none(), py::arg("test") = 0,
            py::arg("strategy") = py::none(), py::kw_only(), py::arg("runtime") = py::none(),
            py::arg("set") = py::none(), py::arg("test_seed") = py::none(),
+           py::arg("occupancy") = false,
            "Test `test` of `config` (base seed `seed`, else the config's), with `strategy` (a "
            "registered name, default parameters) instead of the config's, `runtime` seconds and "
            "`set` parameters ({'robot.noise': 0.1}) as the CLI's --runtime and --set; `test_seed` "
            "(a run's own seed, as metrics() and the database report it) instead of the derived "
-           "one.")
+           "one; `occupancy`: build the occupancy map even when nothing in the run needs it.")
       .def("step", &PythonSimulation::step, py::arg("command") = py::none(),
            "Advances one step: the strategy decides (None), or the robot executes `command`.")
       .def("run", &PythonSimulation::run, "Steps until the test is over.")
@@ -269,6 +271,20 @@ void bind_simulation(py::module_& m) {
       .def(
           "grid", [](const PythonSimulation& s) { return grid_dict(s.sim().behaviour().grid()); },
           "The grid map: {'p': rows × columns, row 0 lowest y; 'origin': (x0, y0); 'cell': g}.")
+      .def(
+          "occupancy",
+          [](const PythonSimulation& s) {
+            const Behaviour& b = s.sim().behaviour();
+            if (!b.builds_occupancy()) {
+              throw std::runtime_error(
+                  "this run builds no occupancy map: pass occupancy=True, use a lidar, an "
+                  "<occupancy> element or a strategy that reads the map");
+            }
+            return occupancy_dict(b.occupancy());
+          },
+          "The occupancy map's stored cells: {'classes': rows × columns uint8 (0 unknown, 1 "
+          "free, 2 occupied), 'log_odds': float32 (NaN when unknown), row 0 lowest y; 'origin': "
+          "(x0, y0); 'cell': c}.")
       .def("_observation", &PythonSimulation::observation, py::arg("beams"),
            "ExplorationEnv's observation: (scan rows padded to `beams`, belief and variances).")
       .def("series", &PythonSimulation::series,

@@ -1,12 +1,14 @@
 """Simulation from Python against the scout binary: the same metrics, bit for bit."""
 
 import math
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import scout
-from conftest import CONFIGS, STRATEGIES, cli_json, config_with
+from conftest import CONFIGS, STRATEGIES, cli, cli_json, config_with
 
 
 @pytest.mark.parametrize("strategy", STRATEGIES)
@@ -114,3 +116,62 @@ def test_series_per_second(example):
     series = sim.series()
     assert list(series["time"]) == [1.0, 2.0, 3.0, 4.0, 5.0] or sim.early_exit
     assert series["completeness"][-1] == sim.completeness
+
+
+def read_pgm(path):
+    """A binary PGM (P5, maxval 255, comments allowed) as a rows × columns uint8 array."""
+    data = Path(path).read_bytes()
+    fields, pos = [], 0
+    while len(fields) < 4:
+        while data[pos:pos + 1].isspace():
+            pos += 1
+        if data[pos:pos + 1] == b"#":
+            pos = data.index(b"\n", pos) + 1
+            continue
+        end = pos
+        while not data[end:end + 1].isspace():
+            end += 1
+        fields.append(data[pos:end])
+        pos = end
+    assert fields[0] == b"P5" and fields[3] == b"255"
+    columns, rows = int(fields[1]), int(fields[2])
+    return np.frombuffer(data[pos + 1:pos + 1 + rows * columns], np.uint8).reshape(rows, columns)
+
+
+def test_occupancy_equals_the_exported_map(tmp_path, example):
+    # The occupancy map seen from Python is the one `scout run --map-out` exports as a ROS map
+    # (docs/formats.md): the same classes in the exported window, unknown outside it.
+    config = scout.load_config(str(example))
+    plain = scout.Simulation(config, test=0, runtime=15)
+    with pytest.raises(RuntimeError, match="builds no occupancy map"):
+        plain.occupancy()
+    sim = scout.Simulation(config, test=0, runtime=15, occupancy=True)
+    sim.run()
+    assert sim.metrics() == {**plain_metrics(config), "occupancy_f1": sim.metrics()["occupancy_f1"],
+                             "free_f1": sim.metrics()["free_f1"]}
+    code, _, err = cli("run", example, "--test", "0", "--runtime", "15", "--map-out",
+                       tmp_path / "m")
+    assert code == 0, err
+    pgm = read_pgm(tmp_path / "m.pgm")
+    yaml = (tmp_path / "m.yaml").read_text()
+    resolution = float(re.search(r"resolution: (\S+)", yaml).group(1))
+    x0, y0 = (float(v) for v in re.search(r"origin: \[(\S+), (\S+),", yaml).groups())
+    occupancy = sim.occupancy()
+    classes, cell, origin = occupancy["classes"], occupancy["cell"], occupancy["origin"]
+    assert resolution == cell
+    assert set(np.unique(classes)) <= {0, 1, 2}
+    assert np.isnan(occupancy["log_odds"][classes == 0]).all()
+    assert (occupancy["log_odds"][classes == 2] > 0).all()
+    i0, j0 = round((x0 - origin[0]) / cell), round((y0 - origin[1]) / cell)
+    rows, columns = pgm.shape
+    window = classes[j0:j0 + rows, i0:i0 + columns]
+    want = np.select([pgm[::-1] == 0, pgm[::-1] == 254], [2, 1], 0)
+    assert np.array_equal(window, want)
+    assert np.count_nonzero(classes) == np.count_nonzero(window) > 100
+
+
+def plain_metrics(config):
+    """The metrics of test 0 over 15 s without the occupancy map."""
+    sim = scout.Simulation(config, test=0, runtime=15)
+    sim.run()
+    return sim.metrics()

@@ -64,6 +64,33 @@ RunField passage_time(const char* name, std::optional<double> RunMetrics::*m, co
   };
 }
 
+/// A score that exists only when the run built what it scores: NULL otherwise, summarised over
+/// the runs that have it.
+RunField optional_score(const char* name, std::optional<double> RunMetrics::*m, const char* key,
+                        int since, const char* doc) {
+  return RunField{
+      .name = name,
+      .type = FieldType::real,
+      .unit = "",
+      .nullable = true,
+      .summary = Summary::mean_ci,
+      .key = key,
+      .json = true,
+      .since = since,
+      .min = 0.0,
+      .max = 1.0,
+      .present_iff = "",
+      .present_doc = "",
+      .censored_at = "",
+      .doc = doc,
+      .get = [m](const RunRecord& r) { return r.*m ? FieldValue(*(r.*m)) : FieldValue(); },
+      .set =
+          [m](RunRecord& r, const FieldValue& v) {
+            if (const double* x = std::get_if<double>(&v)) r.*m = *x;
+          },
+  };
+}
+
 RunField no_json(RunField f) {
   f.json = false;
   return f;
@@ -152,6 +179,11 @@ RunSchema make_schema() {
                               "recall of the grid's obstacle claims"),
                        0.0, 1.0),
                2),
+      // The occupancy map's scores (docs/truth.md), version 3.
+      optional_score("occupancy_f1", &RunMetrics::occupancy_f1, "of1", 3,
+                     "F1 of the occupancy map's occupied cells; NULL when it was not built"),
+      optional_score("free_f1", &RunMetrics::free_f1, "ff1", 3,
+                     "F1 of the occupancy map's free cells; NULL when it was not built"),
   };
 }
 

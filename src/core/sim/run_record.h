@@ -35,6 +35,10 @@ struct RunMetrics {
   double map_f1 = 0.0;        ///< The thesis grid's obstacle claims against the truth.
   double map_precision = 0.0;
   double map_recall = 0.0;
+  /// The occupancy map's occupied and free claims against the truth (docs/truth.md); nullopt
+  /// when the run did not build the map.
+  std::optional<double> occupancy_f1;
+  std::optional<double> free_f1;
 };
 
 /// One sample of a run's series, taken once per simulated second: the map's feedback

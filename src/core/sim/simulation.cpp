@@ -108,8 +108,7 @@ Simulation::Simulation(std::shared_ptr<const ScenarioSpec> spec,
       sensor_state_(sensor_->start()),
       pose_(spec_->start),
       behaviour_(spec_->robot, spec_->start, spec_->grid,
-                 occupancy_wanted(*spec_) ? std::optional(occupancy_params(*spec_))
-                                          : std::nullopt),
+                 occupancy_wanted(*spec_) ? std::optional(occupancy_params(*spec_)) : std::nullopt),
       stuck_(spec_->start.position, spec_->stuck_distance.value_or(spec_->robot.width),
              static_cast<std::uint64_t>(
                  std::clamp(std::round(spec_->stuck_time * spec_->step_rate), 1.0, 0x1p53))),
@@ -244,6 +243,35 @@ void Simulation::finish_truth() {
   metrics_.map_f1 = score.f1;
   metrics_.map_precision = score.precision;
   metrics_.map_recall = score.recall;
+  if (behaviour_.builds_occupancy()) {
+    const OccupancyScore o = score_occupancy_map(*env_, behaviour_.occupancy());
+    metrics_.occupancy_f1 = o.occupied.f1;
+    metrics_.free_f1 = o.free.f1;
+  }
+}
+
+OccupancyScore score_occupancy_map(const Environment& env, const OccupancyGrid& map) {
+  // The lattice cells over the environment's extent, a cell of margin on each side (cells
+  // beyond the extent are not scored; cells outside the map's storage are unknown).
+  const double c = map.cell_size();
+  const Vec2 a = map.anchor();
+  const Vec2 lo = env.lower_left();
+  const auto first = [&](double v, double anchor) {
+    return static_cast<int>(std::floor((v - anchor) / c)) - 1;
+  };
+  const int i0 = first(lo.x, a.x), j0 = first(lo.y, a.y);
+  const int i1 = first(lo.x + env.width(), a.x) + 3, j1 = first(lo.y + env.height(), a.y) + 3;
+  std::vector<CellClass> classes;
+  map.copy_classes(i0, j0, i1 - i0, j1 - j0, classes);
+  std::vector<std::uint8_t> values(classes.size());
+  std::transform(classes.begin(), classes.end(), values.begin(),
+                 [](CellClass k) { return static_cast<std::uint8_t>(k); });
+  const OccupancyView view{{a.x + static_cast<double>(i0) * c, a.y + static_cast<double>(j0) * c},
+                           c,
+                           i1 - i0,
+                           j1 - j0,
+                           values};
+  return score_occupancy(env, lo, env.width(), env.height(), view);
 }
 
 }  // namespace scout

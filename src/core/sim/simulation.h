@@ -17,6 +17,7 @@
 #include "core/strategy/strategy.h"
 #include "core/truth/ate.h"
 #include "core/truth/coverage_series.h"
+#include "core/truth/map_score.h"
 #include "core/truth/truth_grid.h"
 #include "core/world/environment.h"
 
@@ -39,6 +40,8 @@ OccupancyParams occupancy_params(const ScenarioSpec& spec);
 /// Whether a run of `spec` builds the occupancy map (docs/sensors.md): with the lidar, an
 /// `<occupancy>` element, a strategy that reads it, or build_occupancy.
 bool occupancy_wanted(const ScenarioSpec& spec);
+/// The occupancy map's two scores over `env`'s extent (docs/truth.md).
+OccupancyScore score_occupancy_map(const Environment& env, const OccupancyGrid& map);
 
 /// The ground truth's grid of a validated scenario in `env` (built from spec.environment), before
 /// any observation (docs/truth.md). Building it costs a pass over its cells; a batch builds it

@@ -393,6 +393,40 @@ TEST(Simulation, TheOccupancyMapIsBuiltOnlyWhenWantedAndChangesNothing) {
   EXPECT_TRUE(same_bits(a.metrics().coverage, b.metrics().coverage));
 }
 
+// The occupancy map's F1s (docs/truth.md): NULL without the map; with it, the scores over the
+// environment's extent, which any larger window of the lattice gives too (the cells beyond the
+// extent are not scored, the unknown ones claim nothing).
+TEST(Simulation, TheOccupancyScoresExistOnlyWithTheMap) {
+  auto spec = std::make_shared<ScenarioSpec>(*small_world());
+  spec->runtime = 20;
+  const auto env = build_environment(spec->environment);
+  Simulation thesis(spec, env, 3);
+  while (!thesis.finished()) thesis.step();
+  EXPECT_FALSE(thesis.metrics().occupancy_f1.has_value());
+  EXPECT_FALSE(thesis.metrics().free_f1.has_value());
+
+  spec->lidar_beams = 90;
+  spec->lidar.max_range = 12;
+  Simulation lidar(spec, env, 3);
+  while (!lidar.finished()) lidar.step();
+  const OccupancyGrid& g = lidar.behaviour().occupancy();
+  std::vector<CellClass> classes;
+  g.copy_classes(0, 0, g.lattice_columns(), g.lattice_rows(), classes);
+  std::vector<std::uint8_t> values;
+  for (CellClass k : classes) values.push_back(static_cast<std::uint8_t>(k));
+  const OccupancyScore whole =
+      score_occupancy(*env, env->lower_left(), env->width(), env->height(),
+                      {g.anchor(), g.cell_size(), g.lattice_columns(), g.lattice_rows(), values});
+  ASSERT_TRUE(lidar.metrics().occupancy_f1.has_value());
+  ASSERT_TRUE(lidar.metrics().free_f1.has_value());
+  EXPECT_EQ(*lidar.metrics().occupancy_f1, whole.occupied.f1);
+  EXPECT_EQ(*lidar.metrics().free_f1, whole.free.f1);
+  // A lidar sweeping the small world for 20 s claims most of its free space correctly.
+  EXPECT_GT(whole.free.cells, 2000u);
+  EXPECT_GT(whole.free.f1, 0.5);
+  EXPECT_GT(whole.occupied.true_positive, 10u);
+}
+
 TEST(SimulationMemory, MapSamplesAreThinnedToHalfTheRateAtTheirCap) {
   auto spec = small_world();
   spec->step_rate = 1;
