@@ -113,10 +113,13 @@ int batch_command(const BatchCliOptions& opt) {
   options.stop = &io::stop_signal();
   const eval::BatchLock lock(opt.db);
   eval::prepare_database(suite, opt.db);
+  const std::size_t variants = suite.variants().size();
+  const std::string variant_text =
+      variants > 1 ? std::to_string(variants) + " variants × " : std::string();
   std::fprintf(stderr,
-               "batch: suite \"%s\": %zu environment%s × %zu strateg%s × %d tests × %g s, "
+               "batch: suite \"%s\": %s%zu environment%s × %zu strateg%s × %d tests × %g s, "
                "shard %llu/%llu, %d job%s, into %s\n",
-               suite.name.c_str(), suite.environments.size(),
+               suite.name.c_str(), variant_text.c_str(), suite.environments.size(),
                suite.environments.size() == 1 ? "" : "s", suite.strategies.size(),
                suite.strategies.size() == 1 ? "y" : "ies", suite.tests, suite.base.runtime,
                static_cast<unsigned long long>(shard.index),

@@ -1,6 +1,7 @@
 // `scout rank --stats CSV [--application NAME | --weights w1,…,w6] [--json]`: rank sums and
 // application scores from a statistics table (docs/formats.md#statistics-csv, #rank-json;
 // docs/statistics.md).
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,7 @@ struct RankOptions {
   std::string stats;
   std::string application;
   std::string weights;
+  std::string variant;
   bool json = false;
 };
 
@@ -72,6 +74,9 @@ Subcommand add_rank(CLI::App& app) {
                                   "score custom weights w1,…,w6 for c_mean, c_var, a_mean, a_var, "
                                   "e_mean, e_frac");
   application->excludes(weights);
+  cmd->add_option("--variant", o->variant,
+                  "rank the rows of this variant (the CSV's variant column); needed when the "
+                  "table holds several");
   cmd->add_flag("--json", o->json,
                 "print the JSON object of docs/formats.md#rank-json instead of text");
   cmd->footer(
@@ -89,7 +94,30 @@ Subcommand add_rank(CLI::App& app) {
             } else if (!o->weights.empty()) {
               selection = report::Selection{"custom", parse_weights(o->weights)};
             }
-            const stats::RankTable table = stats::rank(report::read_stats_csv(o->stats));
+            std::vector<stats::PairStats> rows = report::read_stats_csv(o->stats);
+            std::vector<std::string> variants;
+            for (const stats::PairStats& r : rows) {
+              if (std::find(variants.begin(), variants.end(), r.variant) == variants.end()) {
+                variants.push_back(r.variant);
+              }
+            }
+            if (!o->variant.empty() || variants.size() > 1) {
+              if (std::find(variants.begin(), variants.end(), o->variant) == variants.end()) {
+                std::string list;
+                for (const std::string& v : variants) list += (list.empty() ? "" : " ") + v;
+                throw io::InputError(
+                    o->stats, 0,
+                    (o->variant.empty()
+                         ? std::string("the table holds ") + std::to_string(variants.size()) +
+                               " variants; choose one with "
+                               "--variant: "
+                         : "no variant " + o->variant + "; it holds: ") +
+                        list);
+              }
+              std::erase_if(rows,
+                            [&](const stats::PairStats& r) { return r.variant != o->variant; });
+            }
+            const stats::RankTable table = stats::rank(rows);
             const std::string out =
                 o->json ? report::rank_json(table, selection) : report::rank_text(table, selection);
             std::fwrite(out.data(), 1, out.size(), stdout);

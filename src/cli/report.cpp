@@ -6,6 +6,7 @@
 #include "cli/command.h"
 #include "report/report.h"
 #include "report/runs_db.h"
+#include "report/stats_csv.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 // PLplot's cairo drivers reach fontconfig through Pango, which keeps its configuration (about
@@ -25,6 +26,7 @@ namespace {
 struct ReportOptions {
   std::string db;
   std::string out = "report";
+  std::string reference;
 };
 
 }  // namespace
@@ -35,14 +37,22 @@ Subcommand add_report(CLI::App& app) {
       "report", "Write statistics, rankings, application scores and plots for a results database.");
   cmd->add_option("DB", o->db, "results database (SQLite) with a runs table")->required();
   cmd->add_option("--out", o->out, "output directory (created if missing)")->capture_default_str();
+  cmd->add_option("--reference", o->reference,
+                  "statistics CSV to compare the orderings with (e.g. "
+                  "tests/data/thesis-tables.csv): writes DIR/reference.csv");
   cmd->footer(
       "Writes DIR/report.md, DIR/stats.csv, DIR/stats-combined.csv and the figures "
-      "DIR/*.svg, DIR/*.png.");
+      "DIR/*.svg, DIR/*.png (and DIR/reference.csv with --reference).");
   return {cmd, [o] {
             report::ReportInput input;
             input.source = o->db;
             input.runs = report::read_runs(o->db);
             input.suites = report::read_suites(o->db);
+            input.order = report::read_suite_order(o->db);
+            if (!o->reference.empty()) {
+              input.reference = report::read_stats_csv(o->reference);
+              input.reference_source = o->reference;
+            }
             std::fprintf(stderr, "scout report: %zu tests from %s\n", input.runs.rows.size(),
                          o->db.c_str());
             const auto files = report::write_report(input, o->out);

@@ -67,7 +67,8 @@ class Failure {
   std::atomic<bool> failed_{false};
 };
 
-/// One test to run: pair p = environment × strategies + strategy, test index.
+/// One test to run: pair p = (variant × environments + environment) × strategies + strategy,
+/// test index.
 struct Item {
   std::size_t pair = 0;
   std::int64_t test = 0;
@@ -81,10 +82,11 @@ class WorkSource {
       : suite_(suite),
         db_(db_path, ResultsDb::Mode::create),  // read-write: the last to close ends the WAL
         shard_(shard),
-        pairs_(suite.environments.size() * suite.strategies.size()),
+        variants_(suite.variants()),
+        pairs_(variants_.size() * suite.environments.size() * suite.strategies.size()),
         done_query_(db_.handle(), db_path,
                     "SELECT test FROM runs WHERE environment=?1 AND strategy=?2 AND test>=?3 "
-                    "AND test<?4") {
+                    "AND test<?4 AND variant=?5") {
     start_pair(0);
   }
 
@@ -92,7 +94,7 @@ class WorkSource {
   std::uint64_t count_done() {
     Statement s(db_.handle(), db_.path(),
                 "SELECT count(*) FROM runs WHERE environment=?1 AND strategy=?2 AND test>=0 AND "
-                "test<?3 AND (?4 + test) % ?5 = ?6");
+                "test<?3 AND (?4 + test) % ?5 = ?6 AND variant=?7");
     std::uint64_t n = 0;
     for (std::size_t p = 0; p < pairs_; ++p) {
       s.bind(1, environment(p));
@@ -101,6 +103,7 @@ class WorkSource {
       s.bind(4, static_cast<std::int64_t>(p) * suite_.tests);
       s.bind(5, static_cast<std::int64_t>(shard_.count));
       s.bind(6, static_cast<std::int64_t>(shard_.index));
+      s.bind(7, variant(p));
       s.step();
       n += static_cast<std::uint64_t>(s.int64(0));
       s.reset();
@@ -125,7 +128,10 @@ class WorkSource {
   }
 
   const std::string& environment(std::size_t pair) const {
-    return suite_.environments[pair / suite_.strategies.size()].name;
+    return suite_.environments[(pair / suite_.strategies.size()) % suite_.environments.size()].name;
+  }
+  const std::string& variant(std::size_t pair) const {
+    return variants_[pair / (suite_.strategies.size() * suite_.environments.size())].name;
   }
   const std::string& strategy(std::size_t pair) const {
     return suite_.strategies[pair % suite_.strategies.size()].name;
@@ -149,6 +155,7 @@ class WorkSource {
     done_query_.bind(2, strategy(pair_));
     done_query_.bind(3, lo);
     done_query_.bind(4, lo + kChunk);
+    done_query_.bind(5, variant(pair_));
     while (done_query_.step()) done_[static_cast<std::size_t>(done_query_.int64(0) - lo)] = true;
     done_query_.reset();
   }
@@ -156,6 +163,7 @@ class WorkSource {
   const io::Suite& suite_;
   ResultsDb db_;
   Shard shard_;
+  std::vector<io::Variant> variants_;
   std::size_t pairs_;
   Statement done_query_;
   std::mutex mutex_;
@@ -330,6 +338,11 @@ std::string configuration_text(const io::Suite& suite) {
     out += "strategy=" + s.name + "\n";
     for (const auto& [name, value] : s.params) field(out, (" " + name).c_str(), value);
   }
+  // Sweeps only, so a suite without them keeps its identity.
+  for (const io::Sweep& sweep : suite.sweeps) {
+    out += "sweep=" + std::string(sweep.parameter->name) + "\n";
+    for (const double v : sweep.values) field(out, " value", v);
+  }
   return out;
 }
 
@@ -398,12 +411,15 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
   // Immutable per-pair state, shared by every worker.
   std::vector<std::shared_ptr<const Environment>> environments;
   for (const EnvironmentSpec& e : suite.environments) environments.push_back(build_environment(e));
+  const std::vector<io::Variant> variants = suite.variants();
   std::vector<std::shared_ptr<const ScenarioSpec>> scenarios;
   std::vector<std::shared_ptr<const TruthGrid>> truths;  // built once, copied by each test
-  for (std::size_t e = 0; e < suite.environments.size(); ++e) {
-    for (std::size_t s = 0; s < suite.strategies.size(); ++s) {
-      scenarios.push_back(std::make_shared<const ScenarioSpec>(suite.scenario(e, s)));
-      truths.push_back(build_truth(*scenarios.back(), *environments[e]));
+  for (const io::Variant& v : variants) {
+    for (std::size_t e = 0; e < suite.environments.size(); ++e) {
+      for (std::size_t s = 0; s < suite.strategies.size(); ++s) {
+        scenarios.push_back(std::make_shared<const ScenarioSpec>(suite.scenario(v, e, s)));
+        truths.push_back(build_truth(*scenarios.back(), *environments[e]));
+      }
     }
   }
 
@@ -436,19 +452,25 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
                 test_seed(spec.base_seed, spec.environment.name, spec.strategy,
                           static_cast<std::uint64_t>(item->test));
             const auto t0 = Clock::now();
+            const std::size_t pairs = suite.environments.size() * suite.strategies.size();
             Simulation sim(scenarios[item->pair],
-                           environments[item->pair / suite.strategies.size()], seed,
+                           environments[(item->pair % pairs) / suite.strategies.size()], seed,
                            truths[item->pair]);
             while (!sim.finished() && !stopping()) sim.step();
             if (!sim.finished()) break;  // stopped: the test is abandoned, not recorded
             if (!options.maps_dir.empty()) {
-              io::write_map(map_file_prefix(options.maps_dir, spec.environment.name, spec.strategy,
-                                            item->test),
+              // A variant's maps carry its name, so that variants do not overwrite each other's.
+              const std::string& variant = variants[item->pair / pairs].name;
+              io::write_map(map_file_prefix(options.maps_dir,
+                                            variant.empty() ? spec.environment.name
+                                                            : variant + "-" + spec.environment.name,
+                                            spec.strategy, item->test),
                             sim);
             }
             RunRow row = record_of(sim.metrics());
             row.series = sim.samples();
             row.suite = suite.name;
+            row.variant = variants[item->pair / pairs].name;
             row.environment = spec.environment.name;
             row.strategy = spec.strategy;
             row.test = item->test;

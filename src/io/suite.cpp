@@ -1,6 +1,8 @@
 #include "io/suite.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -79,7 +81,45 @@ std::string document_element(std::string text, const std::string& path) {
   return "";
 }
 
+/// A swept value as a variant's name shows it: the shortest round-trip text, in fixed notation
+/// for magnitudes from 1e-6 to 1e9 ("0.0005", not "5e-04").
+std::string variant_value(double v) {
+  char buf[64];
+  const double magnitude = std::fabs(v);
+  const bool fixed = magnitude == 0.0 || (magnitude >= 1e-6 && magnitude < 1e9);
+  const auto r = fixed ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed)
+                       : std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 }  // namespace
+
+std::vector<Variant> Suite::variants() const {
+  std::vector<Variant> out{Variant{}};
+  for (const Sweep& sweep : sweeps) {
+    std::vector<Variant> next;
+    for (const Variant& v : out) {
+      for (const double value : sweep.values) {
+        Variant w = v;
+        if (!w.name.empty()) w.name += ',';
+        w.name += sweep.parameter->name;
+        w.name += '=';
+        w.name += variant_value(value);
+        w.values.emplace_back(sweep.parameter, value);
+        next.push_back(std::move(w));
+      }
+    }
+    out = std::move(next);
+  }
+  return out;
+}
+
+ScenarioSpec Suite::scenario(const Variant& variant, std::size_t environment,
+                             std::size_t strategy) const {
+  ScenarioSpec s = scenario(environment, strategy);
+  for (const auto& [parameter, value] : variant.values) apply(s, *parameter, value);
+  return s;
+}
 
 ScenarioSpec Suite::scenario(std::size_t environment, std::size_t strategy) const {
   ScenarioSpec s = base;
@@ -185,22 +225,79 @@ Suite load_suite(const std::string& path) {
                           name));
     last_set_line = e.line();
   }
-  const auto env_elements = root.child("environments")->children();
-  for (std::size_t k = 0; k < suite.environments.size(); ++k) {
-    ScenarioSpec scenario = suite.base;
-    scenario.environment = suite.environments[k];
-    // An environment's own start wins over the base config's (docs/config.md, map environments).
-    if (scenario.environment.start) scenario.start = *scenario.environment.start;
-    const std::vector<ParameterDefect> defects = validate(scenario);
-    if (defects.empty()) continue;
-    const ParameterDefect& d = defects.front();
-    const std::string described = d.describe(d.parameter->name);
-    const auto set = set_lines.find(d.parameter);
-    if (d.environment) {
-      throw InputError(path, env_elements[k].line(),
-                       "environment " + quote(suite.environments[k].name) + ": " + described);
+  // Sweeps (docs/evaluation.md, "Sweeps"): each parameter once, not also <set>, distinct values.
+  std::map<const Parameter*, long, std::less<>> sweep_lines;
+  std::size_t variant_count = 1;
+  for (const XmlElement& e : root.children()) {
+    if (e.name() != "sweep") continue;
+    const std::string name(trim_xml_space(e.attribute("name").value_or("")));
+    const Parameter* p = find_parameter(name);
+    if (p == nullptr) {
+      throw InputError(path, e.attribute_line("name"),
+                       "<sweep> cannot sweep " + quote(name) + "; it sweeps " + parameter_list());
     }
-    throw InputError(path, set != set_lines.end() ? set->second : last_set_line, described);
+    if (set_lines.count(p)) {
+      throw InputError(path, e.attribute_line("name"), name + " is both set and swept");
+    }
+    if (!sweep_lines.emplace(p, e.line()).second) {
+      throw InputError(path, e.attribute_line("name"), name + " is swept twice");
+    }
+    Sweep sweep{p, {}};
+    const std::string values = e.attribute("values").value_or("");
+    const long line = e.attribute_line("values");
+    std::size_t i = 0;
+    while (i < values.size()) {
+      if (std::string_view(" \t\r\n").find(values[i]) != std::string_view::npos) {
+        ++i;
+        continue;
+      }
+      std::size_t end = i;
+      while (end < values.size() &&
+             std::string_view(" \t\r\n").find(values[end]) == std::string_view::npos) {
+        ++end;
+      }
+      const std::string text = values.substr(i, end - i);
+      const double v = parameter_value(*p, text, path, line, "<sweep> " + name);
+      if (std::find(sweep.values.begin(), sweep.values.end(), v) != sweep.values.end()) {
+        throw InputError(path, line, "<sweep> " + name + " lists " + text + " twice");
+      }
+      sweep.values.push_back(v);
+      i = end;
+    }
+    if (sweep.values.empty()) {
+      throw InputError(path, line, "<sweep> " + name + " values must list at least one number");
+    }
+    variant_count *= sweep.values.size();
+    if (variant_count > kMaxVariants) {
+      throw InputError(path, line,
+                       "the sweeps make more than " + std::to_string(kMaxVariants) + " variants");
+    }
+    suite.sweeps.push_back(std::move(sweep));
+  }
+
+  const auto env_elements = root.child("environments")->children();
+  for (const Variant& variant : suite.variants()) {
+    for (std::size_t k = 0; k < suite.environments.size(); ++k) {
+      const ScenarioSpec scenario = suite.scenario(variant, k, 0);
+      const std::vector<ParameterDefect> defects = validate(scenario);
+      if (defects.empty()) continue;
+      const ParameterDefect& d = defects.front();
+      const std::string described = d.describe(d.parameter->name);
+      // A variant's defect is reported at the first sweep of the variant, naming the variant.
+      if (!variant.name.empty()) {
+        const std::string where =
+            "variant " + variant.name +
+            (d.environment ? ", environment " + quote(suite.environments[k].name) : "");
+        throw InputError(path, sweep_lines.at(variant.values.front().first),
+                         where + ": " + described);
+      }
+      const auto set = set_lines.find(d.parameter);
+      if (d.environment) {
+        throw InputError(path, env_elements[k].line(),
+                         "environment " + quote(suite.environments[k].name) + ": " + described);
+      }
+      throw InputError(path, set != set_lines.end() ? set->second : last_set_line, described);
+    }
   }
   return suite;
 }
@@ -284,12 +381,24 @@ void apply_settings(ScenarioSpec& scenario, const std::vector<Setting>& settings
 }
 
 void apply_settings(Suite& suite, const std::vector<Setting>& settings) {
-  for (const Setting& s : settings) apply(suite.base, *s.parameter, s.value);
-  for (const EnvironmentSpec& env : suite.environments) {
-    ScenarioSpec scenario = suite.base;
-    scenario.environment = env;
-    const std::vector<ParameterDefect> defects = validate(scenario);
-    if (!defects.empty()) refuse(defects.front(), settings, env.name);
+  for (const Setting& s : settings) {
+    for (const Sweep& sweep : suite.sweeps) {
+      if (sweep.parameter == s.parameter) {
+        throw InputError("", 0, s.label + " sets a parameter the suite sweeps");
+      }
+    }
+    apply(suite.base, *s.parameter, s.value);
+  }
+  for (const Variant& variant : suite.variants()) {
+    for (std::size_t k = 0; k < suite.environments.size(); ++k) {
+      ScenarioSpec scenario = suite.base;
+      scenario.environment = suite.environments[k];
+      for (const auto& [parameter, value] : variant.values) apply(scenario, *parameter, value);
+      const std::vector<ParameterDefect> defects = validate(scenario);
+      if (!defects.empty()) {
+        refuse(defects.front(), settings, suite.environments[k].name);
+      }
+    }
   }
 }
 

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/sim/parameters.h"
@@ -18,9 +19,26 @@ struct SuiteStrategy {
   StrategyParams params;
 };
 
-/// The unit of batch evaluation (docs/overview.md#configuration): environments × strategies ×
-/// tests, every value checked. Test `t` of (environment `e`, strategy `s`) runs `scenario(e, s)`
-/// with the seed test_seed(base.base_seed, environments[e].name, strategies[s].name, t).
+/// One `<sweep>` of a suite (docs/evaluation.md, "Sweeps"): a parameter and its values.
+struct Sweep {
+  const Parameter* parameter = nullptr;
+  std::vector<double> values;  ///< In the parameter's user units, distinct, in file order.
+};
+
+/// One combination of the sweeps' values: the base with these values set.
+struct Variant {
+  /// "name=value,…" in sweep order, values in shortest round-trip form; "" without sweeps.
+  std::string name;
+  std::vector<std::pair<const Parameter*, double>> values;  ///< User units.
+};
+
+/// The most variants a suite may sweep (the product of its sweeps' value counts).
+inline constexpr std::size_t kMaxVariants = 1000;
+
+/// The unit of batch evaluation (docs/overview.md#configuration): variants × environments ×
+/// strategies × tests, every value checked. Test `t` of (variant `v`, environment `e`, strategy
+/// `s`) runs `scenario(v, e, s)` with the seed test_seed(base.base_seed, environments[e].name,
+/// strategies[s].name, t): every variant uses the same seeds (common random numbers).
 struct Suite {
   std::string path;  ///< As given to the loader.
   std::string name;  ///< The suite's name (the file's stem unless it names itself).
@@ -30,12 +48,20 @@ struct Suite {
   std::vector<EnvironmentSpec> environments;  ///< Distinct names, in file order.
   std::vector<SuiteStrategy> strategies;      ///< Distinct names, in file order.
   int tests = 1;                              ///< Tests per (environment, strategy), ≥ 1.
+  std::vector<Sweep> sweeps;                  ///< In file order; empty: one unnamed variant.
 
-  /// The scenario of one (environment, strategy) pair.
+  /// The cartesian product of the sweeps, the first sweep's value changing slowest; one variant
+  /// named "" without sweeps.
+  std::vector<Variant> variants() const;
+  /// The scenario of one (environment, strategy) pair of the unnamed variant (the base).
   ScenarioSpec scenario(std::size_t environment, std::size_t strategy) const;
-  /// Pairs × tests.
+  /// The scenario of one (environment, strategy) pair of `variant`.
+  ScenarioSpec scenario(const Variant& variant, std::size_t environment,
+                        std::size_t strategy) const;
+  /// Variants × pairs × tests.
   std::uint64_t total_tests() const {
-    return std::uint64_t{environments.size()} * strategies.size() * std::uint64_t(tests);
+    return std::uint64_t{variants().size()} * environments.size() * strategies.size() *
+           std::uint64_t(tests);
   }
 };
 

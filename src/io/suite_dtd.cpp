@@ -6,7 +6,7 @@ namespace {
 // The suite file's declarations. They extend the config DTD (config_dtd()) and reuse its
 // elements: tests, runtime, seed, environment, strategy, param.
 constexpr std::string_view kSuiteDtd =
-    R"dtd(<!ELEMENT suite (base, tests?, runtime?, seed?, environments, strategies, set*)>
+    R"dtd(<!ELEMENT suite (base, tests?, runtime?, seed?, environments, strategies, (set | sweep)*)>
 <!ATTLIST suite name CDATA #IMPLIED>
 <!ELEMENT base EMPTY>
 <!ATTLIST base file CDATA #REQUIRED>
@@ -16,6 +16,10 @@ constexpr std::string_view kSuiteDtd =
 <!ATTLIST set
   name CDATA #REQUIRED
   value CDATA #REQUIRED>
+<!ELEMENT sweep EMPTY>
+<!ATTLIST sweep
+  name CDATA #REQUIRED
+  values CDATA #REQUIRED>
 )dtd";
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 
 namespace scout::report {
@@ -111,9 +112,10 @@ void frame(const Labels& labels, double x0, double x1, double y0, double y1, con
   plwind(x0, x1, y0, y1);
   plcol0(kGridColour);
   plwidth(1.0);
-  plbox(xopt[0] == 'g' ? "g" : "", 0.0, 0, "g", 0.0, 0);
+  const bool log_x = std::string_view(xopt).find('l') != std::string_view::npos;
+  plbox(xopt[0] == 'g' ? (log_x ? "gl" : "g") : "", 0.0, 0, "g", 0.0, 0);
   plcol0(1);
-  plbox(xopt[0] == 'g' ? "bcnst" : "bc", 0.0, 0, "bcnstv", 0.0, 0);
+  plbox(xopt[0] == 'g' ? (log_x ? "bcnstl" : "bcnst") : "bc", 0.0, 0, "bcnstv", 0.0, 0);
   pllab(plot_text(labels.x).c_str(), plot_text(labels.y).c_str(), plot_text(labels.title).c_str());
 }
 
@@ -247,7 +249,67 @@ void draw_bars(const std::string& device, const std::string& path, const Labels&
   figure.finish();
 }
 
+void draw_lines(const std::string& device, const std::string& path, const Labels& labels,
+                const std::vector<LineSeries>& series, bool log_x) {
+  const auto to_x = [log_x](double x) { return log_x ? std::log10(x) : x; };
+  double x_lo = 0.0, x_hi = 1.0, y_lo = 0.0, y_hi = 1.0;
+  bool any = false;
+  for (const LineSeries& s : series) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      double lo = s.y[i], hi = s.y[i];
+      if (s.interval[i])
+        lo = std::min(lo, s.interval[i]->first), hi = std::max(hi, s.interval[i]->second);
+      const double x = to_x(s.x[i]);
+      if (!any) x_lo = x_hi = x, y_lo = lo, y_hi = hi;
+      x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
+      y_lo = std::min(y_lo, lo), y_hi = std::max(y_hi, hi);
+      any = true;
+    }
+  }
+  if (x_hi - x_lo <= 0.0) x_lo -= 0.5, x_hi += 0.5;
+  if (y_hi - y_lo <= 1e-9)
+    y_lo -= 0.5 * std::max(1e-3, std::fabs(y_lo)),
+        y_hi = y_lo + 1.0 * std::max(1e-3, std::fabs(y_hi));
+  const auto [x0, x1] = padded(x_lo, x_hi);
+  const auto [y0, y1] = padded(y_lo, y_hi);
+  Figure figure(device, path, 1.0);
+  frame(labels, x0, x1, y0, y1, log_x ? "gl" : "g");
+  std::vector<std::string> names;
+  // Series side by side around each x, so that their bars do not hide one another.
+  const double step = 0.012 * (x1 - x0);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const LineSeries& s = series[k];
+    names.push_back(s.label);
+    const double shift =
+        (static_cast<double>(k) - 0.5 * static_cast<double>(series.size() - 1)) * step;
+    std::vector<double> xs;
+    for (const double x : s.x) xs.push_back(to_x(x) + shift);
+    plcol0(series_colour(k));
+    plwidth(2.0);
+    if (xs.size() > 1) plline(static_cast<PLINT>(xs.size()), xs.data(), s.y.data());
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      if (!s.interval[i]) continue;
+      PLFLT bx[2] = {xs[i], xs[i]};
+      PLFLT by[2] = {s.interval[i]->first, s.interval[i]->second};
+      plline(2, bx, by);
+    }
+    plwidth(1.0);
+    plschr(0.0, 0.9);
+    if (!xs.empty()) {
+      plstring(static_cast<PLINT>(xs.size()), xs.data(), s.y.data(), kMarkers[k % kMarkers.size()]);
+    }
+  }
+  legend(names, false);
+  figure.finish();
+}
+
 }  // namespace
+
+void line_plot(const std::string& stem, const Labels& labels, const std::vector<LineSeries>& series,
+               bool log_x) {
+  draw_lines("svgcairo", stem + ".svg", labels, series, log_x);
+  draw_lines("pngcairo", stem + ".png", labels, series, log_x);
+}
 
 void scatter_plot(const std::string& stem, const Labels& labels,
                   const std::vector<ScatterSeries>& series) {

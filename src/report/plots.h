@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace scout::report {
@@ -29,6 +30,20 @@ struct BarData {
   /// printf format of the value printed above each bar, e.g. "%.0f".
   std::string value_format = "%.2g";
 };
+
+/// One strategy's line in a parameter plot: a mean at each x with its interval (none: no bar).
+struct LineSeries {
+  std::string label;
+  std::vector<double> x;
+  std::vector<double> y;
+  std::vector<std::optional<std::pair<double, double>>> interval;
+};
+
+/// Draws each series as markers joined by lines, with vertical interval bars, to `stem`.svg and
+/// `stem`.png (a criterion against a swept parameter). With `log_x` the x axis is logarithmic
+/// (every x must then be > 0).
+void line_plot(const std::string& stem, const Labels& labels, const std::vector<LineSeries>& series,
+               bool log_x);
 
 /// Draws a scatter plot (thesis Figs. 5.6–5.9) to `stem`.svg and `stem`.png, each written to a
 /// temporary name and renamed. Axes span [0, 1] widened to the data. Throws std::runtime_error

@@ -1,15 +1,18 @@
 #include "report/report.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <set>
+#include <tuple>
 
 #include "io/atomic_file.h"
 #include "io/error.h"
 #include "report/plots.h"
 #include "report/rank_output.h"
+#include "report/reference.h"
 #include "report/stats_csv.h"
 #include "stats/ranking.h"
 #include "stats/significance.h"
@@ -127,16 +130,24 @@ bool complete(const std::vector<stats::PairStats>& all, std::size_t environments
 
 }  // namespace
 
-std::vector<std::string> write_report(const ReportInput& input, const std::string& out_dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec || !fs::is_directory(out_dir)) {
-    throw io::InputError(out_dir, 0, "cannot create the output directory");
-  }
-  const fs::path dir(out_dir);
-  const std::vector<stats::PairStats> per_env = stats::summarise(input.runs);
-  const std::vector<stats::PairStats> combined = stats::summarise_combined(input.runs);
+namespace {
+
+/// Where a variant's sections go: heading level, file-name prefix, the files and stems so far.
+struct Sink {
+  std::filesystem::path dir;
+  std::string heading;  ///< "##" for a report of one variant, "###" under a variant's heading.
+  std::string prefix;   ///< The variant, in the figures' names ("" for one variant).
+  std::vector<std::string>& written;
+  std::set<std::string>& stems;
+};
+
+/// The sections of one variant's tests (docs/evaluation.md, "The report"): the tables per
+/// environment and combined, the figures, the ranking and the application scores.
+std::string variant_sections(const stats::Runs& runs, Sink& sink,
+                             const std::vector<stats::PairStats>& per_env,
+                             const std::vector<stats::PairStats>& combined) {
+  const std::filesystem::path& dir = sink.dir;
+  const std::string& h = sink.heading;
   std::vector<std::string> environments;
   for (const stats::PairStats& s : per_env) {
     if (std::find(environments.begin(), environments.end(), s.environment) == environments.end()) {
@@ -146,10 +157,10 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
   std::vector<std::string> strategies;
   for (const stats::PairStats& s : combined) strategies.push_back(s.strategy);
 
-  std::vector<std::string> written;
-  std::set<std::string> stems;
-  const std::size_t completeness = input.runs.column("c").value();
-  const std::size_t accuracy = input.runs.column("a").value();
+  std::vector<std::string>& written = sink.written;
+  std::set<std::string>& stems = sink.stems;
+  const std::size_t completeness = runs.column("c").value();
+  const std::size_t accuracy = runs.column("a").value();
   // environment empty: every environment pooled.
   const auto scatter = [&](const std::string& title, const std::string& name,
                            const std::string& environment) {
@@ -157,8 +168,8 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
     for (const std::string& st : strategies) {
       ScatterSeries s{st, {}, {}};
       for (const stats::RunRow& r : environment.empty()
-                                        ? stats::select_strategy(input.runs.rows, st)
-                                        : stats::select(input.runs.rows, environment, st)) {
+                                        ? stats::select_strategy(runs.rows, st)
+                                        : stats::select(runs.rows, environment, st)) {
         const std::optional<double>& c = r.values.at(completeness);
         const std::optional<double>& a = r.values.at(accuracy);
         if (!c || !a) continue;
@@ -167,7 +178,8 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
       }
       series.push_back(std::move(s));
     }
-    const std::string stem = stem_for("scatter-", name, stems);
+    const std::string stem =
+        stem_for("scatter-", sink.prefix.empty() ? name : sink.prefix + "-" + name, stems);
     scatter_plot((dir / stem).string(),
                  {title + ": completeness vs accuracy", "completeness", "accuracy"}, series);
     written.push_back(stem + ".svg");
@@ -198,54 +210,31 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
     exits.values.push_back(e_frac);
     times.values.push_back(e_mean);
   }
-  bar_chart((dir / "early-exits").string(),
+  const std::string exits_stem =
+      stem_for(sink.prefix.empty() ? "early-exits" : "early-exits-", sink.prefix, stems);
+  const std::string times_stem =
+      stem_for(sink.prefix.empty() ? "exit-times" : "exit-times-", sink.prefix, stems);
+  bar_chart((dir / exits_stem).string(),
             {"Tests that exited early (stuck)", "environment", "tests exited early (%)"}, exits);
-  written.insert(written.end(), {"early-exits.svg", "early-exits.png"});
-  bar_chart((dir / "exit-times").string(),
+  written.insert(written.end(), {exits_stem + ".svg", exits_stem + ".png"});
+  bar_chart((dir / times_stem).string(),
             {"Mean time of the early exits", "environment", "mean exit time (s)"}, times);
-  written.insert(written.end(), {"exit-times.svg", "exit-times.png"});
+  written.insert(written.end(), {times_stem + ".svg", times_stem + ".png"});
 
-  // The columns of the criteria the input has (an older database has fewer).
-  RunSchema schema;
-  for (const RunField& f : run_schema()) {
-    if (f.summary == Summary::none || input.runs.column(f.key)) schema.push_back(f);
-  }
-  write_file(dir / "stats.csv", format_stats_csv(per_env, schema));
-  write_file(dir / "stats-combined.csv", format_stats_csv(combined, schema));
-  written.insert(written.end(), {"stats.csv", "stats-combined.csv"});
-
-  std::string md = "# Scout evaluation report\n\n";
-  std::string suites;
-  for (const std::string& s : input.suites) suites += (suites.empty() ? "" : ", ") + s;
-  md += "Database `" + input.source + "`" + (suites.empty() ? "" : ", suite " + suites) + ": " +
-        std::to_string(input.runs.rows.size()) + " tests, " + std::to_string(environments.size()) +
-        " environment" + (environments.size() == 1 ? "" : "s") + ", " +
-        std::to_string(strategies.size()) + " strateg" + (strategies.size() == 1 ? "y" : "ies") +
-        ".\n\n";
-  md +=
-      "Per (environment, strategy): means with 95 % Student-t confidence intervals, sample "
-      "variances (n − 1; 0 for a single test), e_mean the mean time of the tests that exited "
-      "early (— when none did) and e_frac the fraction that did, with a 95 % Wilson interval. "
-      "The lead of the best strategy over the runner-up is tested with Welch's t-test (means, "
-      "e_mean on the exit times), the Brown–Forsythe test (variances) and Fisher's exact test "
-      "(e_frac). A test whose assumptions fail is reported as not testable: " +
-      std::string(stats::kTestRequirements) +
-      ". The numbers are also in [stats.csv](stats.csv) and "
-      "[stats-combined.csv](stats-combined.csv); `docs/statistics.md` defines them.\n\n";
+  std::string md;
   for (std::size_t i = 0; i < environments.size(); ++i) {
     const std::vector<stats::PairStats> group = of_environment(per_env, environments[i]);
-    md += "## Environment " + cell(environments[i]) + "\n\n" + stats_table(group) + "\n" +
-          leads_table(group, input.runs) + "\n![" + cell(environments[i]) +
+    md += h + " Environment " + cell(environments[i]) + "\n\n" + stats_table(group) + "\n" +
+          leads_table(group, runs) + "\n![" + cell(environments[i]) +
           ": completeness vs accuracy](" + env_stems[i] + ".png)\n\n";
   }
-  md += "## All environments combined\n\nEvery test of a strategy pooled (thesis Table 5.4).\n\n" +
-        stats_table(combined) + "\n" + leads_table(combined, input.runs) +
+  md += h +
+        " All environments combined\n\nEvery test of a strategy pooled (thesis Table 5.4).\n\n" +
+        stats_table(combined) + "\n" + leads_table(combined, runs) +
         "\n![All environments: completeness vs accuracy](" + combined_stem + ".png)\n\n";
-  md +=
-      "## Early exits\n\n![Tests that exited early](early-exits.png)\n\n"
-      "![Mean time of the early exits](exit-times.png)\n\n";
-
-  md += "## Ranking\n\n";
+  md += h + " Early exits\n\n![Tests that exited early](" + exits_stem +
+        ".png)\n\n![Mean time of the early exits](" + times_stem + ".png)\n\n";
+  md += h + " Ranking\n\n";
   if (!complete(per_env, environments.size(), strategies.size())) {
     md += "Not ranked: not every strategy was run in every environment.\n";
   } else {
@@ -284,10 +273,10 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
       }
       md += "\n";
     }
-    md +=
-        "\n## Application scores\n\nScore = rank sums · weights (criteria in the order "
-        "c_mean, c_var, a_mean, a_var, e_mean, e_frac); lower is better (thesis 5.5.2).\n\n"
-        "| application | weights |";
+    md += "\n" + h +
+          " Application scores\n\nScore = rank sums · weights (criteria in the order "
+          "c_mean, c_var, a_mean, a_var, e_mean, e_frac); lower is better (thesis 5.5.2).\n\n"
+          "| application | weights |";
     rule = "|---|---|";
     for (const std::string& st : table.strategies) {
       md += " " + cell(st) + " |";
@@ -308,8 +297,286 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
       md += " " + winners + " |\n";
     }
   }
+  return md;
+}
+
+/// Position of `name` in `order`, or order.size() for a name it lacks.
+std::size_t position(const std::vector<std::string>& order, const std::string& name) {
+  return static_cast<std::size_t>(std::find(order.begin(), order.end(), name) - order.begin());
+}
+
+/// The value of `parameter` in a variant's name ("a=1,b=2"), if it sweeps it.
+std::optional<double> swept_value(const std::string& variant, const std::string& parameter) {
+  std::size_t i = 0;
+  while (i <= variant.size()) {
+    const std::size_t comma = std::min(variant.find(',', i), variant.size());
+    const std::string part = variant.substr(i, comma - i);
+    const std::size_t eq = part.find('=');
+    if (eq != std::string::npos && part.substr(0, eq) == parameter) {
+      double v = 0.0;
+      const std::string text = part.substr(eq + 1);
+      const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (r.ec == std::errc() && r.ptr == text.data() + text.size()) return v;
+      return std::nullopt;
+    }
+    i = comma + 1;
+  }
+  return std::nullopt;
+}
+
+/// The variant's name without `parameter`'s part: the other sweeps' values it fixes.
+std::string without(const std::string& variant, const std::string& parameter) {
+  std::string out;
+  std::size_t i = 0;
+  while (i <= variant.size()) {
+    const std::size_t comma = std::min(variant.find(',', i), variant.size());
+    const std::string part = variant.substr(i, comma - i);
+    if (part.substr(0, part.find('=')) != parameter) out += (out.empty() ? "" : ",") + part;
+    i = comma + 1;
+  }
+  return out;
+}
+
+/// The swept parameters named in the variants, in order of first appearance.
+std::vector<std::string> swept_parameters(const std::vector<std::string>& variants) {
+  std::vector<std::string> out;
+  for (const std::string& v : variants) {
+    std::size_t i = 0;
+    while (i < v.size()) {
+      const std::size_t comma = std::min(v.find(',', i), v.size());
+      const std::string name = v.substr(i, v.find('=', i) - i);
+      if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+      i = comma + 1;
+    }
+  }
+  return out;
+}
+
+/// The sweep figures: per swept parameter (and values of the other sweeps), each criterion's
+/// combined mean with its 95 % interval against the parameter's values, per strategy.
+std::string sweep_sections(const std::vector<std::string>& variants,
+                           const std::vector<std::vector<stats::PairStats>>& combined, Sink& sink) {
+  struct Plotted {
+    const char* key;
+    const char* label;
+  };
+  const Plotted criteria[] = {{"c_mean", "completeness (mean)"},
+                              {"a_mean", "accuracy (mean)"},
+                              {"e_frac", "fraction of tests that exited early"},
+                              {"e_mean", "mean exit time of the early exits (s)"}};
+  std::string md =
+      "## Sweeps\n\nEach criterion of all environments combined against a swept parameter, per "
+      "strategy: the mean with its 95 % interval (Student-t for means, Wilson for e_frac). "
+      "Variants share their tests' seeds (common random numbers).\n\n";
+  for (const std::string& parameter : swept_parameters(variants)) {
+    std::vector<std::string> others;
+    for (const std::string& v : variants) {
+      if (!swept_value(v, parameter)) continue;
+      const std::string o = without(v, parameter);
+      if (std::find(others.begin(), others.end(), o) == others.end()) others.push_back(o);
+    }
+    for (const std::string& other : others) {
+      md += "### " + cell(parameter) + (other.empty() ? "" : " at " + cell(other)) + "\n\n";
+      // The variants of this line, by the parameter's value.
+      std::vector<std::pair<double, std::size_t>> points;
+      for (std::size_t k = 0; k < variants.size(); ++k) {
+        const std::optional<double> x = swept_value(variants[k], parameter);
+        if (x && without(variants[k], parameter) == other) points.emplace_back(*x, k);
+      }
+      std::sort(points.begin(), points.end());
+      bool log_x = !points.empty() && points.front().first > 0.0 &&
+                   points.back().first >= 10.0 * points.front().first;
+      for (const Plotted& c : criteria) {
+        std::vector<LineSeries> lines;
+        for (const stats::PairStats& first : combined[points.front().second]) {
+          LineSeries line{first.strategy, {}, {}, {}};
+          for (const auto& [x, k] : points) {
+            for (const stats::PairStats& s : combined[k]) {
+              if (s.strategy != first.strategy) continue;
+              std::optional<double> y;
+              std::optional<stats::Interval> ci;
+              const std::string key = c.key;
+              if (key == "c_mean") y = s.c_mean, ci = s.c_ci;
+              if (key == "a_mean") y = s.a_mean, ci = s.a_ci;
+              if (key == "e_frac") y = s.e_frac, ci = s.e_frac_ci;
+              if (key == "e_mean") y = s.e_mean, ci = s.e_ci;
+              if (!y) continue;
+              line.x.push_back(x);
+              line.y.push_back(*y);
+              line.interval.push_back(ci ? std::optional(std::pair(ci->low, ci->high))
+                                         : std::nullopt);
+            }
+          }
+          lines.push_back(std::move(line));
+        }
+        const std::string stem = stem_for(
+            "sweep-", parameter + (other.empty() ? "" : "-" + other) + "-" + c.key, sink.stems);
+        line_plot((sink.dir / stem).string(),
+                  {std::string(c.key) + " against " + parameter +
+                       (other.empty() ? "" : " (" + other + ")"),
+                   parameter + (log_x ? " (log scale)" : ""), c.label},
+                  lines, log_x);
+        sink.written.insert(sink.written.end(), {stem + ".svg", stem + ".png"});
+        md += "![" + std::string(c.key) + " against " + cell(parameter) + "](" + stem + ".png)\n";
+      }
+      md += "\n";
+    }
+  }
+  return md;
+}
+
+/// Removes the figures a report writes (scatter-*, sweep-*, early-exits*, exit-times*) that
+/// this one did not write: a reused folder keeps no figure of an environment no longer present.
+void remove_stale_figures(const std::filesystem::path& dir,
+                          const std::vector<std::string>& written) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const std::string ext = e.path().extension().string();
+    if (ext != ".svg" && ext != ".png") continue;
+    const bool ours = name.rfind("scatter-", 0) == 0 || name.rfind("sweep-", 0) == 0 ||
+                      name.rfind("early-exits", 0) == 0 || name.rfind("exit-times", 0) == 0;
+    if (!ours || !e.is_regular_file(ec)) continue;
+    if (std::find(written.begin(), written.end(), name) == written.end()) stale.push_back(e.path());
+  }
+  for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
+}  // namespace
+
+std::vector<std::string> write_report(const ReportInput& input, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir)) {
+    throw io::InputError(out_dir, 0, "cannot create the output directory");
+  }
+  const fs::path dir(out_dir);
+
+  // Suite order (docs/evaluation.md, "The report"): variants, environments and strategies as the
+  // suite lists them; names the order lacks follow, in their order in the database.
+  stats::Runs runs = input.runs;
+  const auto appearance = [&](auto member) {
+    std::vector<std::string> seen;
+    for (const stats::RunRow& r : runs.rows) {
+      if (std::find(seen.begin(), seen.end(), r.*member) == seen.end()) seen.push_back(r.*member);
+    }
+    return seen;
+  };
+  const auto ordered = [&](const std::vector<std::string>& order, auto member) {
+    std::vector<std::string> out;
+    for (const std::string& n : order) {
+      const std::vector<std::string> seen = appearance(member);
+      if (std::find(seen.begin(), seen.end(), n) != seen.end()) out.push_back(n);
+    }
+    for (const std::string& n : appearance(member)) {
+      if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+    }
+    return out;
+  };
+  const std::vector<std::string> variants = ordered(input.order.variants, &stats::RunRow::variant);
+  const std::vector<std::string> environments =
+      ordered(input.order.environments, &stats::RunRow::environment);
+  const std::vector<std::string> strategies =
+      ordered(input.order.strategies, &stats::RunRow::strategy);
+  std::stable_sort(
+      runs.rows.begin(), runs.rows.end(), [&](const stats::RunRow& a, const stats::RunRow& b) {
+        const auto key = [&](const stats::RunRow& r) {
+          return std::tuple(position(variants, r.variant), position(environments, r.environment),
+                            position(strategies, r.strategy), r.test);
+        };
+        return key(a) < key(b);
+      });
+
+  std::vector<std::string> written;
+  std::set<std::string> stems;
+  std::vector<stats::PairStats> all_per_env;
+  std::vector<stats::PairStats> all_combined;
+  std::vector<std::vector<stats::PairStats>> combined_of;  // per variant
+  std::vector<ReferenceRow> reference_rows;
+  std::string sections;
+  for (const std::string& variant : variants) {
+    stats::Runs subset{runs.columns, {}};
+    for (const stats::RunRow& r : runs.rows) {
+      if (r.variant == variant) subset.rows.push_back(r);
+    }
+    const std::vector<stats::PairStats> per_env = stats::summarise(subset);
+    const std::vector<stats::PairStats> combined = stats::summarise_combined(subset);
+    const bool one = variants.size() == 1;
+    Sink sink{dir, one ? "##" : "###", one ? "" : variant, written, stems};
+    if (!one) sections += "## Variant " + cell(variant) + "\n\n";
+    sections += variant_sections(subset, sink, per_env, combined);
+    all_per_env.insert(all_per_env.end(), per_env.begin(), per_env.end());
+    all_combined.insert(all_combined.end(), combined.begin(), combined.end());
+    combined_of.push_back(combined);
+    if (input.reference) {
+      const std::vector<ReferenceRow> rows =
+          compare_with_reference(*input.reference, per_env, variant);
+      reference_rows.insert(reference_rows.end(), rows.begin(), rows.end());
+    }
+  }
+  if (variants.size() > 1) {
+    Sink sink{dir, "###", "", written, stems};
+    sections += sweep_sections(variants, combined_of, sink);
+  }
+
+  // The columns of the criteria the input has (an older database has fewer).
+  RunSchema schema;
+  for (const RunField& f : run_schema()) {
+    if (f.summary == Summary::none || runs.column(f.key)) schema.push_back(f);
+  }
+  write_file(dir / "stats.csv", format_stats_csv(all_per_env, schema));
+  write_file(dir / "stats-combined.csv", format_stats_csv(all_combined, schema));
+  written.insert(written.end(), {"stats.csv", "stats-combined.csv"});
+
+  std::string md = "# Scout evaluation report\n\n";
+  std::string suites;
+  for (const std::string& s : input.suites) suites += (suites.empty() ? "" : ", ") + s;
+  md += "Database `" + input.source + "`" + (suites.empty() ? "" : ", suite " + suites) + ": " +
+        std::to_string(runs.rows.size()) + " tests, " +
+        (variants.size() > 1 ? std::to_string(variants.size()) + " variants, " : "") +
+        std::to_string(environments.size()) + " environment" +
+        (environments.size() == 1 ? "" : "s") + ", " + std::to_string(strategies.size()) +
+        " strateg" + (strategies.size() == 1 ? "y" : "ies") + ".\n\n";
+  md +=
+      "Per (environment, strategy): means with 95 % Student-t confidence intervals, sample "
+      "variances (n − 1; 0 for a single test), e_mean the mean time of the tests that exited "
+      "early (— when none did) and e_frac the fraction that did, with a 95 % Wilson interval. "
+      "The lead of the best strategy over the runner-up is tested with Welch's t-test (means, "
+      "e_mean on the exit times), the Brown–Forsythe test (variances) and Fisher's exact test "
+      "(e_frac). A test whose assumptions fail is reported as not testable: " +
+      std::string(stats::kTestRequirements) +
+      ". The numbers are also in [stats.csv](stats.csv) and "
+      "[stats-combined.csv](stats-combined.csv); `docs/statistics.md` defines them.\n\n";
+  md += sections;
+  if (input.reference) {
+    write_file(dir / "reference.csv", format_reference_csv(reference_rows));
+    written.push_back("reference.csv");
+    md +=
+        "## Against the reference\n\nThe orderings of the strategies (best first, `=` for a "
+        "tie) in `" +
+        input.reference_source +
+        "` and here, per environment and combined (both pooled over the environments both "
+        "have), with Kendall's τ-b between them (1: the same order, −1: reversed; — when "
+        "either ties every strategy) and whether the same strategies are best. Also in "
+        "[reference.csv](reference.csv).\n\n"
+        "| variant | environment | criterion | reference | ours | τ-b | same best |\n"
+        "|---|---|---|---|---|---:|---|\n";
+    for (const ReferenceRow& r : reference_rows) {
+      md += "| " + (r.variant.empty() ? "—" : cell(r.variant)) + " | " + cell(r.environment) +
+            " | " + r.criterion + " | " + cell(r.reference_order) + " | " + cell(r.our_order) +
+            " | " + (r.kendall_tau ? fixed(*r.kendall_tau, 3) : std::string("—")) + " | " +
+            (r.same_best ? "yes" : "**no**") + " |\n";
+    }
+    md += "\n";
+  } else {
+    std::filesystem::remove(dir / "reference.csv", ec);
+  }
   write_file(dir / "report.md", md);
   written.push_back("report.md");
+  remove_stale_figures(dir, written);
   return written;
 }
 

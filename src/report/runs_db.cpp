@@ -1,5 +1,11 @@
 #include "report/runs_db.h"
 
+#include <algorithm>
+#include <charconv>
+#include <optional>
+
+#include "core/sim/parameters.h"
+#include "io/suite.h"
 #include "results/database.h"
 
 namespace scout::report {
@@ -39,7 +45,7 @@ stats::Runs stats_input(const std::vector<RunRecord>& records, const RunSchema& 
   }
   runs.rows.reserve(records.size());
   for (const RunRecord& r : records) {
-    stats::RunRow row{r.environment, r.strategy, static_cast<int>(r.test), {}};
+    stats::RunRow row{r.environment, r.strategy, static_cast<int>(r.test), {}, r.variant};
     row.values.reserve(fields.size());
     for (const RunField* f : fields) row.values.push_back(number_of(f->get(r)));
     runs.rows.push_back(std::move(row));
@@ -54,11 +60,57 @@ stats::Runs read_runs(const std::string& path, const RunSchema& schema) {
     fields.push_back(f.name);
     if (!f.present_iff.empty()) fields.push_back(f.present_iff);
   }
+  fields.push_back("variant");
   results::ResultsDb db(path, results::ResultsDb::Mode::read_only, schema);
   const std::vector<RunRecord> records = db.rows(fields);
   if (records.empty()) throw io::InputError(path, 0, "the runs table has no rows");
   // A database of an older version has only its version's criteria (docs/evaluation.md).
   return stats_input(records, schema_up_to(schema, db.version()));
+}
+
+SuiteOrder read_suite_order(const std::string& path) {
+  results::ResultsDb db(path, results::ResultsDb::Mode::read_only);
+  const results::Meta meta = db.meta();
+  SuiteOrder order;
+  const auto text = meta.find("configuration_text");
+  if (text == meta.end()) return order;
+  // Lines "environment=NAME", "strategy=NAME", "sweep=PARAMETER" then " value=V" per value
+  // (eval/batch.cpp, configuration_text).
+  io::Suite sweeps;
+  bool in_sweep = false;
+  std::size_t i = 0;
+  const std::string& t = text->second;
+  while (i < t.size()) {
+    const std::size_t end = std::min(t.find('\n', i), t.size());
+    const std::string line = t.substr(i, end - i);
+    i = end + 1;
+    const auto after = [&](const char* key) -> std::optional<std::string> {
+      const std::string k = key;
+      if (line.rfind(k, 0) != 0) return std::nullopt;
+      return line.substr(k.size());
+    };
+    if (const auto e = after("environment=")) {
+      order.environments.push_back(*e);
+      in_sweep = false;
+    } else if (const auto s = after("strategy=")) {
+      order.strategies.push_back(*s);
+      in_sweep = false;
+    } else if (const auto p = after("sweep=")) {
+      const Parameter* parameter = find_parameter(*p);
+      in_sweep = parameter != nullptr;
+      if (in_sweep) sweeps.sweeps.push_back({parameter, {}});
+    } else if (const auto v = after(" value="); v && in_sweep) {
+      double x = 0.0;
+      const auto r = std::from_chars(v->data(), v->data() + v->size(), x);
+      if (r.ec == std::errc()) sweeps.sweeps.back().values.push_back(x);
+    } else if (line.empty() || line[0] != ' ') {
+      in_sweep = false;
+    }
+  }
+  if (!sweeps.sweeps.empty()) {
+    for (const io::Variant& v : sweeps.variants()) order.variants.push_back(v.name);
+  }
+  return order;
 }
 
 std::vector<std::string> read_suites(const std::string& path) {

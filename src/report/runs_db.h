@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/sim/run_record.h"
+#include "report/report.h"
 #include "stats/summary.h"
 
 namespace scout::report {
@@ -21,6 +22,11 @@ stats::Runs stats_input(const std::vector<RunRecord>& records,
 /// early_exit not 0/1, exit_time NULL for an early exit or set for a complete one, a negative
 /// or non-finite exit time).
 stats::Runs read_runs(const std::string& path, const RunSchema& schema = run_schema());
+
+/// The order of the suite whose results `path` holds, from the configuration text of its meta
+/// table (docs/evaluation.md, "The report"): its environments, strategies and the variants of
+/// its sweeps. Empty lists for a database without that text.
+SuiteOrder read_suite_order(const std::string& path);
 
 /// The distinct suite names of the `runs` table, sorted.
 std::vector<std::string> read_suites(const std::string& path);

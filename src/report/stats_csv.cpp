@@ -7,6 +7,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "io/error.h"
 
@@ -107,7 +108,7 @@ std::string optional_number(const std::optional<double>& v) {
 }  // namespace
 
 std::string stats_header(const RunSchema& schema) {
-  std::string out = "environment,strategy,n";
+  std::string out = "environment,variant,strategy,n";
   for (const RunField* f : summarised(schema)) {
     for (const std::string& c : columns_of(*f)) out += "," + c;
   }
@@ -118,7 +119,8 @@ std::string format_stats_csv(const std::vector<stats::PairStats>& stats, const R
   const std::vector<const RunField*> fields = summarised(schema);
   std::string out = stats_header(schema) + "\n";
   for (const stats::PairStats& s : stats) {
-    out += field(s.environment) + "," + field(s.strategy) + "," + std::to_string(s.n);
+    out += field(s.environment) + "," + field(s.variant) + "," + field(s.strategy) + "," +
+           std::to_string(s.n);
     for (const RunField* f : fields) {
       const stats::FieldStats* fs = s.field(f->key);
       const stats::FieldStats none;
@@ -160,42 +162,55 @@ std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std
   long n = 0;
   bool seen_header = false;
   std::vector<stats::PairStats> out;
-  std::set<std::pair<std::string, std::string>> seen;
+  std::set<std::tuple<std::string, std::string, std::string>> seen;
+  bool has_variant = true;  // a table before sweeps has no variant column
   while (std::getline(in, line)) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     if (!seen_header) {
+      const std::string old_prefix = "environment,strategy,n";
       for (int version = schema_version(schema); version >= 1 && !seen_header; --version) {
         RunSchema upto;
         for (const RunField& f : schema) {
           if (f.since <= version) upto.push_back(f);
         }
-        if (line != stats_header(upto)) continue;
+        const std::string want = stats_header(upto);
+        const std::string old = old_prefix + want.substr(want.find(",n") + 2);
+        if (line != want && line != old) continue;
+        has_variant = line == want;
         std::erase_if(fields, [&](const RunField* f) { return f->since > version; });
         seen_header = true;
       }
       if (!seen_header) {
         throw io::InputError(path, n, "expected the header \"" + header + "\"");
       }
-      width = 3;
+      width = has_variant ? 4 : 3;
       for (const RunField* f : fields) width += columns_of(*f).size();
       continue;
     }
-    const std::vector<std::string> f = split(line, path, n);
+    std::vector<std::string> f = split(line, path, n);
     if (f.size() != width) {
       throw io::InputError(
           path, n,
           "expected " + std::to_string(width) + " fields, found " + std::to_string(f.size()));
     }
+    std::string variant;
+    if (has_variant) {
+      variant = f[1];
+      f.erase(f.begin() + 1);
+    }
     stats::PairStats s;
     s.environment = f[0];
     s.strategy = f[1];
+    s.variant = variant;
     if (s.environment.empty() || s.strategy.empty()) {
       throw io::InputError(path, n, "empty environment or strategy");
     }
-    if (!seen.insert({s.environment, s.strategy}).second) {
-      throw io::InputError(path, n, "a second row for (" + s.environment + ", " + s.strategy + ")");
+    if (!seen.insert({s.variant, s.environment, s.strategy}).second) {
+      throw io::InputError(path, n,
+                           "a second row for (" + (s.variant.empty() ? "" : s.variant + ", ") +
+                               s.environment + ", " + s.strategy + ")");
     }
     {
       int count = 0;
@@ -260,10 +275,14 @@ std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std
     throw io::InputError(path, 1, "empty file: expected the statistics header");
   }
   if (out.empty()) throw io::InputError(path, n, "no statistics rows after the header");
-  // Complete: every environment has a row for every strategy.
+  // Complete: every variant and environment has a row for every strategy.
+  std::vector<std::string> variants;
   std::vector<std::string> environments;
   std::vector<std::string> strategies;
   for (const stats::PairStats& s : out) {
+    if (std::find(variants.begin(), variants.end(), s.variant) == variants.end()) {
+      variants.push_back(s.variant);
+    }
     if (std::find(environments.begin(), environments.end(), s.environment) == environments.end()) {
       environments.push_back(s.environment);
     }
@@ -271,11 +290,14 @@ std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std
       strategies.push_back(s.strategy);
     }
   }
-  for (const std::string& e : environments) {
-    for (const std::string& st : strategies) {
-      if (!seen.count({e, st})) {
-        throw io::InputError(
-            path, 0, "incomplete table: environment " + e + " has no row for strategy " + st);
+  for (const std::string& v : variants) {
+    for (const std::string& e : environments) {
+      for (const std::string& st : strategies) {
+        if (!seen.count({v, e, st})) {
+          throw io::InputError(path, 0,
+                               "incomplete table: " + (v.empty() ? "" : "variant " + v + ", ") +
+                                   "environment " + e + " has no row for strategy " + st);
+        }
       }
     }
   }

@@ -17,13 +17,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The tables beside `runs`: meta, and (since version 2) each test's per-second series.
+// The tables beside `runs`: meta, and (since version 2) each test's per-second series, keyed by
+// the variant too since version 3.
 constexpr const char* kMetaDdl = R"sql(
 CREATE TABLE IF NOT EXISTS meta (
   key TEXT PRIMARY KEY NOT NULL,
   value TEXT NOT NULL
 );
-CREATE TABLE IF NOT EXISTS series (
+)sql";
+
+/// The `series` table under the name `table`.
+std::string series_ddl(const std::string& table) {
+  return "CREATE TABLE IF NOT EXISTS " + table + R"sql( (
+  variant TEXT NOT NULL DEFAULT '',
   environment TEXT NOT NULL,
   strategy TEXT NOT NULL,
   test INTEGER NOT NULL,
@@ -31,9 +37,13 @@ CREATE TABLE IF NOT EXISTS series (
   completeness REAL NOT NULL,
   accuracy REAL NOT NULL,
   coverage REAL NOT NULL,
-  PRIMARY KEY (environment, strategy, test, time)
+  PRIMARY KEY (variant, environment, strategy, test, time)
 ) WITHOUT ROWID;
 )sql";
+}
+
+/// The version that made the variant part of the key of `runs` and `series`.
+constexpr int kVariantVersion = 3;
 
 [[noreturn]] void fail(sqlite3* db, const std::string& file, const std::string& doing) {
   throw DbError(file, doing + ": " + (db != nullptr ? sqlite3_errmsg(db) : "out of memory"));
@@ -53,8 +63,10 @@ const char* sql_type(FieldType t) {
   return "INTEGER";
 }
 
-/// A column's definition: name, type, NOT NULL unless nullable, booleans checked.
+/// A column's definition: name, type, NOT NULL unless nullable, booleans checked. The variant
+/// is part of the key: never NULL, '' in rows written before it existed.
 std::string column_definition(const RunField& f, bool added_later) {
+  if (f.name == "variant") return "variant TEXT NOT NULL DEFAULT ''";
   std::string s = f.name + " " + sql_type(f.type);
   // A column added to existing rows must accept NULL for them.
   if (!f.nullable && !added_later && f.since <= 1) s += " NOT NULL";
@@ -141,10 +153,33 @@ FieldValue read_value(const Statement& s, int c, const RunField& f, const std::s
 
 }  // namespace
 
-std::string runs_ddl(const RunSchema& schema) {
-  std::string s = "CREATE TABLE IF NOT EXISTS runs (\n";
+namespace {
+
+/// The `runs` table of `schema` under the name `table`.
+std::string runs_ddl_named(const RunSchema& schema, const std::string& table) {
+  std::string s = "CREATE TABLE IF NOT EXISTS " + table + " (\n";
   for (const RunField& f : schema) s += "  " + column_definition(f, false) + ",\n";
-  return s + "  PRIMARY KEY (environment, strategy, test)\n);\n";
+  const bool variant = find_field(schema, "variant") != nullptr;
+  return s + "  PRIMARY KEY (" + (variant ? "variant, " : "") +
+         "environment, strategy, test)\n);\n";
+}
+
+/// Whether `table` (possibly "input.runs") has a column `column`.
+bool has_column(sqlite3* db, const std::string& file, const std::string& schema_name,
+                const std::string& table, const std::string& column) {
+  const std::string sql = "SELECT count(*) FROM pragma_table_info(?1, ?2) WHERE name = ?3";
+  Statement s(db, file, sql.c_str());
+  s.bind(1, table);
+  s.bind(2, schema_name);
+  s.bind(3, column);
+  s.step();
+  return s.int64(0) > 0;
+}
+
+}  // namespace
+
+std::string runs_ddl(const RunSchema& schema) {
+  return runs_ddl_named(schema, "runs");
 }
 
 std::string schema_markdown(const RunSchema& schema) {
@@ -276,6 +311,7 @@ ResultsDb::ResultsDb(std::string path, Mode mode, const RunSchema& schema)
         exec("BEGIN IMMEDIATE");
         try {
           exec(kMetaDdl);
+          exec(series_ddl("series").c_str());
           exec(runs_ddl(schema).c_str());
           exec(("PRAGMA user_version = " + std::to_string(known)).c_str());
           exec("COMMIT");
@@ -323,12 +359,38 @@ void ResultsDb::migrate(int from) {
       // Each version adds the schema's fields of that version (docs/evaluation.md, "Versions").
       for (int v = from + 1; v <= to; ++v) {
         for (const RunField& f : schema_) {
-          if (f.since != v) continue;
+          if (f.since != v || f.name == "variant") continue;
           if (std::find(columns_.begin(), columns_.end(), f.name) != columns_.end()) continue;
           exec(("ALTER TABLE runs ADD COLUMN " + column_definition(f, true)).c_str());
         }
       }
       exec(kMetaDdl);
+      // The variant joins the primary keys: SQLite cannot alter a key, so `runs` and `series`
+      // are copied into tables of the new shape, every old row getting the variant ''.
+      if (to >= kVariantVersion && !has_column(db_, path_, "main", "runs", "variant")) {
+        read_columns();
+        std::vector<std::string> kept;
+        for (const RunField& f : schema_) {
+          if (std::find(columns_.begin(), columns_.end(), f.name) != columns_.end()) {
+            kept.push_back(f.name);
+          }
+        }
+        const std::string names = join_names(kept);
+        exec(runs_ddl_named(schema_, "runs_migrated").c_str());
+        exec(("INSERT INTO runs_migrated (" + names + ") SELECT " + names + " FROM runs").c_str());
+        exec("DROP TABLE runs");
+        exec("ALTER TABLE runs_migrated RENAME TO runs");
+      }
+      exec(series_ddl("series").c_str());
+      if (!has_column(db_, path_, "main", "series", "variant")) {
+        const char* names = "environment, strategy, test, time, completeness, accuracy, coverage";
+        exec(series_ddl("series_migrated").c_str());
+        exec((std::string("INSERT INTO series_migrated (") + names + ") SELECT " + names +
+              " FROM series")
+                 .c_str());
+        exec("DROP TABLE series");
+        exec("ALTER TABLE series_migrated RENAME TO series");
+      }
       exec(("PRAGMA user_version = " + std::to_string(to)).c_str());
       exec("COMMIT");
     } catch (...) {
@@ -405,7 +467,7 @@ void ResultsDb::insert(const std::vector<RunRecord>& rows) {
     }
     Statement series(db_, path_,
                      "INSERT INTO series (environment, strategy, test, time, completeness, "
-                     "accuracy, coverage) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+                     "accuracy, coverage, variant) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
     for (const RunRecord& r : rows) {
       for (const MapSample& m : r.series) {
         series.bind(1, r.environment);
@@ -415,6 +477,7 @@ void ResultsDb::insert(const std::vector<RunRecord>& rows) {
         series.bind(5, m.completeness);
         series.bind(6, m.accuracy);
         series.bind(7, m.coverage);
+        series.bind(8, r.variant);
         series.step();
         series.reset();
       }
@@ -434,16 +497,22 @@ std::vector<SeriesRow> ResultsDb::series() {
     has.step();
     if (has.int64(0) == 0) return out;
   }
-  Statement s(db_, path_,
-              "SELECT environment, strategy, test, time, completeness, accuracy, coverage FROM "
-              "series ORDER BY environment, strategy, test, time");
+  // A database before version 3 has no variant: its rows are of the variant ''.
+  const bool variant = has_column(db_, path_, "main", "series", "variant");
+  const std::string sql =
+      std::string("SELECT environment, strategy, test, time, completeness, accuracy, coverage, ") +
+      (variant ? "variant" : "''") + " FROM series ORDER BY " + (variant ? "variant, " : "") +
+      "environment, strategy, test, time";
+  Statement s(db_, path_, sql.c_str());
   while (s.step()) {
-    SeriesRow r{s.text(0), s.text(1), s.int64(2), {s.real(3), s.real(4), s.real(5), s.real(6)}};
+    SeriesRow r{
+        s.text(0), s.text(1), s.int64(2), {s.real(3), s.real(4), s.real(5), s.real(6)}, s.text(7)};
     const MapSample& m = r.sample;
     const auto fraction = [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; };
     if (!std::isfinite(m.time) || m.time < 0.0 || !fraction(m.completeness) ||
         !fraction(m.accuracy) || !fraction(m.coverage)) {
-      throw DbError(path_, "series row (" + r.environment + ", " + r.strategy + ", test " +
+      throw DbError(path_, "series row (" + (r.variant.empty() ? "" : r.variant + ", ") +
+                               r.environment + ", " + r.strategy + ", test " +
                                std::to_string(r.test) +
                                "): time must be a non-negative number and completeness, "
                                "accuracy and coverage numbers in [0, 1]");
@@ -473,7 +542,9 @@ std::vector<RunRecord> ResultsDb::rows(const std::vector<std::string>& fields) {
     select += std::string(select.empty() ? "" : ", ") +
               (present || f->since <= 1 ? f->name : "NULL AS " + f->name);
   }
-  const std::string sql = "SELECT " + select + " FROM runs ORDER BY environment, strategy, test";
+  const bool variant = std::find(columns_.begin(), columns_.end(), "variant") != columns_.end();
+  const std::string sql = "SELECT " + select + " FROM runs ORDER BY " +
+                          (variant ? "variant, " : "") + "environment, strategy, test";
   Statement s(db_, path_, sql.c_str());
   std::vector<RunRecord> out;
   std::vector<FieldValue> values(read.size());
@@ -596,12 +667,20 @@ std::int64_t merge_databases(const std::string& output, const std::vector<std::s
         }
         out.exec("BEGIN IMMEDIATE");
         {
-          Statement dup(out.handle(), in,
-                        "SELECT i.environment, i.strategy, i.test FROM input.runs i JOIN "
-                        "main.runs m USING (environment, strategy, test) LIMIT 1");
+          // An input before version 3 holds rows of the variant ''.
+          const bool variant = has_column(out.handle(), in, "input", "runs", "variant");
+          const std::string dup_sql =
+              std::string(
+                  "SELECT i.environment, i.strategy, i.test, m.variant FROM input.runs i "
+                  "JOIN main.runs m ON m.environment = i.environment AND m.strategy = "
+                  "i.strategy AND m.test = i.test AND m.variant = ") +
+              (variant ? "i.variant" : "''") + " LIMIT 1";
+          Statement dup(out.handle(), in, dup_sql.c_str());
           if (dup.step()) {
-            throw DbError(in, "duplicate row (environment " + dup.text(0) + ", strategy " +
-                                  dup.text(1) + ", test " + std::to_string(dup.int64(2)) +
+            const std::string v = dup.text(3);
+            throw DbError(in, "duplicate row (" + (v.empty() ? "" : "variant " + v + ", ") +
+                                  "environment " + dup.text(0) + ", strategy " + dup.text(1) +
+                                  ", test " + std::to_string(dup.int64(2)) +
                                   ") already in an earlier input");
           }
           const std::string columns = join_names(copied[k]);
@@ -615,9 +694,14 @@ std::int64_t merge_databases(const std::string& output, const std::vector<std::s
                         "name = 'series'");
           has.step();
           if (has.int64(0) == 1) {
-            Statement series(out.handle(), in,
-                             "INSERT INTO main.series SELECT environment, strategy, test, time, "
-                             "completeness, accuracy, coverage FROM input.series");
+            const std::string names =
+                std::string(has_column(out.handle(), in, "input", "series", "variant") ? "variant, "
+                                                                                       : "") +
+                "environment, strategy, test, time, completeness, "
+                "accuracy, coverage";
+            const std::string copy_series =
+                "INSERT INTO main.series (" + names + ") SELECT " + names + " FROM input.series";
+            Statement series(out.handle(), in, copy_series.c_str());
             series.step();
           }
         }

@@ -13,9 +13,10 @@ struct sqlite3;
 struct sqlite3_stmt;
 
 // The results database (docs/evaluation.md, "The results database"): table `runs`, one row per
-// test with the columns of the run schema, primary key (environment, strategy, test); table `meta`
-// (key, value) recording what defines the configuration; the schema version in PRAGMA
-// user_version. The only code that talks to SQLite.
+// test with the columns of the run schema, primary key (variant, environment, strategy, test)
+// since version 3 (before it, without the variant); table `meta` (key, value) recording what
+// defines the configuration; the schema version in PRAGMA user_version. The only code that
+// talks to SQLite.
 
 namespace scout::results {
 
@@ -69,6 +70,7 @@ struct SeriesRow {
   std::string strategy;
   std::int64_t test = 0;
   MapSample sample;
+  std::string variant;  ///< "" without sweeps (and in a database before version 3).
 };
 
 /// One connection to a results database. Not thread-safe: each thread opens its own.
@@ -98,13 +100,13 @@ class ResultsDb {
   void set_meta(const Meta& meta);
   /// Inserts `rows` in one transaction; a row already present is an error (DbError).
   void insert(const std::vector<RunRecord>& rows);
-  /// Every row, ordered by (environment, strategy, test), with the schema's fields (or only
-  /// `fields` and the identity when given). Checks each value read against the schema (numbers
+  /// Every row, ordered by (variant, environment, strategy, test), with the schema's fields (or
+  /// only `fields` and the identity when given). Checks each value read against the schema (numbers
   /// of the right type, bounds, booleans 0 or 1, a field NULL exactly when its present_iff flag
   /// is 0) and throws DbError "runs row (ENV, STRATEGY, test N): what is wrong" otherwise.
   std::vector<RunRecord> rows(const std::vector<std::string>& fields = {});
-  /// Every row of the `series` table, ordered by (environment, strategy, test, time), checked
-  /// (times non-negative, fractions in [0, 1]); none for a database before version 2.
+  /// Every row of the `series` table, ordered by (variant, environment, strategy, test, time),
+  /// checked (times non-negative, fractions in [0, 1]); none for a database before version 2.
   std::vector<SeriesRow> series();
   /// The distinct non-NULL suite names of `runs`, sorted.
   std::vector<std::string> suites();

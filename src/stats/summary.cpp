@@ -56,6 +56,7 @@ PairStats pair_stats(const std::string& environment, const std::string& strategy
   s.environment = environment;
   s.strategy = strategy;
   s.n = static_cast<int>(rows.size());
+  s.variant = rows.front().variant;
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (columns[i].summary != Summary::none) s.fields.push_back(field_stats(columns[i], i, rows));
   }

@@ -30,6 +30,7 @@ struct RunRow {
   std::string strategy;
   int test = 0;
   std::vector<std::optional<double>> values;
+  std::string variant;  ///< The sweep's variant ("" without sweeps); summarise one at a time.
 };
 
 /// The statistics' input: columns and one row per test.
@@ -82,6 +83,7 @@ struct PairStats {
   std::vector<FieldStats> fields;
   /// The summary of the column keyed `key`, or nullptr.
   const FieldStats* field(const std::string& key) const;
+  std::string variant;  ///< The sweep's variant of the tests ("" without sweeps).
 };
 
 /// Sets the thesis's criteria of `s` (c_mean … e_frac, the CIs, early_exits) from its fields

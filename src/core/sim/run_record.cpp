@@ -149,6 +149,10 @@ RunSchema make_schema() {
                               "recall of the grid's obstacle claims"),
                        0.0, 1.0),
                2),
+      // Sweeps (docs/evaluation.md, "Sweeps"), version 3: part of the key.
+      added_in(no_json(member("variant", text, "", &RunRecord::variant,
+                              "the sweep's variant, name=value,…; empty without sweeps")),
+               3),
   };
 }
 

@@ -49,6 +49,7 @@ struct MapSample {
 /// One test's record: which test it was, its metrics, and how long it took.
 struct RunRecord : RunMetrics {
   std::string suite;
+  std::string variant;  ///< The sweep combination, "name=value,…"; "" without sweeps.
   std::string environment;
   std::string strategy;
   std::int64_t test = 0;
