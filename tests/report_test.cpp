@@ -112,7 +112,7 @@ std::map<std::pair<std::string, std::string>, CsvStats> parse_csv(const std::str
   std::istringstream in(text);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac");
+  EXPECT_EQ(line, "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac");
   std::map<std::pair<std::string, std::string>, CsvStats> out;
   while (std::getline(in, line)) {
     std::vector<std::string> f;
@@ -120,6 +120,9 @@ std::map<std::pair<std::string, std::string>, CsvStats> parse_csv(const std::str
     std::string item;
     while (std::getline(ls, item, ',')) f.push_back(item);
     if (line.back() == ',') f.push_back("");
+    // No sweep: the variant is empty.
+    EXPECT_EQ(f.size() > 1 ? f[1] : "?", "") << line;
+    if (f.size() > 1) f.erase(f.begin() + 1);
     EXPECT_EQ(f.size(), 9u) << line;
     if (f.size() != 9) continue;
     CsvStats s{std::stoi(f[2]), std::stod(f[3]), std::stod(f[4]), std::stod(f[5]),
@@ -330,9 +333,136 @@ TEST(Report, OneStrategyOneTest) {
   const auto o = run_scout({"report", dir.file("one.db"), "--out", dir.file("out")});
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_EQ(testing::read_file(dir.file("out/stats.csv")),
-            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac\n"
-            "e,x,1,0.25,0,0.75,0,33.5,1\n");
+            "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac\n"
+            "e,,x,1,0.25,0,0.75,0,33.5,1\n");
   EXPECT_TRUE(is_png(testing::read_file(dir.file("out/exit-times.png"))));
+}
+
+}  // namespace
+}  // namespace scout
+
+namespace scout {
+namespace {
+
+/// One line of the thesis's tables (tests/data/thesis-tables.csv).
+struct ThesisPair {
+  std::string environment;
+  std::string strategy;
+  double c_mean, c_var, a_mean, a_var, e_mean, e_frac;
+};
+
+std::vector<ThesisPair> thesis_pairs() {
+  std::istringstream in(testing::read_file(testing::source_path("tests/data/thesis-tables.csv")));
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<ThesisPair> out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    std::string item;
+    while (std::getline(ls, item, ',')) f.push_back(item);
+    out.push_back({f[0], f[1], std::stod(f[3]), std::stod(f[4]), std::stod(f[5]), std::stod(f[6]),
+                   std::stod(f[7]), std::stod(f[8])});
+  }
+  return out;
+}
+
+/// `v` rounded to a multiple of 2⁻²⁴: sums and means of such values are exact, so that values
+/// equal in the thesis stay equal in the database's statistics and distinct ones stay ordered.
+double dyadic(double v) {
+  return std::round(v * 16777216.0) / 16777216.0;
+}
+
+/// 100 tests per pair in the environment "seed-" + the thesis's name (matched by its suffix):
+/// completeness and accuracy at m ± d, `exits` tests exiting early at `exit_time`. The mean and
+/// variance given are mapped by x ↦ 0.25 + x / 2 (variance / 4) so that m ± d stays in [0, 1]:
+/// an increasing affine map keeps every ordering, per environment and pooled.
+void add_pair(std::vector<Row>& rows, const std::string& environment, const std::string& strategy,
+              double c_mean, double c_var, double a_mean, double a_var, int exits,
+              double exit_time) {
+  const double dc = dyadic(std::sqrt(c_var / 4.0 * 99.0 / 100.0));
+  const double da = dyadic(std::sqrt(a_var / 4.0 * 99.0 / 100.0));
+  for (int t = 0; t < 100; ++t) {
+    const double sign = t % 2 == 0 ? 1.0 : -1.0;
+    rows.push_back({"seed-" + environment, strategy, t, dyadic(0.25 + c_mean / 2.0) + sign * dc,
+                    dyadic(0.25 + a_mean / 2.0) + sign * da, t < exits, dyadic(exit_time)});
+  }
+}
+
+/// reference.csv's rows as fields.
+std::vector<std::vector<std::string>> reference_rows(const std::string& path) {
+  std::istringstream in(testing::read_file(path));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "variant,environment,criterion,reference_order,our_order,kendall_tau,same_best");
+  std::vector<std::vector<std::string>> out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    std::string item;
+    while (std::getline(ls, item, ',')) f.push_back(item);
+    out.push_back(f);
+  }
+  return out;
+}
+
+TEST(Reference, EveryOrderingOfTheThesisMatchedGivesTauOneAndTheSameBest) {
+  testing::TempDir dir;
+  std::vector<Row> rows;
+  for (const ThesisPair& p : thesis_pairs()) {
+    add_pair(rows, p.environment, p.strategy, p.c_mean, p.c_var, p.a_mean, p.a_var,
+             static_cast<int>(std::lround(100 * p.e_frac)), p.e_mean);
+  }
+  write_db(dir.file("match.db"), rows);
+  const auto o = run_scout({"report", dir.file("match.db"), "--out", dir.file("out"), "--reference",
+                            testing::source_path("tests/data/thesis-tables.csv")});
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto lines = reference_rows(dir.file("out/reference.csv"));
+  ASSERT_EQ(lines.size(), 4u * 6u);  // three environments and combined, six criteria
+  for (const auto& f : lines) {
+    ASSERT_EQ(f.size(), 7u);
+    EXPECT_EQ(f[0], "");
+    EXPECT_EQ(f[3], f[4]) << f[1] << " " << f[2];
+    EXPECT_EQ(f[5], "1") << f[1] << " " << f[2];
+    EXPECT_EQ(f[6], "1") << f[1] << " " << f[2];
+  }
+  // Hand-read from Table 5.1: seed-one's completeness, and Table 5.2's tie on c_mean.
+  EXPECT_EQ(lines[0][1], "seed-one");
+  EXPECT_EQ(lines[0][3], "wall-following>implied-quadrants>random-avoidance>direct-quadrants");
+  // The database holds no suite order: environments and strategies in the database's order.
+  EXPECT_EQ(lines[12][1], "seed-two");
+  EXPECT_EQ(lines[12][2], "c_mean");
+  EXPECT_EQ(lines[12][3], "direct-quadrants=implied-quadrants>random-avoidance>wall-following");
+  EXPECT_EQ(lines[18][1], "combined");
+  EXPECT_NE(testing::read_file(dir.file("out/report.md")).find("## Against the reference"),
+            std::string::npos);
+}
+
+TEST(Reference, EveryOrderingOfTheThesisReversedGivesTauMinusOne) {
+  testing::TempDir dir;
+  std::vector<Row> rows;
+  // Each criterion mirrored: means 1 − m, variances 0.2 − v, 90 − k early exits at 100 − t.
+  for (const ThesisPair& p : thesis_pairs()) {
+    add_pair(rows, p.environment, p.strategy, 1.0 - p.c_mean, 0.2 - p.c_var, 1.0 - p.a_mean,
+             0.2 - p.a_var, 90 - static_cast<int>(std::lround(100 * p.e_frac)), 100.0 - p.e_mean);
+  }
+  write_db(dir.file("reversed.db"), rows);
+  const auto o = run_scout({"report", dir.file("reversed.db"), "--out", dir.file("out"),
+                            "--reference", testing::source_path("tests/data/thesis-tables.csv")});
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  int checked = 0;
+  for (const auto& f : reference_rows(dir.file("out/reference.csv"))) {
+    ASSERT_EQ(f.size(), 7u);
+    // Pooled over environments, a mean and a fraction stay mirrored (they pool linearly); a
+    // pooled variance (within plus between environments) and e_mean (weighted by the exits)
+    // need not, so the combined rows of those are not asserted.
+    const bool linear = f[2] == "c_mean" || f[2] == "a_mean" || f[2] == "e_frac";
+    if (f[1] == "combined" && !linear) continue;
+    EXPECT_EQ(f[5], "-1") << f[1] << " " << f[2] << " " << f[3] << " vs " << f[4];
+    EXPECT_EQ(f[6], "0") << f[1] << " " << f[2];
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3 * 6 + 3);
 }
 
 }  // namespace

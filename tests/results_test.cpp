@@ -62,10 +62,11 @@ TEST(RunRecord, TheOldDatabaseIsReported) {
   const std::string db = v1_copy(dir, "v1.db");
   const Outcome o = run_scout({"report", db, "--out", dir.file("report")});
   ASSERT_EQ(o.exit_code, 0) << o.err;
-  // What that release's `scout report` wrote for the same file.
+  // What that release's `scout report` wrote for the same file, with the variant column added
+  // since (empty: no sweep).
   EXPECT_EQ(read_file(dir.file("report/stats.csv")),
-            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac\n"
-            "example,random-walk,3,0.04661002114107968,2.071611712715152e-06,0.18199925091088456,"
+            "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac\n"
+            "example,,random-walk,3,0.04661002114107968,2.071611712715152e-06,0.18199925091088456,"
             "5.046214677486807e-05,,0\n");
 }
 
@@ -105,7 +106,7 @@ TEST(RunRecord, ANewerDatabaseIsRefusedWithOneLine) {
   }
   const std::string why =
       "newer.db: the database has schema version 9, newer than this Scout "
-      "knows (2): use a newer Scout";
+      "knows (3): use a newer Scout";
   expect_one_line_error(run_scout({"report", db, "--out", dir.file("report")}), why);
   EXPECT_FALSE(std::filesystem::exists(dir.file("report")));
   expect_one_line_error(run_scout({"batch", source_path("configs/example.xml"), "--db", db,

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/random/rng.h"
+#include "core/sim/parameters.h"
 #include "core/sim/simulation.h"
 
 namespace scout::eval {
@@ -105,6 +106,78 @@ TEST_F(Batch, RowsAreEachTestsOwnRunWhateverTheJobs) {
     EXPECT_EQ(r.suite, "unit");
     EXPECT_EQ(r.runtime, 8.0);
   }
+}
+
+TEST_F(Batch, ASweepsVariantsShareSeedsAndJobsShardsAndResumeGiveTheSameRows) {
+  const std::string path = (dir_ / "sweep.xml").string();
+  std::ofstream(path) << "<suite name=\"sweep\"><base file=\""
+                      << (kConfigs / "example.xml").string()
+                      << "\"/><tests>5</tests><runtime>8</runtime><environments>"
+                      << "<environment file=\"" << (kConfigs / "environments/seed-one.xml").string()
+                      << "\"/></environments><strategies><strategy>random-avoidance</strategy>"
+                      << "</strategies><sweep name=\"robot.noise\" values=\"0.0005 0.05\"/>"
+                      << "</suite>";
+  const io::Suite sweep = io::load_suite(path);
+  ASSERT_EQ(sweep.variants().size(), 2u);
+  EXPECT_EQ(sweep.total_tests(), 10u);
+  const BatchSummary one = run_batch(sweep, db("one.db"), {1, {}});
+  EXPECT_EQ(one.ran, 10u);
+  const std::vector<RunRow> rows = ResultsDb(db("one.db"), ResultsDb::Mode::read_only).rows();
+  ASSERT_EQ(rows.size(), 10u);
+  // Ordered by variant: robot.noise=0.0005 first, then robot.noise=0.05, tests 0…4 each.
+  for (std::size_t i = 0; i < 5; ++i) {
+    const RunRow& low = rows[i];
+    const RunRow& high = rows[i + 5];
+    EXPECT_EQ(low.variant, "robot.noise=0.0005");
+    EXPECT_EQ(high.variant, "robot.noise=0.05");
+    EXPECT_EQ(low.test, high.test);
+    // Common random numbers: the same seed, test_seed of the pair and test alone.
+    EXPECT_EQ(low.seed, high.seed);
+    EXPECT_EQ(low.seed, test_seed(1, "seed-one", "random-avoidance", std::uint64_t(low.test)));
+    // Each row is its variant's own run: a Simulation with that noise, alone.
+    for (const RunRow* r : {&low, &high}) {
+      ScenarioSpec spec = sweep.scenario(0, 0);
+      apply(spec, *find_parameter("robot.noise"), r == &low ? 0.0005 : 0.05);
+      const auto shared = std::make_shared<const ScenarioSpec>(spec);
+      Simulation sim(shared, build_environment(shared->environment), r->seed);
+      while (!sim.finished()) sim.step();
+      EXPECT_EQ(r->accuracy, sim.metrics().accuracy);
+      EXPECT_EQ(r->steps, sim.metrics().steps);
+    }
+  }
+  EXPECT_NE(rows[0].accuracy, rows[5].accuracy);  // the noise changed the run
+  // Two jobs; three shards merged; a shard then the rest resumed: the same rows.
+  run_batch(sweep, db("two.db"), {2, {}});
+  std::vector<std::string> parts;
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    parts.push_back(db("part" + std::to_string(k) + ".db"));
+    run_batch(sweep, parts.back(), {2, {k, 3}});
+  }
+  merge_databases(db("merged.db"), parts);
+  run_batch(sweep, db("resumed.db"), {1, {1, 3}});
+  const BatchSummary rest = run_batch(sweep, db("resumed.db"), {2, {}});
+  EXPECT_EQ(rest.resumed, 3u);  // tests 1, 4, 7 of the 10
+  EXPECT_EQ(rest.ran, 7u);
+  const auto variant_keys = [](const std::string& p) {
+    std::vector<std::string> out;
+    for (const RunRow& r : ResultsDb(p, ResultsDb::Mode::read_only).rows()) {
+      out.push_back(r.variant + "|" + key(r));
+    }
+    return out;
+  };
+  const std::vector<std::string> want = variant_keys(db("one.db"));
+  EXPECT_EQ(variant_keys(db("two.db")), want);
+  EXPECT_EQ(variant_keys(db("merged.db")), want);
+  EXPECT_EQ(variant_keys(db("resumed.db")), want);
+  // Another sweep is another configuration: it does not resume this database.
+  std::ofstream(path) << "<suite name=\"sweep\"><base file=\""
+                      << (kConfigs / "example.xml").string()
+                      << "\"/><tests>5</tests><runtime>8</runtime><environments>"
+                      << "<environment file=\"" << (kConfigs / "environments/seed-one.xml").string()
+                      << "\"/></environments><strategies><strategy>random-avoidance</strategy>"
+                      << "</strategies><sweep name=\"robot.noise\" values=\"0.0005 0.5\"/>"
+                      << "</suite>";
+  EXPECT_THROW(run_batch(io::load_suite(path), db("one.db"), {1, {}}), DbError);
 }
 
 TEST_F(Batch, ShardsPartitionTheTestsAndMergeToTheWhole) {

@@ -141,6 +141,58 @@ TEST_F(SuiteFiles, ResolvesBaseDefaultsAndOverrides) {
   EXPECT_EQ(sc.strategy, "random-walk");
 }
 
+TEST_F(SuiteFiles, SweepsMakeTheCartesianProductOfVariants) {
+  const Suite s =
+      load_suite(suite(kEnvs + kRw +
+                       "<sweep name=\"robot.noise\" values=\" 0.0005\n0.05 \"/>\n"
+                       "<sweep name=\"behaviour.grid.minGran\" values=\"0.25 0.5 1\"/>\n"));
+  ASSERT_EQ(s.sweeps.size(), 2u);
+  const std::vector<Variant> v = s.variants();
+  ASSERT_EQ(v.size(), 6u);
+  EXPECT_EQ(s.total_tests(), 6u * s.environments.size() * s.strategies.size() * s.tests);
+  // The first sweep changes slowest; values in shortest fixed form.
+  EXPECT_EQ(v[0].name, "robot.noise=0.0005,behaviour.grid.minGran=0.25");
+  EXPECT_EQ(v[2].name, "robot.noise=0.0005,behaviour.grid.minGran=1");
+  EXPECT_EQ(v[5].name, "robot.noise=0.05,behaviour.grid.minGran=1");
+  const ScenarioSpec sc = s.scenario(v[4], 0, 0);
+  EXPECT_EQ(sc.robot.noise, 0.05);
+  EXPECT_EQ(sc.robot.turn_noise, 0.05);  // follows noise, as a <set> would
+  EXPECT_EQ(sc.grid.min_gran, 0.5);
+  EXPECT_EQ(s.scenario(0, 0).robot.noise, s.base.robot.noise);  // the base is untouched
+  // Without sweeps: one variant named "".
+  const Suite plain = load_suite(suite(kEnvs + kRw));
+  ASSERT_EQ(plain.variants().size(), 1u);
+  EXPECT_EQ(plain.variants()[0].name, "");
+}
+
+TEST_F(SuiteFiles, ABadSweepIsOneLineWithItsLine) {
+  const std::string start = kEnvs + kRw;
+  EXPECT_NE(error_of(suite(start + "<sweep name=\"robot.nois\" values=\"1\"/>\n"))
+                .find("<sweep> cannot sweep \"robot.nois\""),
+            std::string::npos);
+  EXPECT_NE(error_of(suite(start + "<sweep name=\"robot.noise\" values=\"0.1 -1\"/>\n"))
+                .find("<sweep> robot.noise must be"),
+            std::string::npos);
+  EXPECT_NE(error_of(suite(start + "<sweep name=\"robot.noise\" values=\"0.1 0.10\"/>\n"))
+                .find("lists 0.10 twice"),
+            std::string::npos);
+  EXPECT_NE(error_of(suite(start + "<sweep name=\"robot.noise\" values=\" \"/>\n"))
+                .find("at least one number"),
+            std::string::npos);
+  EXPECT_NE(error_of(suite(start + "<set name=\"robot.noise\" value=\"0.1\"/>\n"
+                                   "<sweep name=\"robot.noise\" values=\"0.2\"/>\n"))
+                .find("robot.noise is both set and swept"),
+            std::string::npos);
+  EXPECT_NE(error_of(suite(start + "<sweep name=\"robot.noise\" values=\"0.1\"/>\n"
+                                   "<sweep name=\"robot.noise\" values=\"0.2\"/>\n"))
+                .find("robot.noise is swept twice"),
+            std::string::npos);
+  // A variant that breaks a relation (minGran ≤ startGran; example.xml's startGran is 2).
+  const std::string bad =
+      error_of(suite(start + "<sweep name=\"behaviour.grid.minGran\" values=\"1 4\"/>\n"));
+  EXPECT_NE(bad.find("variant behaviour.grid.minGran=4"), std::string::npos) << bad;
+}
+
 TEST_F(SuiteFiles, WithoutTestsRuntimeOrSeedTakesTheBases) {
   const Suite s = load_suite(suite(kEnvs + kRw));
   EXPECT_EQ(s.tests, 1);  // example.xml's

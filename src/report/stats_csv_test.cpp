@@ -42,10 +42,10 @@ RunRecord record(std::int64_t test, double completeness, double path, bool early
 
 TEST(StatsCsv, TheHeaderOfTheThesisTables) {
   EXPECT_EQ(stats_header(schema_up_to(run_schema(), 1)),
-            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac");
+            "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac");
   // Version 2 adds the ground truth's criteria (docs/truth.md).
   EXPECT_EQ(stats_header(),
-            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,coverage_mean,"
+            "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,coverage_mean,"
             "coverage_var,t50_mean,t50_frac,t90_mean,t90_frac,t99_mean,t99_frac,ate_mean,ate_var,"
             "ates_mean,ates_var,f1_mean,f1_var");
 }
@@ -53,7 +53,7 @@ TEST(StatsCsv, TheHeaderOfTheThesisTables) {
 TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {
   const RunSchema schema = extended();
   EXPECT_EQ(stats_header(schema),
-            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,t_mean,t_var");
+            "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,t_mean,t_var");
   // Paths 1, 2, 6: test_metric 2, 4, 12, mean 6, variance ((−4)² + (−2)² + 6²) / 2 = 28.
   const std::vector<RunRecord> records = {record(0, 0.25, 1.0, false), record(1, 0.5, 2.0, true),
                                           record(2, 0.75, 6.0, false)};
@@ -64,8 +64,8 @@ TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {
   ASSERT_EQ(s.size(), 1u);
   const std::string csv = format_stats_csv(s, schema);
   EXPECT_EQ(csv,
-            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,t_mean,t_var\n"
-            "e,x,3,0.5,0.0625,0.5,0,30,0.3333333333333333,6,28\n");
+            "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,t_mean,t_var\n"
+            "e,,x,3,0.5,0.0625,0.5,0,30,0.3333333333333333,6,28\n");
   // Read back: the field's summary and the thesis criteria.
   const std::vector<stats::PairStats> back = parse_stats_csv(csv, "stats.csv", schema);
   ASSERT_EQ(back.size(), 1u);
@@ -77,6 +77,35 @@ TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {
   EXPECT_EQ(back[0].early_exits, 1);
   // Scout's own schema does not know the column.
   EXPECT_THROW(parse_stats_csv(csv, "stats.csv"), io::InputError);
+}
+
+TEST(StatsCsv, TheVariantColumnIsReadAndAnOlderTableIsOfTheVariantNone) {
+  const std::string with =
+      "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac\n"
+      "one,\"robot.noise=0.5,behaviour.grid.minGran=1\",wall,2,0.5,0,0.5,0,,0\n"
+      "one,robot.noise=0.05,wall,2,0.25,0,0.5,0,10,0.5\n";
+  const std::vector<stats::PairStats> rows =
+      parse_stats_csv(with, "s.csv", schema_up_to(run_schema(), 1));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].variant, "robot.noise=0.5,behaviour.grid.minGran=1");
+  EXPECT_EQ(rows[1].variant, "robot.noise=0.05");
+  EXPECT_EQ(rows[1].c_mean, 0.25);
+  EXPECT_EQ(rows[1].e_mean, 10.0);
+  // Written back byte for byte.
+  EXPECT_EQ(format_stats_csv(rows, schema_up_to(run_schema(), 1)), with);
+  const std::vector<stats::PairStats> old = parse_stats_csv(
+      "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac\none,wall,2,0.5,0,0.5,0,,0\n",
+      "t.csv", schema_up_to(run_schema(), 1));
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].variant, "");
+  EXPECT_EQ(old[0].strategy, "wall");
+  // The same pair in the same variant twice is refused; a variant missing a strategy too.
+  EXPECT_THROW(parse_stats_csv(with + "one,robot.noise=0.05,wall,2,0.25,0,0.5,0,10,0.5\n", "u.csv",
+                               schema_up_to(run_schema(), 1)),
+               io::InputError);
+  EXPECT_THROW(parse_stats_csv(with + "one,robot.noise=0.05,random,2,0.25,0,0.5,0,10,0.5\n",
+                               "v.csv", schema_up_to(run_schema(), 1)),
+               io::InputError);
 }
 
 }  // namespace

@@ -363,24 +363,42 @@ void ResultsDb::migrate(int from) {
           if (std::find(columns_.begin(), columns_.end(), f.name) != columns_.end()) continue;
           exec(("ALTER TABLE runs ADD COLUMN " + column_definition(f, true)).c_str());
         }
+        if (v != kVariantVersion) continue;
+        // The variant joins the primary keys: SQLite cannot alter a key, so `runs` and `series`
+        // are copied into tables of the new shape, every old row getting the variant ''.
+        if (!has_column(db_, path_, "main", "runs", "variant")) {
+          read_columns();
+          // The file's columns in its order (a column the schema lacks keeps its declared type),
+          // then the schema's missing ones.
+          std::string ddl = "CREATE TABLE runs_migrated (\n";
+          for (const std::string& name : columns_) {
+            if (const RunField* f = find_field(schema_, name)) {
+              ddl += "  " + column_definition(*f, f->since > 1) + ",\n";
+            } else {
+              Statement type(db_, path_,
+                             "SELECT type FROM pragma_table_info('runs') WHERE name = ?1");
+              type.bind(1, name);
+              type.step();
+              ddl += "  " + name + " " + type.text(0) + ",\n";
+            }
+          }
+          for (const RunField& f : schema_) {
+            if (f.since <= kVariantVersion &&
+                std::find(columns_.begin(), columns_.end(), f.name) == columns_.end()) {
+              ddl += "  " + column_definition(f, true) + ",\n";
+            }
+          }
+          ddl += "  PRIMARY KEY (variant, environment, strategy, test)\n);\n";
+          const std::string names = join_names(columns_);
+          exec(ddl.c_str());
+          exec(
+              ("INSERT INTO runs_migrated (" + names + ") SELECT " + names + " FROM runs").c_str());
+          exec("DROP TABLE runs");
+          exec("ALTER TABLE runs_migrated RENAME TO runs");
+          read_columns();
+        }
       }
       exec(kMetaDdl);
-      // The variant joins the primary keys: SQLite cannot alter a key, so `runs` and `series`
-      // are copied into tables of the new shape, every old row getting the variant ''.
-      if (to >= kVariantVersion && !has_column(db_, path_, "main", "runs", "variant")) {
-        read_columns();
-        std::vector<std::string> kept;
-        for (const RunField& f : schema_) {
-          if (std::find(columns_.begin(), columns_.end(), f.name) != columns_.end()) {
-            kept.push_back(f.name);
-          }
-        }
-        const std::string names = join_names(kept);
-        exec(runs_ddl_named(schema_, "runs_migrated").c_str());
-        exec(("INSERT INTO runs_migrated (" + names + ") SELECT " + names + " FROM runs").c_str());
-        exec("DROP TABLE runs");
-        exec("ALTER TABLE runs_migrated RENAME TO runs");
-      }
       exec(series_ddl("series").c_str());
       if (!has_column(db_, path_, "main", "series", "variant")) {
         const char* names = "environment, strategy, test, time, completeness, accuracy, coverage";

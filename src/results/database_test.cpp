@@ -132,8 +132,8 @@ TEST(RunJson, TodaysKeysOrderAndNumbers) {
 
 TEST(RunSchemaTest, AFieldReachesJsonAndTheDatabase) {
   const RunSchema schema = extended();
-  EXPECT_EQ(schema_version(run_schema()), 2);
-  EXPECT_EQ(schema_version(schema), 3);
+  EXPECT_EQ(schema_version(run_schema()), 3);
+  EXPECT_EQ(schema_version(schema), 4);
   // --json: the new key last, after the seed.
   const std::string json = run_json(record(0, false), schema);
   EXPECT_NE(json.find(R"(,"map_recall":0,"test_metric":20})"), std::string::npos) << json;
@@ -144,7 +144,7 @@ TEST(RunSchemaTest, AFieldReachesJsonAndTheDatabase) {
   stored().clear();
   {
     ResultsDb db(path, ResultsDb::Mode::create, schema);
-    EXPECT_EQ(db.version(), 3);
+    EXPECT_EQ(db.version(), 4);
     db.insert({record(0, false), record(1, true)});
   }
   EXPECT_EQ(columns(path).back(), "test_metric");
@@ -194,14 +194,15 @@ TEST(RunSchemaTest, OpeningTheOldDatabaseForWritingMigratesIt) {
   const std::vector<std::string> before = columns(path);
   {
     ResultsDb db(path, ResultsDb::Mode::create, extended());
-    EXPECT_EQ(db.version(), 3);
+    EXPECT_EQ(db.version(), 4);
     db.insert({record(0, false)});
   }
-  // Version 2's columns (the ground truth), then the test's.
+  // Version 2's columns (the ground truth), version 3's variant, then the test's.
   std::vector<std::string> truth_columns;
   for (const RunField& f : run_schema()) {
     if (f.since == 2) truth_columns.push_back(f.name);
   }
+  truth_columns.push_back("variant");
   std::vector<std::string> want = before;
   want.insert(want.end(), truth_columns.begin(), truth_columns.end());
   want.push_back("test_metric");
@@ -215,7 +216,7 @@ TEST(RunSchemaTest, OpeningTheOldDatabaseForWritingMigratesIt) {
                                -1, &s, nullptr),
             SQLITE_OK);
   ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
-  EXPECT_EQ(sqlite3_column_int(s, 0), 3);
+  EXPECT_EQ(sqlite3_column_int(s, 0), 4);
   EXPECT_EQ(sqlite3_column_int(s, 1), 4);  // three old rows and the new one
   EXPECT_EQ(sqlite3_column_int(s, 2), 1);  // the old rows have NULL
   EXPECT_EQ(sqlite3_column_double(s, 3), 20.0);
@@ -228,8 +229,11 @@ TEST(RunSchemaTest, OpeningTheOldDatabaseForWritingMigratesIt) {
   plain_want.insert(plain_want.end(), truth_columns.begin(), truth_columns.end());
   EXPECT_EQ(columns(plain), plain_want);
   ResultsDb db(plain, ResultsDb::Mode::read_only);
-  EXPECT_EQ(db.version(), 2);
-  for (const RunRecord& r : db.rows()) EXPECT_EQ(r.coverage, 0.0);  // NULL: never set
+  EXPECT_EQ(db.version(), 3);
+  for (const RunRecord& r : db.rows()) {
+    EXPECT_EQ(r.coverage, 0.0);  // NULL: never set
+    EXPECT_EQ(r.variant, "");    // the old rows are of no sweep
+  }
 }
 
 TEST(RunSchemaTest, ANewerDatabaseIsRefused) {
@@ -238,11 +242,11 @@ TEST(RunSchemaTest, ANewerDatabaseIsRefused) {
   sql(path, "PRAGMA user_version = 7");
   const std::string want =
       path +
-      ": the database has schema version 7, newer than this Scout knows (2): use a newer "
+      ": the database has schema version 7, newer than this Scout knows (3): use a newer "
       "Scout";
   EXPECT_EQ(error_of([&] { ResultsDb db(path, ResultsDb::Mode::read_only); }), want);
   EXPECT_EQ(error_of([&] { ResultsDb db(path, ResultsDb::Mode::create); }), want);
-  sql(path, "PRAGMA user_version = 3");
+  sql(path, "PRAGMA user_version = 4");
   EXPECT_EQ(error_of([&] { ResultsDb db(path, ResultsDb::Mode::create, extended()); }),
             "(no error)");
 }
@@ -257,7 +261,7 @@ TEST(RunSchemaTest, AFailedMigrationSaysWhyAndChangesNothing) {
   const std::string message =
       error_of([&] { ResultsDb db(path, ResultsDb::Mode::create, schema); });
   EXPECT_EQ(message.rfind(path + ": cannot migrate the results database from schema version 1 to "
-                                 "3: ",
+                                 "4: ",
                           0),
             0u)
       << message;
@@ -295,9 +299,41 @@ TEST(RunSchemaTest, MergeCopiesEveryColumnOfTheSchema) {
   stored().clear();
   EXPECT_EQ(merge_databases(dir.file("old-out.db"), {old}, schema), 3);
   ResultsDb merged(dir.file("old-out.db"), ResultsDb::Mode::read_only, schema);
-  EXPECT_EQ(merged.version(), 3);
+  EXPECT_EQ(merged.version(), 4);
   EXPECT_EQ(merged.rows().size(), 3u);
   EXPECT_TRUE(stored().empty());
+}
+
+TEST(RunSchemaTest, MigratingToVersion3PutsTheVariantIntoTheKeys) {
+  Scratch dir;
+  const std::string path = dir.v1_copy("v2.db");
+  { ResultsDb db(path, ResultsDb::Mode::create, schema_up_to(run_schema(), 2)); }
+  // A version 2 file's series table, without the variant.
+  sql(path,
+      "DROP TABLE series; CREATE TABLE series (environment TEXT NOT NULL, strategy TEXT NOT NULL, "
+      "test INTEGER NOT NULL, time REAL NOT NULL, completeness REAL NOT NULL, accuracy REAL NOT "
+      "NULL, coverage REAL NOT NULL, PRIMARY KEY (environment, strategy, test, time)) WITHOUT "
+      "ROWID; INSERT INTO series VALUES ('example', 'random-walk', 0, 1.0, 0.25, 0.5, 0.125)");
+  ASSERT_EQ(ResultsDb(path, ResultsDb::Mode::read_only).version(), 2);
+  ResultsDb db(path, ResultsDb::Mode::create);
+  EXPECT_EQ(db.version(), 3);
+  const std::vector<RunRecord> old_rows = db.rows();
+  ASSERT_EQ(old_rows.size(), 3u);
+  for (const RunRecord& r : old_rows) EXPECT_EQ(r.variant, "");
+  const std::vector<SeriesRow> old_series = db.series();
+  ASSERT_EQ(old_series.size(), 1u);
+  EXPECT_EQ(old_series[0].variant, "");
+  EXPECT_EQ(old_series[0].sample.coverage, 0.125);
+  // The same (environment, strategy, test) in another variant is another row; in the same
+  // variant it is refused.
+  RunRecord r = old_rows[0];
+  r.variant = "robot.noise=0.05";
+  r.series = {{1.0, 0.5, 0.5, 0.25}};
+  db.insert({r});
+  EXPECT_EQ(db.count(), 4);
+  EXPECT_EQ(db.series().size(), 2u);
+  EXPECT_NE(error_of([&] { db.insert({r}); }), "(no error)");
+  EXPECT_EQ(db.count(), 4);
 }
 
 TEST(RunSchemaTest, TheDocsListTheSchema) {

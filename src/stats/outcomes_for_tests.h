@@ -32,7 +32,8 @@ inline Runs runs_of(const std::vector<Outcome>& outcomes) {
                          o.strategy,
                          o.test,
                          {o.completeness, o.accuracy,
-                          o.early_exit ? std::optional<double>(o.exit_time) : std::nullopt}});
+                          o.early_exit ? std::optional<double>(o.exit_time) : std::nullopt},
+                         ""});
   }
   return runs;
 }

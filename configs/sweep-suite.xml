@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- A small sweep (docs/evaluation.md, "Sweeps"): the seed protocol's environments and strategies
      at three odometry noises. Each noise is a variant; all variants use the same test seeds. -->
-<suite name="sweep-example">
+<suite name="sweep">
   <base file="example.xml"/>
   <tests>5</tests>
   <runtime>60</runtime>
