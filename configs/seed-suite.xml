@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The seed's evaluation protocol (thesis chapter 5): the four strategies in the three test
-     environments, 100 tests of 120 s per pair, base seed 1. Robot and behaviour come from the
-     seed's config, configs/example.xml (its own environment and strategy are not used).
+     environments, 100 tests of 120 s per pair, base seed 1. Robot and behaviour come from
+     configs/example.xml, whose values are illustrative: the thesis gives none for the noise, the
+     grid or the rates (its own environment and strategy are not used; docs/reproduction.md
+     sweeps them).
      Run it with scout batch configs/seed-suite.xml and a results database (docs/evaluation.md). -->
 <suite name="seed">
   <base file="example.xml"/>
