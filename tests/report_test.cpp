@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -463,6 +464,58 @@ TEST(Reference, EveryOrderingOfTheThesisReversedGivesTauMinusOne) {
     ++checked;
   }
   EXPECT_EQ(checked, 3 * 6 + 3);
+}
+
+}  // namespace
+}  // namespace scout
+
+namespace scout {
+namespace {
+
+/// A suite of `environments` (seed environment stems) and `strategies`, in that order, one test
+/// of 2 s each, written into `dir` as NAME.xml.
+std::string order_suite(testing::TempDir& dir, const std::string& name,
+                        const std::vector<std::string>& environments,
+                        const std::vector<std::string>& strategies) {
+  std::string text = "<suite name=\"order\"><base file=\"" +
+                     testing::source_path("configs/example.xml") +
+                     "\"/><tests>1</tests><runtime>2</runtime><environments>";
+  for (const std::string& e : environments) {
+    text += "<environment file=\"" + testing::source_path("configs/environments/" + e + ".xml") +
+            "\"/>";
+  }
+  text += "</environments><strategies>";
+  for (const std::string& s : strategies) text += "<strategy>" + s + "</strategy>";
+  text += "</strategies></suite>";
+  const std::string path = dir.file(name + ".xml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Report, SuiteOrderAndNoStaleFigures) {
+  testing::TempDir dir;
+  const std::string suite =
+      order_suite(dir, "s", {"seed-two", "seed-one"}, {"wall-following", "direct-quadrants"});
+  ASSERT_EQ(run_scout({"batch", suite, "--db", dir.file("a.db")}).exit_code, 0);
+  ASSERT_EQ(run_scout({"report", dir.file("a.db"), "--out", dir.file("out")}).exit_code, 0);
+  const std::string md = testing::read_file(dir.file("out/report.md"));
+  // The suite's order, not the alphabet's: seed-two before seed-one, wall-following first.
+  ASSERT_NE(md.find("## Environment seed-two"), std::string::npos);
+  EXPECT_LT(md.find("## Environment seed-two"), md.find("## Environment seed-one"));
+  EXPECT_LT(md.find("| wall-following |"), md.find("| direct-quadrants |"));
+  const std::string csv = testing::read_file(dir.file("out/stats.csv"));
+  EXPECT_LT(csv.find("seed-two,,wall-following"), csv.find("seed-two,,direct-quadrants"));
+  EXPECT_LT(csv.find("seed-two,"), csv.find("seed-one,"));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("out/scatter-seed-one.png")));
+  // The same folder for a database of seed-two alone: seed-one's figures go, other files stay.
+  { std::ofstream(dir.file("out/notes.txt")) << "mine\n"; }
+  const std::string two = order_suite(dir, "t", {"seed-two"}, {"wall-following"});
+  ASSERT_EQ(run_scout({"batch", two, "--db", dir.file("b.db")}).exit_code, 0);
+  ASSERT_EQ(run_scout({"report", dir.file("b.db"), "--out", dir.file("out")}).exit_code, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out/scatter-seed-one.png")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out/scatter-seed-one.svg")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("out/scatter-seed-two.png")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("out/notes.txt")));
 }
 
 }  // namespace

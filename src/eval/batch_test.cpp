@@ -269,10 +269,14 @@ TEST(ConfigurationIdentity, StaysWhatDatabasesBeforeTheParameterTableHold) {
   // Computed by the code before the parameter table (main at 783c8cf), from the meta of
   // databases made with `scout batch`: the identity must not move, or old databases would no
   // longer resume.
+  // The seed suite's values moved once since, on purpose: seed-one's triangle was restored to
+  // its first reconstruction (docs/reproduction.md), and the environment is part of the identity
+  // (before: af7718c58058d311 and b4a0bf39d23d560b). The code's part is unchanged: the example's
+  // value below still is the old code's.
   io::Suite seed = io::load_suite((kConfigs / "seed-suite.xml").string());
-  EXPECT_EQ(configuration_hash(seed), "af7718c58058d311");
+  EXPECT_EQ(configuration_hash(seed), "4e50a0935ed1102c");
   seed.base.runtime = 1;  // scout batch configs/seed-suite.xml --runtime 1
-  EXPECT_EQ(configuration_hash(seed), "b4a0bf39d23d560b");
+  EXPECT_EQ(configuration_hash(seed), "8bcfb1674f3d4fda");
   io::Suite example = io::load_suite_or_config((kConfigs / "example.xml").string());
   example.base.runtime = 1;  // scout batch configs/example.xml --runtime 1
   EXPECT_EQ(configuration_hash(example), "f99fde9d3b0fc735");

@@ -467,11 +467,11 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
   };
   const auto ordered = [&](const std::vector<std::string>& order, auto member) {
     std::vector<std::string> out;
+    const std::vector<std::string> seen = appearance(member);
     for (const std::string& n : order) {
-      const std::vector<std::string> seen = appearance(member);
       if (std::find(seen.begin(), seen.end(), n) != seen.end()) out.push_back(n);
     }
-    for (const std::string& n : appearance(member)) {
+    for (const std::string& n : seen) {
       if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
     }
     return out;
