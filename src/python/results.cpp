@@ -116,7 +116,7 @@ py::dict read_runs(const std::string& db) {
 }
 
 /// The per-second series of a results database's runs (its `series` table, docs/formats.md),
-/// one row per sample ordered by (environment, strategy, test, time); empty arrays for a
+/// one row per sample ordered by (variant, environment, strategy, test, time); empty arrays for a
 /// database made before version 2 (docs/python.md#results).
 py::dict read_series(const std::string& db) {
   std::vector<results::SeriesRow> rows;
@@ -126,11 +126,12 @@ py::dict read_series(const std::string& db) {
     rows = file.series();
   }
   const auto n = static_cast<py::ssize_t>(rows.size());
-  py::list environment, strategy;
+  py::list variant, environment, strategy;
   py::array_t<std::int64_t> test(n);
   py::array_t<double> time(n), completeness(n), accuracy(n), coverage(n);
   for (py::ssize_t k = 0; k < n; ++k) {
     const results::SeriesRow& r = rows[static_cast<std::size_t>(k)];
+    variant.append(r.variant);
     environment.append(r.environment);
     strategy.append(r.strategy);
     test.mutable_data()[k] = r.test;
@@ -140,6 +141,7 @@ py::dict read_series(const std::string& db) {
     coverage.mutable_data()[k] = r.sample.coverage;
   }
   py::dict d;
+  d["variant"] = py::array(variant);
   d["environment"] = py::array(environment);
   d["strategy"] = py::array(strategy);
   d["test"] = test;
@@ -162,7 +164,7 @@ void bind_results(py::module_& m) {
         "Every row of a results database's runs table, ordered by (environment, strategy, "
         "test): a dict of the run schema's columns as NumPy arrays.");
   m.def("read_series", &read_series, py::arg("db"),
-        "A results database's per-second series (environment, strategy, test, time, "
+        "A results database's per-second series (variant, environment, strategy, test, time, "
         "completeness, accuracy, coverage) as a dict of NumPy arrays.");
 }
 

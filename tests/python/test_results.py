@@ -66,6 +66,7 @@ def test_read_series_equals_each_tests_own_series(tmp_path):
     runs = scout.read_runs(str(db))
     config = scout.load_config(str(CONFIGS / "referenced.xml"))
     assert len(runs["test"]) > 0
+    assert set(s["variant"]) == {""} and set(runs["variant"]) == {""}  # no sweep
     for k, test in enumerate(runs["test"]):
         mine = s["test"] == test
         sim = scout.Simulation(config, test=int(test), runtime=3)
