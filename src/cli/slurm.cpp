@@ -96,9 +96,8 @@ int slurm_command(const SlurmOptions& opt) {
   }
   io::Suite suite = io::load_suite_or_config(opt.suite);  // refuse a bad suite now
   io::apply_settings(suite, settings);
-  const std::uint64_t tests = opt.tests ? std::uint64_t(suite.environments.size()) *
-                                              suite.strategies.size() * std::uint64_t(*opt.tests)
-                                        : suite.total_tests();
+  if (opt.tests) suite.tests = static_cast<int>(*opt.tests);
+  const std::uint64_t tests = suite.total_tests();  // variants × pairs × tests
   if (std::uint64_t(opt.array) > tests) {
     std::fprintf(stderr,
                  "scout slurm: warning: --array %d is more than the suite's %llu test%s; tasks "
