@@ -7,6 +7,7 @@
 #include "report/rank_output.h"
 #include "report/report.h"
 #include "report/runs_db.h"
+#include "report/stats_csv.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 // PLplot's cairo drivers reach fontconfig through Pango, which keeps its configuration (about
@@ -27,6 +28,7 @@ struct ReportOptions {
   std::string db;
   std::string out = "report";
   std::string weights;
+  std::string reference;
 };
 
 }  // namespace
@@ -40,9 +42,12 @@ Subcommand add_report(CLI::App& app) {
   cmd->add_option("--weights", o->weights,
                   "score custom weights beside the applications, as `scout rank --weights`: "
                   "w1,…,w6 or NAME=W,… (criteria c_mean … e_frac, coverage, t90, ate, map_f1)");
+  cmd->add_option("--reference", o->reference,
+                  "statistics CSV to compare the orderings with (e.g. "
+                  "tests/data/thesis-tables.csv): writes DIR/reference.csv");
   cmd->footer(
       "Writes DIR/report.md, DIR/stats.csv, DIR/stats-combined.csv and the figures "
-      "DIR/*.svg, DIR/*.png.");
+      "DIR/*.svg, DIR/*.png (and DIR/reference.csv with --reference).");
   return {cmd, [o] {
             report::ReportInput input;
             input.source = o->db;
@@ -62,6 +67,11 @@ Subcommand add_report(CLI::App& app) {
                           "1) lacks");
                 }
               }
+            }
+            input.order = report::read_suite_order(o->db);
+            if (!o->reference.empty()) {
+              input.reference = report::read_stats_csv(o->reference);
+              input.reference_source = o->reference;
             }
             std::fprintf(stderr, "scout report: %zu tests from %s\n", input.runs.rows.size(),
                          o->db.c_str());

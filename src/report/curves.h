@@ -18,6 +18,7 @@ struct CoveragePoint {
   std::int64_t test = 0;
   double time = 0.0;  ///< Seconds.
   double coverage = 0.0;
+  std::string variant;  ///< "" without sweeps.
 };
 
 /// A curve with a band: y[i] between low[i] and high[i] at x[i].

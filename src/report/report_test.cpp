@@ -68,8 +68,8 @@ TEST_F(ReportTruth, KaplanMeierT90RowLogRankAndRanks) {
   input.source = "constructed.db";
   input.runs = stats_input(records);
   for (const RunRecord& r : records) {
-    input.coverage.push_back({r.environment, r.strategy, r.test, 0.0, 0.0});
-    input.coverage.push_back({r.environment, r.strategy, r.test, 1.0, r.coverage});
+    input.coverage.push_back({r.environment, r.strategy, r.test, 0.0, 0.0, ""});
+    input.coverage.push_back({r.environment, r.strategy, r.test, 1.0, r.coverage, ""});
   }
   Selection custom{"custom", {}};
   custom.weights[static_cast<std::size_t>(stats::Criterion::t90)] = 1.0;

@@ -1,8 +1,13 @@
 #include "report/runs_db.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <optional>
 
+#include "core/sim/parameters.h"
 #include "io/error.h"
+#include "io/suite.h"
 #include "results/database.h"
 
 namespace scout::report {
@@ -58,7 +63,7 @@ stats::Runs stats_input(const std::vector<RunRecord>& records, const RunSchema& 
   }
   runs.rows.reserve(records.size());
   for (const RunRecord& r : records) {
-    stats::RunRow row{r.environment, r.strategy, static_cast<int>(r.test), {}};
+    stats::RunRow row{r.environment, r.strategy, static_cast<int>(r.test), {}, r.variant};
     row.values.reserve(fields.size());
     for (const RunField* f : fields) row.values.push_back(number_of(f->get(r)));
     runs.rows.push_back(std::move(row));
@@ -77,6 +82,7 @@ stats::Runs read_runs(const std::string& path, const RunSchema& schema) {
     if (!f.present_iff.empty()) fields.push_back(f.present_iff);
     if (!f.censored_at.empty()) fields.push_back(f.censored_at);
   }
+  fields.push_back("variant");
   const std::vector<RunRecord> records = db.rows(fields);
   if (records.empty()) throw io::InputError(path, 0, "the runs table has no rows");
   stats::Runs runs = stats_input(records, own);
@@ -100,9 +106,54 @@ std::vector<CoveragePoint> read_coverage(const std::string& path) {
   results::ResultsDb db(path, results::ResultsDb::Mode::read_only);
   std::vector<CoveragePoint> out;
   for (const results::SeriesRow& r : db.series()) {
-    out.push_back({r.environment, r.strategy, r.test, r.sample.time, r.sample.coverage});
+    out.push_back({r.environment, r.strategy, r.test, r.sample.time, r.sample.coverage, r.variant});
   }
   return out;
+}
+
+SuiteOrder read_suite_order(const std::string& path) {
+  results::ResultsDb db(path, results::ResultsDb::Mode::read_only);
+  const results::Meta meta = db.meta();
+  SuiteOrder order;
+  const auto text = meta.find("configuration_text");
+  if (text == meta.end()) return order;
+  // Lines "environment=NAME", "strategy=NAME", "sweep=PARAMETER" then " value=V" per value
+  // (eval/batch.cpp, configuration_text).
+  io::Suite sweeps;
+  bool in_sweep = false;
+  std::size_t i = 0;
+  const std::string& t = text->second;
+  while (i < t.size()) {
+    const std::size_t end = std::min(t.find('\n', i), t.size());
+    const std::string line = t.substr(i, end - i);
+    i = end + 1;
+    const auto after = [&](const char* key) -> std::optional<std::string> {
+      const std::string k = key;
+      if (line.rfind(k, 0) != 0) return std::nullopt;
+      return line.substr(k.size());
+    };
+    if (const auto e = after("environment=")) {
+      order.environments.push_back(*e);
+      in_sweep = false;
+    } else if (const auto s = after("strategy=")) {
+      order.strategies.push_back(*s);
+      in_sweep = false;
+    } else if (const auto p = after("sweep=")) {
+      const Parameter* parameter = find_parameter(*p);
+      in_sweep = parameter != nullptr;
+      if (in_sweep) sweeps.sweeps.push_back({parameter, {}});
+    } else if (const auto v = after(" value="); v && in_sweep) {
+      double x = 0.0;
+      const auto r = std::from_chars(v->data(), v->data() + v->size(), x);
+      if (r.ec == std::errc()) sweeps.sweeps.back().values.push_back(x);
+    } else if (line.empty() || line[0] != ' ') {
+      in_sweep = false;
+    }
+  }
+  if (!sweeps.sweeps.empty()) {
+    for (const io::Variant& v : sweeps.variants()) order.variants.push_back(v.name);
+  }
+  return order;
 }
 
 std::vector<std::string> read_suites(const std::string& path) {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/sim/run_record.h"
+#include "report/report.h"
 #include "report/curves.h"
 #include "stats/summary.h"
 
@@ -24,6 +25,10 @@ stats::Runs stats_input(const std::vector<RunRecord>& records,
 /// or non-finite exit time, a NULL t50/t90/t99 whose sim_time is not a time ≥ 0).
 stats::Runs read_runs(const std::string& path, const RunSchema& schema = run_schema());
 
+/// The order of the suite whose results `path` holds, from the configuration text of its meta
+/// table (docs/evaluation.md, "The report"): its environments, strategies and the variants of
+/// its sweeps. Empty lists for a database without that text.
+SuiteOrder read_suite_order(const std::string& path);
 /// The `series` table's coverage samples (docs/truth.md), ordered by environment, strategy, test
 /// and time; none for a database before version 2. Throws io::InputError like read_runs.
 std::vector<CoveragePoint> read_coverage(const std::string& path);

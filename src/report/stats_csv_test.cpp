@@ -42,20 +42,21 @@ RunRecord record(std::int64_t test, double completeness, double path, bool early
 
 TEST(StatsCsv, TheHeaderOfTheThesisTables) {
   EXPECT_EQ(stats_header(schema_up_to(run_schema(), 1)),
-            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac");
+            "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac");
   // Version 2 adds the ground truth's criteria (docs/truth.md); the first-passage times are
-  // Kaplan–Meier estimates (median, its interval, fraction reached), never a mean.
+  // Kaplan–Meier estimates (median, its interval, fraction reached), never a mean. Version 3
+  // adds the occupancy map's scores.
   EXPECT_EQ(stats_header(),
-            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,coverage_mean,"
-            "coverage_var,t50_median,t50_low,t50_high,t50_frac,t90_median,t90_low,t90_high,"
-            "t90_frac,t99_median,t99_low,t99_high,t99_frac,ate_mean,ate_var,ates_mean,ates_var,"
-            "f1_mean,f1_var");
+            "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,"
+            "coverage_mean,coverage_var,t50_median,t50_low,t50_high,t50_frac,t90_median,t90_low,"
+            "t90_high,t90_frac,t99_median,t99_low,t99_high,t99_frac,ate_mean,ate_var,ates_mean,"
+            "ates_var,f1_mean,f1_var,of1_mean,of1_var,ff1_mean,ff1_var");
 }
 
 TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {
   const RunSchema schema = extended();
   EXPECT_EQ(stats_header(schema),
-            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,t_mean,t_var");
+            "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,t_mean,t_var");
   // Paths 1, 2, 6: test_metric 2, 4, 12, mean 6, variance ((−4)² + (−2)² + 6²) / 2 = 28.
   const std::vector<RunRecord> records = {record(0, 0.25, 1.0, false), record(1, 0.5, 2.0, true),
                                           record(2, 0.75, 6.0, false)};
@@ -66,8 +67,8 @@ TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {
   ASSERT_EQ(s.size(), 1u);
   const std::string csv = format_stats_csv(s, schema);
   EXPECT_EQ(csv,
-            "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,t_mean,t_var\n"
-            "e,x,3,0.5,0.0625,0.5,0,30,0.3333333333333333,6,28\n");
+            "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,t_mean,t_var\n"
+            "e,,x,3,0.5,0.0625,0.5,0,30,0.3333333333333333,6,28\n");
   // Read back: the field's summary and the thesis criteria.
   const std::vector<stats::PairStats> back = parse_stats_csv(csv, "stats.csv", schema);
   ASSERT_EQ(back.size(), 1u);
@@ -82,11 +83,11 @@ TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {
 }
 
 TEST(StatsCsv, SurvivalColumnsAreChecked) {
-  const RunSchema schema = run_schema();
+  const RunSchema schema = schema_up_to(run_schema(), 2);
   const std::string header = stats_header(schema) + "\n";
-  // The thesis's and the coverage columns, then t50, t90, t99 (median, low, high, frac), then
+  // The variant (none), the thesis's and the coverage columns, then t50, t90, t99 (median, low, high, frac), then
   // ate, ates and f1.
-  const std::string head = "e,x,4,0.5,0,0.5,0,,0,0.8,0,";
+  const std::string head = "e,,x,4,0.5,0,0.5,0,,0,0.8,0,";
   const std::string tail = ",0.2,0,0.1,0,0.7,0\n";
   const auto csv = [&](const std::string& t90) {
     return header + head + "20,10,,0.75," + t90 + ",,,,0" + tail;
@@ -105,6 +106,35 @@ TEST(StatsCsv, SurvivalColumnsAreChecked) {
     SCOPED_TRACE(bad);
     EXPECT_THROW(parse_stats_csv(csv(bad), "s.csv", schema), io::InputError);
   }
+}
+
+TEST(StatsCsv, TheVariantColumnIsReadAndAnOlderTableIsOfTheVariantNone) {
+  const std::string with =
+      "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac\n"
+      "one,\"robot.noise=0.5,behaviour.grid.minGran=1\",wall,2,0.5,0,0.5,0,,0\n"
+      "one,robot.noise=0.05,wall,2,0.25,0,0.5,0,10,0.5\n";
+  const std::vector<stats::PairStats> rows =
+      parse_stats_csv(with, "s.csv", schema_up_to(run_schema(), 1));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].variant, "robot.noise=0.5,behaviour.grid.minGran=1");
+  EXPECT_EQ(rows[1].variant, "robot.noise=0.05");
+  EXPECT_EQ(rows[1].c_mean, 0.25);
+  EXPECT_EQ(rows[1].e_mean, 10.0);
+  // Written back byte for byte.
+  EXPECT_EQ(format_stats_csv(rows, schema_up_to(run_schema(), 1)), with);
+  const std::vector<stats::PairStats> old = parse_stats_csv(
+      "environment,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac\none,wall,2,0.5,0,0.5,0,,0\n",
+      "t.csv", schema_up_to(run_schema(), 1));
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].variant, "");
+  EXPECT_EQ(old[0].strategy, "wall");
+  // The same pair in the same variant twice is refused; a variant missing a strategy too.
+  EXPECT_THROW(parse_stats_csv(with + "one,robot.noise=0.05,wall,2,0.25,0,0.5,0,10,0.5\n", "u.csv",
+                               schema_up_to(run_schema(), 1)),
+               io::InputError);
+  EXPECT_THROW(parse_stats_csv(with + "one,robot.noise=0.05,random,2,0.25,0,0.5,0,10,0.5\n",
+                               "v.csv", schema_up_to(run_schema(), 1)),
+               io::InputError);
 }
 
 }  // namespace

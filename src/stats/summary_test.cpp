@@ -147,7 +147,7 @@ Runs survival_runs(const std::vector<std::pair<std::optional<double>, double>>& 
   runs.columns = {{"t90", "t90", Summary::survival, 1},
                   {"sim_time", "", Summary::none, std::nullopt}};
   int test = 0;
-  for (const auto& [t90, sim] : t90_sim) runs.rows.push_back({"e", "s", test++, {t90, sim}});
+  for (const auto& [t90, sim] : t90_sim) runs.rows.push_back({"e", "s", test++, {t90, sim}, ""});
   return runs;
 }
 

@@ -179,6 +179,10 @@ RunSchema make_schema() {
                               "recall of the grid's obstacle claims"),
                        0.0, 1.0),
                2),
+      // Sweeps (docs/evaluation.md, "Sweeps"), version 3: part of the key.
+      added_in(no_json(member("variant", text, "", &RunRecord::variant,
+                              "the sweep's variant, name=value,…; empty without sweeps")),
+               3),
       // The occupancy map's scores (docs/truth.md), version 3.
       optional_score("occupancy_f1", &RunMetrics::occupancy_f1, "of1", 3,
                      "F1 of the occupancy map's occupied cells; NULL when it was not built"),
