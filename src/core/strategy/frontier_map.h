@@ -1,0 +1,87 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/geometry/vec2.h"
+#include "core/occupancy/occupancy.h"
+
+// Frontier detection and path planning on the occupancy map's classes (docs/strategies.md,
+// "Frontier exploration"): pure functions and one reusable planner, tested against brute force.
+
+namespace scout {
+
+/// A rectangle of the occupancy map's cell classes, row-major from the lowest row: cell (i, j)
+/// has index j · columns + i and its centre at origin + cell · (i + ½, j + ½).
+struct CellMap {
+  int columns = 0;
+  int rows = 0;
+  double cell = 1.0;  ///< Cell side, units.
+  Vec2 origin;        ///< Lower-left corner of cell (0, 0).
+  std::vector<CellClass> cells;
+
+  /// Cell k's class.
+  CellClass at(std::size_t k) const { return cells[k]; }
+  /// The centre of cell k.
+  Vec2 centre(std::size_t k) const;
+  /// The index of the cell containing p, or −1 outside the rectangle.
+  std::ptrdiff_t index_of(Vec2 p) const;
+};
+
+/// The occupancy map's stored rectangle with one unknown cell of margin all round (so every
+/// free cell at its edge has its four neighbours in the copy).
+CellMap cell_map_of(const OccupancyGrid& map);
+
+/// 1 for each frontier cell: a free cell with an unknown 4-neighbour (cells beyond the rectangle
+/// do not count as neighbours).
+std::vector<std::uint8_t> frontier_mask(const CellMap& map);
+
+/// One frontier: an 8-connected group of frontier cells, their indices ascending.
+struct Frontier {
+  std::vector<std::size_t> cells;
+};
+
+/// The 8-connected groups of the cells marked in `mask` with at least `min_cells` cells, ordered
+/// by their lowest index.
+std::vector<Frontier> cluster_frontiers(const CellMap& map, const std::vector<std::uint8_t>& mask,
+                                        std::size_t min_cells);
+
+/// 1 for each cell the robot's centre may not occupy: an occupied cell, or one whose centre is
+/// within `radius` units (≤) of some point of an occupied cell's square.
+std::vector<std::uint8_t> inflate(const CellMap& map, double radius);
+
+/// Shortest paths over the cells (Dijkstra; 8-connected, steps of 1 and √2 cells, no diagonal
+/// past a cell the move could not enter). A cell is passable when free and not inflated. From
+/// a cell that is not passable (the start, or one reached from it) a path may also enter a free
+/// inflated cell that is not occupied: a robot whose belief is too near a wall first leaves the
+/// inflated band, and a path never re-enters the band once it has left it.
+class GridPlanner {
+ public:
+  /// What search() reports for each cell it settles, nearest first (distance in units); false
+  /// stops the search.
+  using Visit = std::function<bool(std::size_t cell, double distance)>;
+
+  /// Settles cells from `start` in order of distance until every reachable cell is settled or
+  /// `visit` returns false. `blocked` is inflate()'s mask of `map`.
+  void search(const CellMap& map, const std::vector<std::uint8_t>& blocked, std::size_t start,
+              const Visit& visit);
+  /// The distance of `cell` found by the last search, units; infinite when not settled.
+  double distance(std::size_t cell) const;
+  /// The cells of a shortest path from the start to a settled `cell`, the start first.
+  std::vector<std::size_t> path_to(std::size_t cell) const;
+
+ private:
+  struct Entry {
+    double distance;
+    std::size_t cell;
+  };
+  double cell_ = 1.0;
+  std::vector<double> distance_;  ///< In cells.
+  std::vector<std::ptrdiff_t> parent_;
+  std::vector<std::uint8_t> settled_;
+  std::vector<Entry> heap_;
+};
+
+}  // namespace scout

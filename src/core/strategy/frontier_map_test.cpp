@@ -1,0 +1,277 @@
+// Frontier detection, clustering, inflation and the planner against brute force on hand-made and
+// random grids.
+#include "core/strategy/frontier_map.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <set>
+#include <string>
+
+#include "core/random/rng.h"
+
+namespace scout {
+namespace {
+
+/// A map from rows of text, the top row first: '.' free, '#' occupied, '?' unknown.
+CellMap map_of(const std::vector<std::string>& text, double cell = 1.0) {
+  CellMap m;
+  m.rows = static_cast<int>(text.size());
+  m.columns = static_cast<int>(text.front().size());
+  m.cell = cell;
+  m.cells.resize(static_cast<std::size_t>(m.rows * m.columns));
+  for (int j = 0; j < m.rows; ++j) {
+    const std::string& row = text[static_cast<std::size_t>(m.rows - 1 - j)];
+    for (int i = 0; i < m.columns; ++i) {
+      const char c = row[static_cast<std::size_t>(i)];
+      m.cells[static_cast<std::size_t>(j * m.columns + i)] =
+          c == '.' ? CellClass::free : (c == '#' ? CellClass::occupied : CellClass::unknown);
+    }
+  }
+  return m;
+}
+
+CellMap random_map(Rng& rng, int columns, int rows, double p_free, double p_occupied) {
+  CellMap m;
+  m.columns = columns;
+  m.rows = rows;
+  m.cell = 0.5;
+  for (int k = 0; k < columns * rows; ++k) {
+    const double u = rng.uniform(0.0, 1.0);
+    m.cells.push_back(u < p_free                ? CellClass::free
+                      : u < p_free + p_occupied ? CellClass::occupied
+                                                : CellClass::unknown);
+  }
+  return m;
+}
+
+int col(const CellMap& m, std::size_t k) {
+  return static_cast<int>(k % static_cast<std::size_t>(m.columns));
+}
+int row(const CellMap& m, std::size_t k) {
+  return static_cast<int>(k / static_cast<std::size_t>(m.columns));
+}
+
+/// Frontier cells by the definition, neighbour by neighbour through coordinates.
+std::set<std::size_t> brute_frontier(const CellMap& m) {
+  std::set<std::size_t> out;
+  for (std::size_t k = 0; k < m.cells.size(); ++k) {
+    if (m.cells[k] != CellClass::free) continue;
+    const int offsets[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& o : offsets) {
+      const int i = col(m, k) + o[0], j = row(m, k) + o[1];
+      if (i < 0 || j < 0 || i >= m.columns || j >= m.rows) continue;
+      if (m.cells[static_cast<std::size_t>(j * m.columns + i)] == CellClass::unknown) {
+        out.insert(k);
+      }
+    }
+  }
+  return out;
+}
+
+/// Groups by repeated merging of labels over every pair of cells (Chebyshev distance 1).
+std::set<std::set<std::size_t>> brute_groups(const CellMap& m, const std::set<std::size_t>& cells,
+                                             std::size_t min_cells) {
+  std::vector<std::size_t> v(cells.begin(), cells.end());
+  std::vector<std::size_t> label(v.size());
+  for (std::size_t a = 0; a < v.size(); ++a) label[a] = a;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t a = 0; a < v.size(); ++a) {
+      for (std::size_t b = 0; b < v.size(); ++b) {
+        const bool touch = std::abs(col(m, v[a]) - col(m, v[b])) <= 1 &&
+                           std::abs(row(m, v[a]) - row(m, v[b])) <= 1;
+        if (touch && label[b] < label[a]) {
+          label[a] = label[b];
+          changed = true;
+        }
+      }
+    }
+  }
+  std::map<std::size_t, std::set<std::size_t>> by_label;
+  for (std::size_t a = 0; a < v.size(); ++a) by_label[label[a]].insert(v[a]);
+  std::set<std::set<std::size_t>> out;
+  for (const auto& [l, g] : by_label) {
+    if (g.size() >= min_cells) out.insert(g);
+  }
+  return out;
+}
+
+std::set<std::set<std::size_t>> groups_of(const std::vector<Frontier>& fs) {
+  std::set<std::set<std::size_t>> out;
+  for (const Frontier& f : fs) out.insert(std::set<std::size_t>(f.cells.begin(), f.cells.end()));
+  return out;
+}
+
+TEST(FrontierMap, HandMadeFrontiersAndClusters) {
+  // Two groups: the left column's free cells beside the unknown, and four cells on the right
+  // joined only through diagonals.
+  const CellMap m = map_of({
+      "?..#..?",
+      "?..#..?",
+      "?..#...",
+      "###...?",
+  });
+  const auto mask = frontier_mask(m);
+  std::set<std::size_t> marked;
+  for (std::size_t k = 0; k < mask.size(); ++k) {
+    if (mask[k] != 0) marked.insert(k);
+  }
+  // Rows from the bottom: row 3 is the top text row. Left group: (1, 1), (1, 2), (1, 3).
+  const std::set<std::size_t> left = {1 * 7 + 1, 2 * 7 + 1, 3 * 7 + 1};
+  // Right group: (5, 0) beside (6, 0); (5, 2), (5, 3) beside the unknown at (6, 2), (6, 3).
+  const std::set<std::size_t> right = {0 * 7 + 5, 2 * 7 + 5, 3 * 7 + 5, 1 * 7 + 6};
+  std::set<std::size_t> both = left;
+  both.insert(right.begin(), right.end());
+  EXPECT_EQ(marked, both);
+  EXPECT_EQ(groups_of(cluster_frontiers(m, mask, 1)),
+            (std::set<std::set<std::size_t>>{left, right}));
+  EXPECT_EQ(groups_of(cluster_frontiers(m, mask, 4)), (std::set<std::set<std::size_t>>{right}));
+  EXPECT_TRUE(cluster_frontiers(m, mask, 5).empty());
+}
+
+TEST(FrontierMap, RandomGridsMatchBruteForceLabelling) {
+  Rng rng(7, Stream::strategy);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = 3 + trial % 17, h = 2 + (trial * 7) % 13;
+    const CellMap m = random_map(rng, w, h, 0.3 + 0.01 * (trial % 40), 0.15);
+    const auto mask = frontier_mask(m);
+    const std::set<std::size_t> expected = brute_frontier(m);
+    std::set<std::size_t> marked;
+    for (std::size_t k = 0; k < mask.size(); ++k) {
+      if (mask[k] != 0) marked.insert(k);
+    }
+    ASSERT_EQ(marked, expected) << "trial " << trial;
+    const std::size_t min_cells = static_cast<std::size_t>(1 + trial % 4);
+    const auto clusters = cluster_frontiers(m, mask, min_cells);
+    EXPECT_EQ(groups_of(clusters), brute_groups(m, expected, min_cells)) << "trial " << trial;
+    for (std::size_t c = 1; c < clusters.size(); ++c) {
+      EXPECT_LT(clusters[c - 1].cells.front(), clusters[c].cells.front());
+    }
+  }
+}
+
+TEST(FrontierMap, InflationMatchesBruteForce) {
+  Rng rng(11, Stream::strategy);
+  for (int trial = 0; trial < 30; ++trial) {
+    const CellMap m = random_map(rng, 15, 12, 0.6, 0.05);
+    const double radius = 0.2 + 0.13 * trial;  // units; cells are 0.5
+    const auto blocked = inflate(m, radius);
+    for (std::size_t k = 0; k < m.cells.size(); ++k) {
+      // The distance from k's centre to the nearest point of each occupied square, directly.
+      bool near = false;
+      const Vec2 c = m.centre(k);
+      for (std::size_t o = 0; o < m.cells.size(); ++o) {
+        if (m.cells[o] != CellClass::occupied) continue;
+        const Vec2 lo = m.centre(o) - Vec2{0.25, 0.25}, hi = m.centre(o) + Vec2{0.25, 0.25};
+        const Vec2 nearest{std::clamp(c.x, lo.x, hi.x), std::clamp(c.y, lo.y, hi.y)};
+        if (length(c - nearest) <= radius + 1e-12) near = true;
+      }
+      ASSERT_EQ(blocked[k] != 0, near) << "trial " << trial << " cell " << k;
+    }
+  }
+}
+
+/// Bellman–Ford over the same move rules, written from the rules (not from the planner):
+/// distances in units.
+std::vector<double> reference_distances(const CellMap& m, const std::vector<std::uint8_t>& blocked,
+                                        std::size_t start) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> d(m.cells.size(), inf);
+  d[start] = 0.0;
+  const auto at = [&](int i, int j) { return static_cast<std::size_t>(j * m.columns + i); };
+  const auto passable = [&](std::size_t k) { return m.cells[k] == CellClass::free && !blocked[k]; };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t u = 0; u < m.cells.size(); ++u) {
+      if (d[u] == inf) continue;
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          const int i = col(m, u) + di, j = row(m, u) + dj;
+          if ((di == 0 && dj == 0) || i < 0 || j < 0 || i >= m.columns || j >= m.rows) continue;
+          // From a passable cell only passable ones; from any other cell any free one.
+          const auto ok = [&](std::size_t k) {
+            return passable(u) ? passable(k) : m.cells[k] == CellClass::free;
+          };
+          if (!ok(at(i, j))) continue;
+          if (di != 0 && dj != 0 && (!ok(at(i, row(m, u))) || !ok(at(col(m, u), j)))) continue;
+          const double step = (di != 0 && dj != 0 ? std::numbers::sqrt2 : 1.0) * m.cell;
+          if (d[u] + step < d[at(i, j)] - 1e-12) {
+            d[at(i, j)] = d[u] + step;
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+  return d;
+}
+
+TEST(GridPlanner, DistancesMatchBellmanFordAndPathsAvoidTheInflation) {
+  Rng rng(3, Stream::strategy);
+  GridPlanner planner;
+  int checked_paths = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const CellMap m = random_map(rng, 10 + trial % 15, 8 + trial % 11, 0.8, 0.04);
+    const auto blocked = inflate(m, trial % 3 == 0 ? 0.0 : 0.6);
+    const auto start = static_cast<std::size_t>(
+        std::min<double>(rng.uniform(0.0, static_cast<double>(m.cells.size())),
+                         static_cast<double>(m.cells.size() - 1)));
+    planner.search(m, blocked, start, [](std::size_t, double) { return true; });
+    const auto expected = reference_distances(m, blocked, start);
+    for (std::size_t k = 0; k < m.cells.size(); ++k) {
+      if (std::isinf(expected[k])) {
+        ASSERT_TRUE(std::isinf(planner.distance(k))) << "trial " << trial << " cell " << k;
+        continue;
+      }
+      ASSERT_NEAR(planner.distance(k), expected[k], 1e-9) << "trial " << trial << " cell " << k;
+      const auto path = planner.path_to(k);
+      ASSERT_EQ(path.front(), start);
+      ASSERT_EQ(path.back(), k);
+      double length_sum = 0.0;
+      bool left_band = false;
+      for (std::size_t s = 0; s < path.size(); ++s) {
+        const bool passable = m.cells[path[s]] == CellClass::free && blocked[path[s]] == 0;
+        if (left_band) {
+          ASSERT_TRUE(passable) << "the path re-enters an inflated cell";
+        }
+        left_band = left_band || passable;
+        if (s == 0) continue;
+        const int di = std::abs(col(m, path[s]) - col(m, path[s - 1]));
+        const int dj = std::abs(row(m, path[s]) - row(m, path[s - 1]));
+        ASSERT_TRUE(di <= 1 && dj <= 1 && di + dj > 0);
+        length_sum += (di + dj == 2 ? std::numbers::sqrt2 : 1.0) * m.cell;
+      }
+      EXPECT_NEAR(length_sum, expected[k], 1e-9);
+      ++checked_paths;
+    }
+  }
+  EXPECT_GT(checked_paths, 1000);  // the random grids are mostly connected
+}
+
+TEST(GridPlanner, HandMadeCorridorAndEarlyStop) {
+  // A wall the path must go round.
+  const CellMap m = map_of({
+      ".....",
+      ".###.",
+      ".....",
+  });
+  const std::vector<std::uint8_t> none(m.cells.size(), 0);
+  GridPlanner planner;
+  // From (0, 1) to (4, 1): round the wall, up one diagonal, three straight, one diagonal down
+  // (no corner cutting past the wall's ends: (0,1)→(1,2) would pass (1,1), a wall cell).
+  planner.search(m, none, 1 * 5 + 0, [](std::size_t, double) { return true; });
+  EXPECT_NEAR(planner.distance(1 * 5 + 4), 6.0, 1e-12);  // up, 4 across, down
+  std::vector<std::size_t> order;
+  planner.search(m, none, 1 * 5 + 0, [&](std::size_t k, double) {
+    order.push_back(k);
+    return order.size() < 3;
+  });
+  EXPECT_EQ(order.size(), 3u);
+  EXPECT_TRUE(std::isinf(planner.distance(1 * 5 + 4)));
+}
+
+}  // namespace
+}  // namespace scout
