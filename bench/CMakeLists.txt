@@ -13,3 +13,5 @@ target_compile_definitions(scout_map_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_S
 add_executable(scout_truth_bench truth_bench.cpp)
 target_link_libraries(scout_truth_bench PRIVATE scout_io benchmark::benchmark scout_flags)
 target_compile_definitions(scout_truth_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(scout_frontier_bench frontier_bench.cpp)
+target_link_libraries(scout_frontier_bench PRIVATE scout_core benchmark::benchmark scout_flags)

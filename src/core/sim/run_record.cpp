@@ -92,6 +92,36 @@ RunSchema make_schema() {
           },
   };
 
+  // Why the test ended before its runtime: "stuck" (early_exit), "complete" (the strategy had
+  // nothing left to explore), NULL when it ran its whole runtime.
+  const RunField exit_reason{
+      .name = "exit_reason",
+      .type = text,
+      .unit = "",
+      .nullable = true,
+      .summary = Summary::none,
+      .key = "",
+      .json = true,
+      .since = 3,
+      .min = std::nullopt,
+      .max = std::nullopt,
+      .present_iff = "",
+      .present_doc = "",
+      .doc =
+          "why the test ended early: stuck or complete (no frontier left); NULL when it ran "
+          "its whole runtime",
+      .get =
+          [](const RunRecord& r) {
+            return r.early_exit ? FieldValue(std::string("stuck"))
+                   : r.complete ? FieldValue(std::string("complete"))
+                                : FieldValue();
+          },
+      .set =
+          [](RunRecord& r, const FieldValue& v) {
+            if (const std::string* x = std::get_if<std::string>(&v)) r.complete = *x == "complete";
+          },
+  };
+
   return {
       no_json(member("suite", text, "", &RunRecord::suite, "the suite's name")),
       no_json(member("environment", text, "", &RunRecord::environment, "the environment's name")),
@@ -108,8 +138,7 @@ RunSchema make_schema() {
                  Summary::mean_ci, "a"),
       member("early_exit", boolean, "", &RunRecord::early_exit,
              "the robot was declared stuck and the test ended early"),
-      exit_time,
-      member("sim_time", real, "s", &RunRecord::sim_time, "seconds simulated"),
+      exit_time, member("sim_time", real, "s", &RunRecord::sim_time, "seconds simulated"),
       member("steps", unsigned_integer, "", &RunRecord::steps, "steps simulated"),
       member("collisions", unsigned_integer, "", &RunRecord::collisions, "moves undone"),
       member("path_length", real, "units", &RunRecord::path_length, "true distance travelled"),
@@ -149,6 +178,7 @@ RunSchema make_schema() {
                               "recall of the grid's obstacle claims"),
                        0.0, 1.0),
                2),
+      exit_reason,  // version 3
   };
 }
 

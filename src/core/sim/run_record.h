@@ -25,6 +25,8 @@ struct RunMetrics {
   std::uint64_t fixes = 0;  ///< Beacon fixes.
   bool early_exit = false;  ///< The robot was declared stuck and the test ended.
   double exit_time = 0.0;   ///< When it was declared, seconds (meaningful when early_exit).
+  /// The strategy found nothing left to explore and the test ended (sim_time says when).
+  bool complete = false;
   // Ground truth (docs/truth.md), final once the test is over.
   double coverage = 0.0;      ///< Observed / reachable truth cells.
   std::optional<double> t50;  ///< First time coverage ≥ 0.5, seconds; nullopt when never.

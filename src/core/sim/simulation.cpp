@@ -204,6 +204,8 @@ const StepRecord& Simulation::step(std::optional<Command> command) {
   if (stuck_.observe(r.step, pose_.position)) {
     metrics_.early_exit = true;
     metrics_.exit_time = r.time;
+  } else if (!command && strategy_->complete()) {
+    metrics_.complete = true;  // the strategy has nothing left to explore: the test ends
   }
   last_ = r;
   if (finished()) finish_truth();

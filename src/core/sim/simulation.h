@@ -79,8 +79,11 @@ class Simulation {
   /// describes it. Given a `command`, the robot executes that instead of the strategy's decision
   /// (the strategy is not asked; its random stream is not drawn from).
   const StepRecord& step(std::optional<Command> command = std::nullopt);
-  /// Whether the test is over: the configured runtime simulated, or the robot stuck.
-  bool finished() const { return metrics_.early_exit || last_.step >= total_steps_; }
+  /// Whether the test is over: the configured runtime simulated, the robot stuck, or the
+  /// strategy complete (docs/overview.md#stuck-detection-and-early-exit).
+  bool finished() const {
+    return metrics_.early_exit || metrics_.complete || last_.step >= total_steps_;
+  }
 
   std::uint64_t seed() const { return seed_; }
   std::uint64_t total_steps() const { return total_steps_; }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/strategy/frontier.h"
 #include "core/strategy/quadrants.h"
 #include "core/strategy/random_avoidance.h"
 #include "core/strategy/random_walk.h"
@@ -19,7 +20,7 @@ namespace {
 const std::vector<StrategyInfo>& registry() {
   static const std::vector<StrategyInfo> all = {
       wall_following_info(),    random_avoidance_info(), direct_quadrants_info(),
-      implied_quadrants_info(), random_walk_info(),
+      implied_quadrants_info(), random_walk_info(),      frontier_info(),
   };
   return all;
 }

@@ -56,6 +56,9 @@ class Strategy {
   /// One line of decision state for the debug panel, e.g. "turning left, remaining 2.4"; clauses
   /// separated by "; ". Empty by default.
   virtual std::string status() const { return {}; }
+  /// Whether the strategy has nothing left to explore (docs/strategies.md): the simulation then
+  /// ends the test with exit reason `complete`. False by default.
+  virtual bool complete() const { return false; }
 };
 
 /// A numeric tunable of a strategy, set in the config with <param name=… value=…/>.

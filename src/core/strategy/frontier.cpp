@@ -1,0 +1,314 @@
+#include "core/strategy/frontier.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/behaviour/behaviour.h"
+#include "core/strategy/spin.h"
+
+namespace scout {
+
+namespace {
+constexpr int kMaxAttempts = 8;  ///< Goals one plan may blacklist before it gives up this time.
+}  // namespace
+
+double FrontierExplorer::approach_radius(double cell) const {
+  return params_.inflation + cell;
+}
+
+bool FrontierExplorer::near_blacklist(Vec2 p) const {
+  const double r2 = approach_radius(cell_) * approach_radius(cell_);
+  return std::any_of(blacklist_.begin(), blacklist_.end(), [&](Vec2 b) {
+    const Vec2 d = p - b;
+    return dot(d, d) <= r2;
+  });
+}
+
+void FrontierExplorer::plan(const OccupancyGrid& map, Vec2 position, double time) {
+  for (int k = 0; k < kMaxAttempts; ++k) {
+    if (attempt(map, position, time)) return;
+  }
+  goal_.reset();
+  path_.clear();
+  complete_ = false;
+}
+
+bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double time) {
+  goal_.reset();
+  path_.clear();
+  complete_ = false;
+  frontier_cells_.clear();
+  frontier_count_ = 0;
+  cell_ = map.cell_size();
+  if (map.known_cells() == 0) return true;
+  const CellMap m = cell_map_of(map);
+  std::vector<std::uint8_t> mask = frontier_mask(m);
+  for (std::size_t k = 0; k < mask.size(); ++k) {
+    if (mask[k] != 0 && near_blacklist(m.centre(k))) mask[k] = 0;
+  }
+  // Kept: cells × cell ≥ minFrontierSize (a small epsilon so 0.75 / 0.25 keeps 3 cells).
+  const auto min_cells =
+      static_cast<std::size_t>(std::max(1.0, std::ceil(params_.min_frontier_size / m.cell - 1e-9)));
+  const std::vector<Frontier> frontiers = cluster_frontiers(m, mask, min_cells);
+  frontier_count_ = frontiers.size();
+  std::vector<std::ptrdiff_t> cluster_of(m.cells.size(), -1);
+  double largest = 0.0;
+  for (std::size_t c = 0; c < frontiers.size(); ++c) {
+    for (std::size_t k : frontiers[c].cells) {
+      cluster_of[k] = static_cast<std::ptrdiff_t>(c);
+      frontier_cells_.push_back(m.centre(k));
+    }
+    largest = std::max(largest, static_cast<double>(frontiers[c].cells.size()) * m.cell);
+  }
+  const std::ptrdiff_t start = m.index_of(position);
+  if (start < 0) return true;  // the belief is off the map: nothing to plan from yet
+
+  // A frontier is approached from any cell within `radius` of one of its cells: one along a
+  // wall lies in the inflated band, and the robot sees it from the band's edge. Each cell lists
+  // the frontiers it approaches (a linked list per cell: head, then next).
+  const std::vector<std::uint8_t> blocked = inflate(m, params_.inflation);
+  const double radius = approach_radius(m.cell);
+  const int reach = static_cast<int>(std::floor(radius / m.cell));
+  std::vector<std::ptrdiff_t> head(m.cells.size(), -1);
+  std::vector<std::pair<std::size_t, std::ptrdiff_t>> entries;  // (frontier, next entry)
+  const auto w = static_cast<std::ptrdiff_t>(m.columns);
+  for (std::size_t c = 0; c < frontiers.size(); ++c) {
+    for (std::size_t f : frontiers[c].cells) {
+      const std::ptrdiff_t fi = static_cast<std::ptrdiff_t>(f) % w;
+      const std::ptrdiff_t fj = static_cast<std::ptrdiff_t>(f) / w;
+      for (std::ptrdiff_t dj = -reach; dj <= reach; ++dj) {
+        for (std::ptrdiff_t di = -reach; di <= reach; ++di) {
+          const std::ptrdiff_t i = fi + di, j = fj + dj;
+          if (i < 0 || j < 0 || i >= w || j >= m.rows) continue;
+          if (static_cast<double>(di * di + dj * dj) * m.cell * m.cell > radius * radius) {
+            continue;
+          }
+          const auto k = static_cast<std::size_t>(j * w + i);
+          // A frontier is listed once per cell: its entry, if any, is the cell's newest.
+          if (head[k] >= 0 && entries[static_cast<std::size_t>(head[k])].first == c) continue;
+          entries.emplace_back(c, head[k]);
+          head[k] = static_cast<std::ptrdiff_t>(entries.size() - 1);
+        }
+      }
+    }
+  }
+
+  // One search from the position settles cells nearest first; a frontier's distance is that of
+  // the first cell settled that approaches it (its goal). Once potential · d − gain · (largest
+  // size) cannot beat the best cost, no frontier settled later can: the search stops there.
+  std::vector<std::uint8_t> seen(frontiers.size(), 0);
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::ptrdiff_t best_cell = -1;
+  planner_.search(m, blocked, static_cast<std::size_t>(start), [&](std::size_t k, double d) {
+    if (params_.potential_scale * d - params_.gain_scale * largest >= best_cost) return false;
+    for (std::ptrdiff_t e = head[k]; e >= 0; e = entries[static_cast<std::size_t>(e)].second) {
+      const std::size_t c = entries[static_cast<std::size_t>(e)].first;
+      if (seen[c] != 0) continue;
+      seen[c] = 1;
+      const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;
+      const double cost = params_.potential_scale * d - params_.gain_scale * size;
+      if (cost < best_cost) {
+        best_cost = cost;
+        best_cell = static_cast<std::ptrdiff_t>(k);
+      }
+    }
+    return true;
+  });
+  if (best_cell < 0) {
+    complete_ = std::find(m.cells.begin(), m.cells.end(), CellClass::free) != m.cells.end();
+    return true;
+  }
+  const auto goal_cell = static_cast<std::size_t>(best_cell);
+  const Vec2 g = m.centre(goal_cell);
+  const double d = planner_.distance(goal_cell);
+  if (d <= params_.reached) {
+    blacklist_.push_back(g);  // reached, yet still a frontier: the sensor cannot resolve it
+    return false;
+  }
+  const bool same = previous_goal_ && length(g - *previous_goal_) <= radius;
+  if (!same) {
+    best_distance_ = d;
+    progress_time_ = time;
+  } else if (d < best_distance_ - m.cell) {
+    best_distance_ = d;
+    progress_time_ = time;
+  } else if (time - progress_time_ >= params_.progress_timeout) {
+    blacklist_.push_back(g);
+    previous_goal_.reset();
+    return false;
+  }
+  goal_ = g;
+  previous_goal_ = g;
+  goal_distance_ = d;
+  for (std::size_t k : planner_.path_to(goal_cell)) path_.push_back(m.centre(k));
+  return true;
+}
+
+namespace {
+
+constexpr std::size_t kFrontiersLayer = 0;
+constexpr std::size_t kPlanLayer = 1;
+constexpr std::size_t kBlacklistLayer = 2;
+constexpr Rgba kFrontierColour{0, 170, 200, 150};
+constexpr Rgba kPathColour{230, 120, 0, 255};
+constexpr Rgba kGoalColour{230, 60, 0, 255};
+constexpr Rgba kBlacklistColour{200, 0, 0, 255};
+
+class FrontierStrategy final : public Strategy {
+ public:
+  FrontierStrategy(const FrontierParams& params, double replan, double look_ahead,
+                   double turn_tolerance)
+      : params_(params),
+        replan_(replan),
+        look_ahead_(look_ahead),
+        turn_tolerance_(turn_tolerance),
+        explorer_(params) {}
+
+  Command decide(const StrategyView& view, Rng&) override {
+    if (!configured_) {
+      // The inflation and the goal tolerance come from the robot's size, known only now.
+      params_.inflation = 0.5 * std::hypot(view.robot.width, view.robot.height);
+      params_.reached = 0.5 * view.robot.width;
+      explorer_ = FrontierExplorer(params_);
+      configured_ = true;
+    }
+    const double time = static_cast<double>(view.step) * view.dt;
+    const Pose belief = view.behaviour.belief();
+    const bool at_end = explorer_.goal() && waypoint_ + 1 >= explorer_.path().size() &&
+                        length(explorer_.path().back() - belief.position) <= params_.reached;
+    if (!planned_ || time >= next_plan_ || at_end || view.bumped || !explorer_.goal()) {
+      explorer_.plan(view.behaviour.occupancy(), belief.position, time);
+      planned_ = true;
+      next_plan_ = time + replan_;
+      waypoint_ = 0;
+    }
+    Command c;
+    if (explorer_.complete()) {
+      complete_ = true;
+      c = Command::none();
+    } else if (view.bumped) {
+      // The move was undone: something the map does not show (or the belief has drifted). Back
+      // off, or when backing off was undone too, turn; the plan is made again next step.
+      c = last_.kind == CommandKind::backward ? Command::right(view.max_turn())
+                                              : Command::backward(view.max_move());
+    } else if (!explorer_.goal()) {
+      c = Command::left(view.max_turn());  // nothing to go to yet: look round
+    } else {
+      c = follow(view, belief);
+    }
+    last_ = c;
+    return c;
+  }
+
+  bool complete() const override { return complete_; }
+
+  void draw(DebugDraw& draw, const Behaviour&, LayerSet layers, DrawStage stage) const override {
+    if (stage == DrawStage::cells && layers.on(kFrontiersLayer)) {
+      const double h = 0.5 * explorer_.cell();
+      for (Vec2 p : explorer_.frontier_cells()) {
+        draw.fill_rect(p - Vec2{h, h}, p + Vec2{h, h}, kFrontierColour);
+      }
+    }
+    if (stage != DrawStage::top) return;
+    if (layers.on(kPlanLayer) && explorer_.goal()) {
+      if (explorer_.path().size() >= 2) draw.polyline(explorer_.path(), kPathColour, 2.0f, false);
+      draw.dot(*explorer_.goal(), 5.0f, kGoalColour);
+    }
+    if (layers.on(kBlacklistLayer)) {
+      const double a = 0.4;
+      for (Vec2 b : explorer_.blacklist()) {
+        const std::array<Vec2, 2> one = {b - Vec2{a, a}, b + Vec2{a, a}};
+        const std::array<Vec2, 2> two = {b - Vec2{a, -a}, b + Vec2{a, -a}};
+        draw.polyline(one, kBlacklistColour, 2.0f, false);
+        draw.polyline(two, kBlacklistColour, 2.0f, false);
+      }
+    }
+  }
+
+  std::string status() const override {
+    char line[160];
+    if (complete_) return "complete: no frontier left";
+    if (const auto& g = explorer_.goal()) {
+      std::snprintf(line, sizeof line, "goal (%.1f, %.1f) at %.1f; frontiers %zu; blacklisted %zu",
+                    g->x, g->y, explorer_.goal_distance(), explorer_.frontier_count(),
+                    explorer_.blacklist().size());
+    } else {
+      std::snprintf(line, sizeof line, "no goal; frontiers %zu; blacklisted %zu",
+                    explorer_.frontier_count(), explorer_.blacklist().size());
+    }
+    return line;
+  }
+
+ private:
+  /// Turn toward the path's next waypoint past the look-ahead, or drive at it when it is
+  /// within the turn tolerance of the heading.
+  Command follow(const StrategyView& view, const Pose& belief) {
+    const std::vector<Vec2>& path = explorer_.path();
+    while (waypoint_ + 1 < path.size() && length(path[waypoint_] - belief.position) < look_ahead_) {
+      ++waypoint_;
+    }
+    const Vec2 to = path[waypoint_] - belief.position;
+    const double distance = length(to);
+    if (distance == 0.0) return Command::left(view.max_turn());
+    const double bearing = std::atan2(to.y, to.x);
+    const double off = wrap_two_pi(bearing - belief.heading);
+    const double error = off > kPi ? 2 * kPi - off : off;
+    if (error > turn_tolerance_) return turn_towards(belief.heading, bearing);
+    const bool last = waypoint_ + 1 == path.size();
+    return Command::forward(last ? std::min(distance, view.max_move()) : view.max_move());
+  }
+
+  FrontierParams params_;
+  double replan_;          ///< seconds
+  double look_ahead_;      ///< units
+  double turn_tolerance_;  ///< radians
+  FrontierExplorer explorer_;
+  bool configured_ = false;
+  bool planned_ = false;
+  double next_plan_ = 0.0;
+  std::size_t waypoint_ = 0;
+  bool complete_ = false;
+  Command last_;
+};
+
+}  // namespace
+
+StrategyInfo frontier_info() {
+  StrategyInfo info;
+  info.name = "frontier";
+  info.number = 0;
+  info.summary =
+      "frontier-based exploration (Yamauchi 1997, explore_lite's costs) on the occupancy map: "
+      "plan to the best frontier over inflated free cells and follow the path";
+  info.params = {
+      {"potentialScale", 3.0, 0.0, 1000.0, "weight of a frontier's path distance, per unit"},
+      {"gainScale", 1.0, 0.0, 1000.0, "weight of a frontier's size, per unit"},
+      {"minFrontierSize", 0.75, 0.0, 1000.0, "smallest frontier kept (cells × cell), units"},
+      {"progressTimeout", 30.0, 0.1, 1e6,
+       "seconds a goal may go without getting nearer before it is blacklisted"},
+      {"replan", 1.0, 0.0, 1e6, "seconds between plans (at least this often; 0: every step)"},
+      {"lookAhead", 1.0, 0.01, 100.0, "distance along the path to the waypoint steered at, units"},
+      {"turnTolerance", 20.0, 1.0, 180.0,
+       "turn on the spot while the waypoint is further off the heading, degrees"},
+  };
+  info.layers = {{"frontiers", "Frontier cells", 'Y'},
+                 {"frontierPlan", "Frontier goal and path", 'J'},
+                 {"frontierBlacklist", "Blacklisted frontier goals", 'A'}};
+  info.needs_occupancy = true;
+  info.check = [](const StrategyParams&) -> std::optional<std::string> { return std::nullopt; };
+  info.make = [](const StrategyParams& p) -> std::unique_ptr<Strategy> {
+    FrontierParams f;
+    f.potential_scale = p.at("potentialScale");
+    f.gain_scale = p.at("gainScale");
+    f.min_frontier_size = p.at("minFrontierSize");
+    f.progress_timeout = p.at("progressTimeout");
+    return std::make_unique<FrontierStrategy>(f, p.at("replan"), p.at("lookAhead"),
+                                              degrees_to_radians(p.at("turnTolerance")));
+  };
+  return info;
+}
+
+}  // namespace scout

@@ -1,0 +1,167 @@
+// The frontier explorer's goal choice, blacklisting and completion on hand-built occupancy maps,
+// (whole runs: core/sim/frontier_run_test.cpp).
+#include "core/strategy/frontier.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace scout {
+namespace {
+
+/// An occupied cell at the cell containing p (a beam of length zero: only a hit).
+void wall_at(OccupancyGrid& map, Vec2 p) {
+  map.insert_hit(p, p);
+}
+
+/// A room of free cells [0, 10) × [0, 5) (cells of 0.5) walled all round except an opening
+/// in the east wall over y ∈ [1, 4): the six free cells there border the unknown beyond, the
+/// map's only frontier.
+OccupancyGrid room_with_opening() {
+  OccupancyParams p;
+  p.limit_min = {-20, -20};
+  p.limit_max = {20, 20};
+  OccupancyGrid map(p);
+  for (double y = 0.25; y < 5.0; y += 0.5) map.insert_miss({0.25, y}, {9.75, y});
+  for (double x = -0.25; x < 10.5; x += 0.5) {
+    wall_at(map, {x, -0.25});
+    wall_at(map, {x, 5.25});
+  }
+  for (double y = -0.25; y < 5.5; y += 0.5) {
+    wall_at(map, {-0.25, y});
+    if (y < 1.0 || y > 4.0) {
+      wall_at(map, {10.25, y});
+    } else {
+      map.insert_miss({10.25, y}, {10.25, y});
+    }
+  }
+  return map;
+}
+
+FrontierParams test_params() {
+  FrontierParams f;
+  f.inflation = 0.6;  // the cells beside a wall are inflated, the next ones are not
+  f.reached = 0.5;
+  return f;
+}
+
+TEST(FrontierExplorer, TheOnlyFrontierIsTheGoal) {
+  const OccupancyGrid map = room_with_opening();
+  FrontierExplorer e(test_params());
+  e.plan(map, {2.0, 2.5}, 0.0);
+  ASSERT_TRUE(e.goal());
+  EXPECT_FALSE(e.complete());
+  EXPECT_EQ(e.frontier_count(), 1u);
+  EXPECT_EQ(e.frontier_cells().size(), 6u);  // x = 10.25, y = 1.25 … 3.75
+  // The belief (2, 2.5) is a cell corner: its cell is [2, 2.5) × [2.5, 3), centre (2.25, 2.75).
+  // A frontier is approached within inflation + cell = 1.1: from (9.25, 2.75), 1 from the
+  // frontier cell (10.25, 2.75), straight east 14 cells; every other approach needs a diagonal.
+  EXPECT_NEAR(e.goal_distance(), 7.0, 1e-12);
+  EXPECT_EQ(*e.goal(), (Vec2{9.25, 2.75}));
+  EXPECT_EQ(e.path().front(), (Vec2{2.25, 2.75}));
+  EXPECT_EQ(e.path().back(), *e.goal());
+}
+
+TEST(FrontierExplorer, AGoalThatGetsNoNearerIsGivenUpAfterTheTimeout) {
+  // The robot cannot get through (a wall the map does not show): its belief stays put.
+  const OccupancyGrid map = room_with_opening();
+  FrontierExplorer e(test_params());
+  e.plan(map, {2.0, 2.5}, 0.0);
+  ASSERT_TRUE(e.goal());
+  const Vec2 first = *e.goal();
+  e.plan(map, {2.0, 2.5}, 29.9);
+  ASSERT_TRUE(e.goal());
+  EXPECT_EQ(*e.goal(), first);
+  EXPECT_TRUE(e.blacklist().empty());
+  e.plan(map, {2.0, 2.5}, 30.0);
+  ASSERT_EQ(e.blacklist().size(), 1u);
+  EXPECT_EQ(e.blacklist().front(), first);
+  // What is left of the frontier is another goal (more than the inflation from the first), each
+  // given up in its turn; then nothing is left.
+  // Only (10.25, 2.75) is within 1.1 of it; the rest of the frontier is approached next from
+  // (9.25, 2.25) (13 + √2 cells; (9.25, 3.25) is as far but its frontier is smaller).
+  ASSERT_TRUE(e.goal());
+  EXPECT_EQ(*e.goal(), (Vec2{9.25, 2.25}));
+  EXPECT_NEAR(e.goal_distance(), 0.5 * (13 + std::sqrt(2.0)), 1e-12);
+  double t = 30.0;
+  while (!e.complete() && t < 1000.0) e.plan(map, {2.0, 2.5}, t += 1.0);
+  EXPECT_TRUE(e.complete());
+  EXPECT_FALSE(e.goal());
+  EXPECT_LE(t, 30.0 + 5 * 31.0);  // each goal given up removes a cell at least: six cells
+  EXPECT_GE(e.blacklist().size(), 2u);
+}
+
+TEST(FrontierExplorer, GettingNearerRestartsTheClock) {
+  const OccupancyGrid map = room_with_opening();
+  FrontierExplorer e(test_params());
+  e.plan(map, {2.0, 2.5}, 0.0);
+  e.plan(map, {5.0, 2.5}, 20.0);  // 3 units nearer
+  e.plan(map, {5.0, 2.5}, 49.0);
+  EXPECT_TRUE(e.blacklist().empty());
+  e.plan(map, {5.0, 2.5}, 50.0);
+  EXPECT_EQ(e.blacklist().size(), 1u);
+}
+
+TEST(FrontierExplorer, AReachedGoalIsBlacklistedAndAnEmptyMapIsNotComplete) {
+  const OccupancyGrid map = room_with_opening();
+  FrontierExplorer e(test_params());
+  e.plan(map, {10.1, 2.6}, 0.0);  // on a frontier cell: reached, yet still a frontier
+  EXPECT_FALSE(e.blacklist().empty());
+  OccupancyParams p;
+  p.limit_min = {-5, -5};
+  p.limit_max = {5, 5};
+  FrontierExplorer empty(test_params());
+  empty.plan(OccupancyGrid(p), {0, 0}, 0.0);
+  EXPECT_FALSE(empty.complete());
+  EXPECT_FALSE(empty.goal());
+}
+
+TEST(FrontierExplorer, CostWeighsDistanceAgainstSize) {
+  // Two openings: a narrow one in the east wall (3 free cells, x = 10.25, y ∈ [1.5, 3)) near
+  // the robot, and the whole west side (no west wall: 10 cells) far from it.
+  OccupancyParams p;
+  p.limit_min = {-20, -20};
+  p.limit_max = {20, 20};
+  OccupancyGrid map(p);
+  for (double y = 0.25; y < 5.0; y += 0.5) map.insert_miss({0.25, y}, {9.75, y});
+  for (double x = -0.25; x < 10.5; x += 0.5) {
+    wall_at(map, {x, -0.25});
+    wall_at(map, {x, 5.25});
+  }
+  for (double y = 0.25; y < 5.0; y += 0.5) {
+    if (y > 1.5 && y < 3.0) {
+      map.insert_miss({10.25, y}, {10.25, y});
+    } else {
+      wall_at(map, {10.25, y});
+    }
+  }
+  FrontierParams f;
+  f.inflation = 0.2;           // nothing but the walls blocked
+  const Vec2 robot{8.1, 2.1};  // cell centre (8.25, 2.25)
+  // Approached within 0.2 + 0.5 = 0.7, i.e. from the next cell on an axis. East frontier: 3
+  // cells (size 1.5), approached from (9.75, 2.25), 3 cells (1.5 units) away. West frontier: the
+  // 10 cells of x = 0.25 border the unknown at x = −0.25 (size 5), approached from (0.75, 2.25),
+  // 15 cells (7.5 units) away. Costs: east 3·1.5 − 1.5 = 3, west 3·7.5 − 5 = 17.5: east. With
+  // gainScale 5: east 4.5 − 7.5 = −3, west 22.5 − 25 = −2.5: still east. With gainScale 6 and
+  // potential 1: east 1.5 − 9 = −7.5, west 7.5 − 30 = −22.5: west.
+  FrontierExplorer a(f);
+  a.plan(map, robot, 0.0);
+  ASSERT_TRUE(a.goal());
+  EXPECT_EQ(*a.goal(), (Vec2{9.75, 2.25}));
+  EXPECT_EQ(a.frontier_count(), 2u);
+  f.gain_scale = 5.0;
+  FrontierExplorer b(f);
+  b.plan(map, robot, 0.0);
+  ASSERT_TRUE(b.goal());
+  EXPECT_EQ(*b.goal(), (Vec2{9.75, 2.25}));
+  f.gain_scale = 6.0;
+  f.potential_scale = 1.0;
+  FrontierExplorer c(f);
+  c.plan(map, robot, 0.0);
+  ASSERT_TRUE(c.goal());
+  EXPECT_EQ(*c.goal(), (Vec2{0.75, 2.25}));
+  EXPECT_NEAR(c.goal_distance(), 7.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace scout
