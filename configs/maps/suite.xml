@@ -15,5 +15,6 @@
     <strategy>random-avoidance</strategy>
     <strategy>direct-quadrants</strategy>
     <strategy>implied-quadrants</strategy>
+    <strategy>frontier</strategy>
   </strategies>
 </suite>

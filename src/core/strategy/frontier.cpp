@@ -44,7 +44,12 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   frontier_count_ = 0;
   cell_ = map.cell_size();
   if (map.known_cells() == 0) return true;
-  const CellMap m = cell_map_of(map);
+  CellMap m = cell_map_of(map);
+  for (Vec2 b : bumps_) {
+    if (const std::ptrdiff_t k = m.index_of(b); k >= 0) {
+      m.cells[static_cast<std::size_t>(k)] = CellClass::occupied;
+    }
+  }
   std::vector<std::uint8_t> mask = frontier_mask(m);
   for (std::size_t k = 0; k < mask.size(); ++k) {
     if (mask[k] != 0 && near_blacklist(m.centre(k))) mask[k] = 0;
@@ -179,6 +184,13 @@ class FrontierStrategy final : public Strategy {
     const Pose belief = view.behaviour.belief();
     const bool at_end = explorer_.goal() && waypoint_ + 1 >= explorer_.path().size() &&
                         length(explorer_.path().back() - belief.position) <= params_.reached;
+    if (view.bumped &&
+        (last_.kind == CommandKind::forward || last_.kind == CommandKind::backward)) {
+      // What undid the move is just beyond the footprint's front (or back) edge.
+      const double ahead = 0.5 * view.robot.width + 0.5 * view.behaviour.occupancy().cell_size();
+      const double sign = last_.kind == CommandKind::forward ? 1.0 : -1.0;
+      explorer_.add_obstacle(belief.position + sign * ahead * direction(belief.heading));
+    }
     if (!planned_ || time >= next_plan_ || at_end || view.bumped || !explorer_.goal()) {
       explorer_.plan(view.behaviour.occupancy(), belief.position, time);
       planned_ = true;

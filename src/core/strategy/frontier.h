@@ -34,6 +34,12 @@ class FrontierExplorer {
   /// progress_timeout. No reachable frontier on a map with a free cell: complete().
   void plan(const OccupancyGrid& map, Vec2 position, double time);
 
+  /// Marks the cell containing `p` occupied in every later plan: an obstacle the robot bumped
+  /// into that the map does not show (nav2's bumper layer idea).
+  void add_obstacle(Vec2 p) { bumps_.push_back(p); }
+  /// The bumped points, oldest first.
+  const std::vector<Vec2>& obstacles() const { return bumps_; }
+
   /// The chosen goal, when there is one.
   const std::optional<Vec2>& goal() const { return goal_; }
   /// The planned path's cell centres from the position's cell to the goal (empty without one).
@@ -68,6 +74,7 @@ class FrontierExplorer {
   double best_distance_ = 0.0;  ///< The nearest the current goal has been, units.
   double progress_time_ = 0.0;  ///< When it last got nearer (or was chosen), seconds.
   std::vector<Vec2> blacklist_;
+  std::vector<Vec2> bumps_;
   bool complete_ = false;
   std::vector<Vec2> frontier_cells_;
   std::size_t frontier_count_ = 0;
