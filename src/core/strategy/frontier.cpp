@@ -203,9 +203,13 @@ class FrontierStrategy final : public Strategy {
       c = Command::none();
     } else if (view.bumped) {
       // The move was undone: something the map does not show (or the belief has drifted). Back
-      // off, or when backing off was undone too, turn; the plan is made again next step.
-      c = last_.kind == CommandKind::backward ? Command::right(view.max_turn())
-                                              : Command::backward(view.max_move());
+      // off half a robot width, or when backing off was undone, turn; then follow the new plan.
+      backing_ = last_.kind == CommandKind::backward ? 0.0 : 0.5 * view.robot.width;
+      c = backing_ > 0.0 ? Command::backward(view.max_move()) : Command::right(view.max_turn());
+      backing_ = std::max(0.0, backing_ - view.max_move());
+    } else if (backing_ > 0.0) {
+      c = Command::backward(view.max_move());
+      backing_ = std::max(0.0, backing_ - view.max_move());
     } else if (!explorer_.goal()) {
       c = Command::left(view.max_turn());  // nothing to go to yet: look round
     } else {
@@ -283,6 +287,7 @@ class FrontierStrategy final : public Strategy {
   double next_plan_ = 0.0;
   std::size_t waypoint_ = 0;
   bool complete_ = false;
+  double backing_ = 0.0;  ///< Units still to back off after a bump.
   Command last_;
 };
 
