@@ -105,7 +105,7 @@ TEST(RunRecord, ANewerDatabaseIsRefusedWithOneLine) {
   }
   const std::string why =
       "newer.db: the database has schema version 9, newer than this Scout "
-      "knows (2): use a newer Scout";
+      "knows (3): use a newer Scout";
   expect_one_line_error(run_scout({"report", db, "--out", dir.file("report")}), why);
   EXPECT_FALSE(std::filesystem::exists(dir.file("report")));
   expect_one_line_error(run_scout({"batch", source_path("configs/example.xml"), "--db", db,

@@ -15,6 +15,5 @@
     <strategy>random-avoidance</strategy>
     <strategy>direct-quadrants</strategy>
     <strategy>implied-quadrants</strategy>
-    <strategy>frontier</strategy>
   </strategies>
 </suite>

@@ -121,7 +121,8 @@ TEST(RunJson, TodaysKeysOrderAndNumbers) {
             R"({"completeness":0.1,"accuracy":0.5,"early_exit":true,"exit_time":42.5,)"
             R"("sim_time":42.5,"steps":7200,"collisions":3,"path_length":266.47755455742094,)"
             R"("seed":3894889780386334183,"coverage":0,"t50":null,"t90":null,"t99":null,)"
-            R"("ate":0,"ate_smoothed":0,"map_f1":0,"map_precision":0,"map_recall":0})");
+            R"("ate":0,"ate_smoothed":0,"map_f1":0,"map_precision":0,"map_recall":0,)"
+            R"("exit_reason":"stuck"})");
   r.early_exit = false;
   r.seed = 0xffffffffffffffffull;
   EXPECT_NE(run_json(r).find(R"("early_exit":false,"exit_time":null,)"), std::string::npos);
@@ -132,11 +133,11 @@ TEST(RunJson, TodaysKeysOrderAndNumbers) {
 
 TEST(RunSchemaTest, AFieldReachesJsonAndTheDatabase) {
   const RunSchema schema = extended();
-  EXPECT_EQ(schema_version(run_schema()), 2);
-  EXPECT_EQ(schema_version(schema), 3);
+  EXPECT_EQ(schema_version(run_schema()), 3);
+  EXPECT_EQ(schema_version(schema), 4);
   // --json: the new key last, after the seed.
   const std::string json = run_json(record(0, false), schema);
-  EXPECT_NE(json.find(R"(,"map_recall":0,"test_metric":20})"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"(,"exit_reason":null,"test_metric":20})"), std::string::npos) << json;
   // The DDL and a round trip through a new database.
   EXPECT_NE(runs_ddl(schema).find("  test_metric REAL,\n"), std::string::npos);
   Scratch dir;
@@ -144,7 +145,7 @@ TEST(RunSchemaTest, AFieldReachesJsonAndTheDatabase) {
   stored().clear();
   {
     ResultsDb db(path, ResultsDb::Mode::create, schema);
-    EXPECT_EQ(db.version(), 3);
+    EXPECT_EQ(db.version(), 4);
     db.insert({record(0, false), record(1, true)});
   }
   EXPECT_EQ(columns(path).back(), "test_metric");
@@ -194,13 +195,13 @@ TEST(RunSchemaTest, OpeningTheOldDatabaseForWritingMigratesIt) {
   const std::vector<std::string> before = columns(path);
   {
     ResultsDb db(path, ResultsDb::Mode::create, extended());
-    EXPECT_EQ(db.version(), 3);
+    EXPECT_EQ(db.version(), 4);
     db.insert({record(0, false)});
   }
-  // Version 2's columns (the ground truth), then the test's.
+  // Version 2's columns (the ground truth) and version 3's (exit_reason), then the test's.
   std::vector<std::string> truth_columns;
   for (const RunField& f : run_schema()) {
-    if (f.since == 2) truth_columns.push_back(f.name);
+    if (f.since >= 2) truth_columns.push_back(f.name);
   }
   std::vector<std::string> want = before;
   want.insert(want.end(), truth_columns.begin(), truth_columns.end());
@@ -215,20 +216,21 @@ TEST(RunSchemaTest, OpeningTheOldDatabaseForWritingMigratesIt) {
                                -1, &s, nullptr),
             SQLITE_OK);
   ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
-  EXPECT_EQ(sqlite3_column_int(s, 0), 3);
+  EXPECT_EQ(sqlite3_column_int(s, 0), 4);
   EXPECT_EQ(sqlite3_column_int(s, 1), 4);  // three old rows and the new one
   EXPECT_EQ(sqlite3_column_int(s, 2), 1);  // the old rows have NULL
   EXPECT_EQ(sqlite3_column_double(s, 3), 20.0);
   sqlite3_finalize(s);
   sqlite3_close(raw);
-  // With Scout's schema, opening for writing adds version 2's columns, NULL in the old rows.
+  // With Scout's schema, opening for writing adds versions 2's and 3's columns, NULL in the old
+  // rows.
   const std::string plain = dir.v1_copy("plain.db");
   { ResultsDb db(plain, ResultsDb::Mode::create); }
   std::vector<std::string> plain_want = before;
   plain_want.insert(plain_want.end(), truth_columns.begin(), truth_columns.end());
   EXPECT_EQ(columns(plain), plain_want);
   ResultsDb db(plain, ResultsDb::Mode::read_only);
-  EXPECT_EQ(db.version(), 2);
+  EXPECT_EQ(db.version(), 3);
   for (const RunRecord& r : db.rows()) EXPECT_EQ(r.coverage, 0.0);  // NULL: never set
 }
 
@@ -238,11 +240,11 @@ TEST(RunSchemaTest, ANewerDatabaseIsRefused) {
   sql(path, "PRAGMA user_version = 7");
   const std::string want =
       path +
-      ": the database has schema version 7, newer than this Scout knows (2): use a newer "
+      ": the database has schema version 7, newer than this Scout knows (3): use a newer "
       "Scout";
   EXPECT_EQ(error_of([&] { ResultsDb db(path, ResultsDb::Mode::read_only); }), want);
   EXPECT_EQ(error_of([&] { ResultsDb db(path, ResultsDb::Mode::create); }), want);
-  sql(path, "PRAGMA user_version = 3");
+  sql(path, "PRAGMA user_version = 4");
   EXPECT_EQ(error_of([&] { ResultsDb db(path, ResultsDb::Mode::create, extended()); }),
             "(no error)");
 }
@@ -257,7 +259,7 @@ TEST(RunSchemaTest, AFailedMigrationSaysWhyAndChangesNothing) {
   const std::string message =
       error_of([&] { ResultsDb db(path, ResultsDb::Mode::create, schema); });
   EXPECT_EQ(message.rfind(path + ": cannot migrate the results database from schema version 1 to "
-                                 "3: ",
+                                 "4: ",
                           0),
             0u)
       << message;
@@ -295,7 +297,7 @@ TEST(RunSchemaTest, MergeCopiesEveryColumnOfTheSchema) {
   stored().clear();
   EXPECT_EQ(merge_databases(dir.file("old-out.db"), {old}, schema), 3);
   ResultsDb merged(dir.file("old-out.db"), ResultsDb::Mode::read_only, schema);
-  EXPECT_EQ(merged.version(), 3);
+  EXPECT_EQ(merged.version(), 4);
   EXPECT_EQ(merged.rows().size(), 3u);
   EXPECT_TRUE(stored().empty());
 }

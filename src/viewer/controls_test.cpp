@@ -219,7 +219,7 @@ TEST(KeyMap, EveryShortcutLabelIsTheKeyBoundToItsAction) {
     EXPECT_EQ(b->action, Action::set_speed);
     EXPECT_EQ(b->speed, s);
   }
-  EXPECT_FALSE(binding_for_key('Y'));
+  EXPECT_FALSE(binding_for_key('W'));  // no overlay or control uses W
   EXPECT_FALSE(binding_for_key(kKeyEnter));
 }
 

@@ -55,7 +55,7 @@ TEST_F(Session, OverlayKeysToggleEvenWhilePaused) {
   s.press('G');
   s.press('R');
   EXPECT_EQ(s.overlays(), OverlaySet::from_config(config_.display.overlays));
-  s.press('Y');  // unbound: nothing changes
+  s.press('W');  // unbound: nothing changes
   EXPECT_EQ(s.overlays(), OverlaySet::from_config(config_.display.overlays));
 }
 

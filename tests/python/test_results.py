@@ -40,8 +40,8 @@ def test_read_runs_equal_simulation_metrics(tmp_path):
         sim.run()
         for key, value in sim.metrics().items():
             got = runs[key][k]
-            if value is None:
-                assert np.isnan(got), key
+            if value is None:  # NULL: NaN, or "" in a text column
+                assert got == "" if runs[key].dtype.kind == "U" else np.isnan(got), key
             else:
                 assert got == value, key
 

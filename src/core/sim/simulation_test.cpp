@@ -281,9 +281,15 @@ TEST(Simulation, AWedgedRobotExitsEarlyAtExactlyTheStuckTime) {
       run.step();
       farthest = std::max(farthest, length(run.pose().position - spec->start.position));
     }
+    EXPECT_LT(farthest, 0.2);
+    if (info.name == "frontier") {
+      // Its map of the pocket has no frontier left after the first beams: complete, not stuck.
+      EXPECT_TRUE(run.metrics().complete);
+      EXPECT_FALSE(run.metrics().early_exit);
+      continue;
+    }
     // It can never get 2 (its width) from where it started, so the anchor never moves and the
     // test ends at step 10 s × 60 Hz = 600.
-    EXPECT_LT(farthest, 0.2);
     EXPECT_TRUE(run.metrics().early_exit);
     EXPECT_EQ(run.metrics().steps, 600u);
     EXPECT_DOUBLE_EQ(run.metrics().exit_time, 10.0);
