@@ -51,7 +51,9 @@ void compare_environment(const std::vector<stats::PairStats>& reference,
     our_rows.push_back(&s);
   }
   if (names.empty()) return;
-  for (const stats::Criterion c : stats::kCriteria) {
+  // The thesis's six criteria: a reference table in the thesis's format has no others.
+  for (int k = 0; k < stats::kThesisCriterionCount; ++k) {
+    const stats::Criterion c = stats::kCriteria[k];
     std::vector<double> ref_scores;
     std::vector<double> our_scores;
     for (std::size_t i = 0; i < names.size(); ++i) {

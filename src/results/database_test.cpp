@@ -121,7 +121,8 @@ TEST(RunJson, TodaysKeysOrderAndNumbers) {
             R"({"completeness":0.1,"accuracy":0.5,"early_exit":true,"exit_time":42.5,)"
             R"("sim_time":42.5,"steps":7200,"collisions":3,"path_length":266.47755455742094,)"
             R"("seed":3894889780386334183,"coverage":0,"t50":null,"t90":null,"t99":null,)"
-            R"("ate":0,"ate_smoothed":0,"map_f1":0,"map_precision":0,"map_recall":0})");
+            R"("ate":0,"ate_smoothed":0,"map_f1":0,"map_precision":0,"map_recall":0,)"
+            R"("occupancy_f1":null,"free_f1":null,"exit_reason":"stuck"})");
   r.early_exit = false;
   r.seed = 0xffffffffffffffffull;
   EXPECT_NE(run_json(r).find(R"("early_exit":false,"exit_time":null,)"), std::string::npos);
@@ -136,7 +137,7 @@ TEST(RunSchemaTest, AFieldReachesJsonAndTheDatabase) {
   EXPECT_EQ(schema_version(schema), 4);
   // --json: the new key last, after the seed.
   const std::string json = run_json(record(0, false), schema);
-  EXPECT_NE(json.find(R"(,"map_recall":0,"test_metric":20})"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"(,"exit_reason":null,"test_metric":20})"), std::string::npos) << json;
   // The DDL and a round trip through a new database.
   EXPECT_NE(runs_ddl(schema).find("  test_metric REAL,\n"), std::string::npos);
   Scratch dir;
@@ -197,12 +198,13 @@ TEST(RunSchemaTest, OpeningTheOldDatabaseForWritingMigratesIt) {
     EXPECT_EQ(db.version(), 4);
     db.insert({record(0, false)});
   }
-  // Version 2's columns (the ground truth), version 3's variant, then the test's.
+  // Version 2's columns (the ground truth), version 3's (variant, the occupancy scores,
+  // exit_reason), then the test's.
   std::vector<std::string> truth_columns;
   for (const RunField& f : run_schema()) {
-    if (f.since == 2) truth_columns.push_back(f.name);
+    if (f.since >= 2 && f.name != "variant") truth_columns.push_back(f.name);
   }
-  truth_columns.push_back("variant");
+  truth_columns.push_back("variant");  // the key's column comes last (docs/formats.md)
   std::vector<std::string> want = before;
   want.insert(want.end(), truth_columns.begin(), truth_columns.end());
   want.push_back("test_metric");
@@ -222,7 +224,8 @@ TEST(RunSchemaTest, OpeningTheOldDatabaseForWritingMigratesIt) {
   EXPECT_EQ(sqlite3_column_double(s, 3), 20.0);
   sqlite3_finalize(s);
   sqlite3_close(raw);
-  // With Scout's schema, opening for writing adds version 2's columns, NULL in the old rows.
+  // With Scout's schema, opening for writing adds versions 2's and 3's columns, NULL in the old
+  // rows.
   const std::string plain = dir.v1_copy("plain.db");
   { ResultsDb db(plain, ResultsDb::Mode::create); }
   std::vector<std::string> plain_want = before;
