@@ -35,6 +35,10 @@ inline constexpr Rgba kText{20, 20, 60, 255};
 inline constexpr Rgba kLabelBox{255, 255, 255, 190};
 inline constexpr Rgba kCompleteness{40, 100, 230, 255};
 inline constexpr Rgba kAccuracy{230, 110, 20, 255};
+inline constexpr Rgba kCoverage{30, 150, 60, 255};
+inline constexpr Rgba kTruthCell{0, 170, 200, 80};
+inline constexpr Rgba kAnnotationBox{255, 255, 255, 225};
+inline constexpr Rgba kAnnotationText{20, 20, 30, 255};
 }  // namespace palette
 
 /// The grid's colour map (thesis fig. 3.4): p = 0 is transparent, then from a pale to a deep

@@ -20,6 +20,7 @@ std::vector<OverlayInfo> make_table() {
       {Overlay::path, "path", "Paths (true, believed)", 'P'},
       {Overlay::grid, "grid", "Grid probabilities", 'G'},
       {Overlay::occupancy, "occupancy", "Occupancy map (free, occupied)", 'F'},
+      {Overlay::truth, "truth", "Observed truth cells", 'W'},
       {Overlay::mappings, "mappings", "Mapped points", 'M'},
       {Overlay::vertices, "vertices", "Obstacle vertices", 'V'},
   };
@@ -28,6 +29,8 @@ std::vector<OverlayInfo> make_table() {
     SCOUT_CHECK(id < kMaxOverlays);
     t.push_back({static_cast<Overlay>(id++), l.name, l.label, l.key});
   }
+  t.push_back({Overlay::title, "title", "Title strip", 'J'});
+  t.push_back({Overlay::legend, "legend", "Legend and scale bar", 'Z'});
   t.push_back({Overlay::debug, "debug", "Debug panel", 'I'});
   t.push_back({Overlay::graph, "graph", "Graph window", 'H'});
   return t;
@@ -39,6 +42,10 @@ const std::vector<OverlayInfo>& table() {
 }
 
 }  // namespace
+
+bool viewer_only(Overlay o) {
+  return o == Overlay::graph || o == Overlay::truth || o == Overlay::title || o == Overlay::legend;
+}
 
 std::span<const OverlayInfo> overlay_table() {
   return table();
@@ -82,9 +89,11 @@ OverlaySet OverlaySet::all() {
 OverlaySet OverlaySet::from_config(std::span<const std::string> element_names, bool graph) {
   OverlaySet s;
   for (const std::string& n : element_names) {
-    if (const auto o = find_overlay(n); o && *o != Overlay::graph) s.set(*o, true);
+    if (const auto o = find_overlay(n); o && !viewer_only(*o)) s.set(*o, true);
   }
   s.set(Overlay::graph, graph);
+  s.set(Overlay::title, graph);
+  s.set(Overlay::legend, graph);
   return s;
 }
 

@@ -13,7 +13,8 @@ namespace scout::viewer {
 /// names them with a trailing "V": robotV, lidarV, …). The named ones are the viewer's own; the
 /// strategies' layers (StrategyInfo::layers: tracker, quadrants, seek, …) follow as the values
 /// from kStrategyOverlays on, in strategy_layers() order. `graph` is the viewer's own addition:
-/// the graph window of thesis 3.5, which the seed's DTD cannot name.
+/// the graph window of thesis 3.5, which the seed's DTD cannot name; so are `truth` (the ground
+/// truth's observed cells), `title` (the title strip) and `legend` (the legend and scale bar).
 enum class Overlay : int {
   robot,
   lidar,
@@ -30,9 +31,12 @@ enum class Overlay : int {
   vertices,
   debug,
   graph,
+  truth,
+  title,
+  legend,
 };
 /// The first strategy layer's value.
-inline constexpr int kStrategyOverlays = 15;
+inline constexpr int kStrategyOverlays = 18;
 /// How many overlays a set can hold, the viewer's and the strategies' together.
 inline constexpr int kMaxOverlays = 64;
 
@@ -43,6 +47,10 @@ struct OverlayInfo {
   std::string label;  ///< For the context menu.
   char key;           ///< Its keyboard shortcut (an upper-case letter).
 };
+
+/// Whether the config's <default> cannot name `o` (the seed's DTD has no element for it): graph,
+/// truth, title and legend.
+bool viewer_only(Overlay o);
 
 /// Every overlay in menu order: the viewer's world overlays (robot … vertices), the registered
 /// strategies' layers, then the debug panel and the graph window.
@@ -66,8 +74,8 @@ class OverlaySet {
   friend bool operator==(const OverlaySet&, const OverlaySet&) = default;
 
   /// The config's <default> list (element names such as "robotV", as io::DisplayConfig holds
-  /// them), plus the graph window, which is on unless `graph` is false. Unknown names are
-  /// ignored: the config's DTD has already checked them.
+  /// them), plus the graph window, the title strip and the legend, which are on unless `graph`
+  /// is false. Unknown names are ignored: the config's DTD has already checked them.
   static OverlaySet from_config(std::span<const std::string> element_names, bool graph = true);
   /// A user's comma-separated list ("robot,lidarV,grid", "all" or "none"): exactly those on.
   /// Returns nullopt and sets `bad` to the first unknown name.

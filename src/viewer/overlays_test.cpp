@@ -25,7 +25,7 @@ std::set<std::string> dtd_overlay_names() {
   return out;
 }
 
-TEST(Overlays, EveryDtdOverlayIsKnownAndEveryOverlayButGraphIsInTheDtd) {
+TEST(Overlays, EveryDtdOverlayIsKnownAndEveryOverlayButTheViewersOwnIsInTheDtd) {
   const std::set<std::string> dtd = dtd_overlay_names();
   EXPECT_EQ(dtd.size(), 17u);
   for (const std::string& n : dtd) {
@@ -33,12 +33,11 @@ TEST(Overlays, EveryDtdOverlayIsKnownAndEveryOverlayButGraphIsInTheDtd) {
     ASSERT_TRUE(o) << n;
     EXPECT_EQ(info(*o).name, n);
   }
+  const std::set<std::string> own = {"graph", "truth", "title", "legend"};
   for (const OverlayInfo& i : overlay_table()) {
-    if (i.overlay != Overlay::graph) {
-      EXPECT_TRUE(dtd.count(std::string(i.name))) << i.name;
-    }
+    EXPECT_EQ(viewer_only(i.overlay), own.count(i.name) == 1) << i.name;
+    EXPECT_EQ(dtd.count(std::string(i.name)), own.count(i.name) == 1 ? 0u : 1u) << i.name;
   }
-  EXPECT_FALSE(dtd.count("graph"));
 }
 
 TEST(Overlays, TableHasDistinctOverlaysNamesAndKeysThatNoControlUses) {
@@ -98,16 +97,19 @@ TEST(Overlays, EveryRegisteredStrategyLayerIsAnOverlayADefaultElementAndInTheHel
   EXPECT_LT(at.back(), model.find(")>"));
 }
 
-TEST(OverlaySet, FromConfigTakesTheElementNamesAndTheGraph) {
+TEST(OverlaySet, FromConfigTakesTheElementNamesTheGraphTitleAndLegend) {
   const std::vector<std::string> names = {"robotV", "lidarV", "gridV", "quadrantsV"};
   const OverlaySet s = OverlaySet::from_config(names);
   for (const OverlayInfo& i : overlay_table()) {
     const bool expected = i.overlay == Overlay::robot || i.overlay == Overlay::lidar ||
                           i.overlay == Overlay::grid || i.name == "quadrants" ||
-                          i.overlay == Overlay::graph;
+                          i.overlay == Overlay::graph || i.overlay == Overlay::title ||
+                          i.overlay == Overlay::legend;
     EXPECT_EQ(s.on(i.overlay), expected) << i.name;
   }
-  EXPECT_FALSE(OverlaySet::from_config(names, false).on(Overlay::graph));
+  const OverlaySet bare = OverlaySet::from_config(names, false);
+  EXPECT_FALSE(bare.on(Overlay::graph) || bare.on(Overlay::title) || bare.on(Overlay::legend));
+  EXPECT_FALSE(s.on(Overlay::truth));
 }
 
 TEST(OverlaySet, ToggleFlipsOneOverlay) {

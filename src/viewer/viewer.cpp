@@ -24,6 +24,7 @@
 #include "core/sim/simulation.h"
 #include "io/atomic_file.h"
 #include "io/map.h"
+#include "viewer/annotations.h"
 #include "viewer/scene.h"
 #include "viewer/screenshot.h"
 #include "viewer/session.h"
@@ -354,7 +355,10 @@ class PanelPlacer {
     if (!known_) placed_ = pos;
     known_ = true;
     size_ = size;
+    shown_ = {pos.x, pos.y, size.x, size.y};
   }
+  /// Where the panel was last drawn (after record()).
+  const PixelRect& shown() const { return shown_; }
 
  private:
   float margin_;
@@ -363,6 +367,7 @@ class PanelPlacer {
   bool auto_size_;
   bool known_ = false, user_moved_ = false, right_ = false;
   ImVec2 placed_, size_;
+  PixelRect shown_;
 
   ImVec2 corner(const ImVec2& display, bool right) const {
     return ImVec2(right ? display.x - size_.x - margin_ : margin_,
@@ -445,6 +450,83 @@ void draw_debug(const SimController& controller, PanelPlacer& placer, const Pixe
     for (const std::string& line : debug_lines(controller)) ImGui::TextUnformatted(line.c_str());
   }
   ImGui::End();
+}
+
+ImVec2 im(double x, double y) {
+  return ImVec2(static_cast<float>(x), static_cast<float>(y));
+}
+
+/// The title strip and the legend with its scale bar (docs/viewer.md), each where it covers
+/// neither the robot nor a panel in `avoid` (or, failing that, not the robot), on the
+/// foreground so screenshots hold them.
+void draw_annotations(const TitleInfo& title, const OverlaySet& on, const WorldToPixel& map,
+                      const PixelRect& viewport, const PixelRect& robot,
+                      std::vector<PixelRect> avoid) {
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImU32 box = to_imgui(palette::kAnnotationBox), ink = to_imgui(palette::kAnnotationText);
+  const float line = ImGui::GetTextLineHeight();
+  constexpr double kMargin = 6, kPad = 5;
+  if (on.on(Overlay::title)) {
+    const std::string text = title_text(title);
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    const auto at = place_annotation(
+        title_candidates(viewport, size.x + 2 * kPad, size.y + 2 * kPad, kMargin), robot, avoid);
+    if (at) {
+      dl->AddRectFilled(im(at->x, at->y), im(at->x + at->width, at->y + at->height), box, 3.0f);
+      dl->AddText(im(at->x + kPad, at->y + kPad), ink, text.c_str());
+      avoid.push_back(*at);
+    }
+  }
+  if (!on.on(Overlay::legend)) return;
+  const std::vector<LegendEntry> entries = legend_entries(on);
+  constexpr double kSwatch = 12, kBarMax = 120;
+  const double row = line + 3;
+  double label_width = 0;
+  for (const LegendEntry& e : entries)
+    label_width =
+        std::max(label_width, static_cast<double>(ImGui::CalcTextSize(e.label.c_str()).x));
+  const auto bar = scale_bar(map.scale(), kBarMax);
+  const double width = std::max(kSwatch + 6 + label_width, bar ? kBarMax : 0.0) + 2 * kPad;
+  const double height =
+      static_cast<double>(entries.size()) * row + (bar ? line + 10 : 0.0) + 2 * kPad;
+  const auto at = place_annotation(
+      legend_candidates(io.DisplaySize.x, io.DisplaySize.y, width, height, kMargin), robot, avoid);
+  if (!at) return;
+  dl->AddRectFilled(im(at->x, at->y), im(at->x + width, at->y + height), box, 3.0f);
+  double y = at->y + kPad;
+  const double x = at->x + kPad;
+  for (const LegendEntry& e : entries) {
+    const double cy = y + line / 2;
+    const ImU32 c = to_imgui(e.colour);
+    switch (e.swatch) {
+      case Swatch::fill:
+        dl->AddRectFilled(im(x, cy - kSwatch / 2), im(x + kSwatch, cy + kSwatch / 2), c);
+        break;
+      case Swatch::outline:
+        dl->AddRect(im(x + 1, cy - kSwatch / 2 + 1), im(x + kSwatch - 1, cy + kSwatch / 2 - 1), c,
+                    0.0f, 0, 2.0f);
+        break;
+      case Swatch::line:
+        dl->AddLine(im(x, cy), im(x + kSwatch, cy), c, 2.0f);
+        break;
+      case Swatch::dot:
+        dl->AddCircleFilled(im(x + kSwatch / 2, cy), 3.0f, c, 8);
+        break;
+      case Swatch::none:
+        break;
+    }
+    dl->AddText(im(x + kSwatch + 6, y), ink, e.label.c_str());
+    y += row;
+  }
+  if (bar) {
+    const std::string text = scale_label(bar->units);
+    dl->AddText(im(x, y), ink, text.c_str());
+    const double by = y + line + 4;
+    dl->AddLine(im(x, by), im(x + bar->pixels, by), ink, 2.0f);
+    dl->AddLine(im(x, by - 4), im(x, by + 2), ink, 1.0f);
+    dl->AddLine(im(x + bar->pixels, by - 4), im(x + bar->pixels, by + 2), ink, 1.0f);
+  }
 }
 
 /// The right-click menu: every control and overlay, each with its key.
@@ -589,8 +671,18 @@ int run_viewer(const ViewerOptions& options) {
     draw_world(controller, session.overlays(), cache, canvas);
     bg->PopClipRect();
     const PixelRect robot = robot_box(controller.sim(), map);
-    if (session.overlays().on(Overlay::debug)) draw_debug(controller, debug_panel, robot);
-    if (session.overlays().on(Overlay::graph)) draw_graph(controller.sim(), graph_panel, robot);
+    std::vector<PixelRect> panels;
+    if (session.overlays().on(Overlay::debug)) {
+      draw_debug(controller, debug_panel, robot);
+      panels.push_back(debug_panel.shown());
+    }
+    if (session.overlays().on(Overlay::graph)) {
+      draw_graph(controller.sim(), graph_panel, robot);
+      panels.push_back(graph_panel.shown());
+    }
+    const TitleInfo title_info{config.path, spec->strategy, spec->base_seed,
+                               controller.test_index(), controller.sim().metrics().sim_time};
+    draw_annotations(title_info, session.overlays(), map, viewport, robot, std::move(panels));
 
     ImGui::Render();
     int fb_w = 0, fb_h = 0;

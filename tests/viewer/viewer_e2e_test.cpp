@@ -348,6 +348,69 @@ TEST_F(ViewerE2E, TogglingAnOverlayOffChangesTheImageOnlyWhereItWas) {
   EXPECT_GT(differing, 0.8 * robot_pixels);
 }
 
+/// The pixel box of the robot (true and believed footprints) of a headless run, with `spare`
+/// pixels around it.
+PixelRect robot_pixels(const Headless& h, const Image& img, double spare) {
+  const double W = h.env->width(), Hh = h.env->height();
+  const WorldToPixel map(fit_aspect(img.width, img.height, W, Hh), W, Hh);
+  const RobotParams& r = h.config.scenario.robot;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const Pose& p : {h.sim->pose(), h.sim->behaviour().belief()}) {
+    for (Vec2 v : footprint(p, r.width, r.height)) {
+      const Vec2 q = map.to_pixel(v);
+      x0 = std::min(x0, q.x), y0 = std::min(y0, q.y);
+      x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+    }
+  }
+  return {x0 - spare, y0 - spare, x1 - x0 + 2 * spare, y1 - y0 + 2 * spare};
+}
+
+TEST_F(ViewerE2E, TitleStripAndLegendAppearToggleOffAndNeverCoverTheRobot) {
+  // The robot starts where each annotation stands by default: under the title strip (top
+  // centre) and under the legend (bottom right), then in an open corner.
+  const std::string base = testing::read_file(source_path("configs/example.xml"));
+  const std::string from = R"(<start><vertex x="5" y="5" angle="0"/></start>)";
+  ASSERT_NE(base.find(from), std::string::npos);
+  TempDir tmp;
+  int case_index = 0;
+  for (const char* start : {R"(x="25" y="48.8")", R"(x="47.5" y="1.5")", R"(x="5" y="5")"}) {
+    std::string text = base;
+    text.replace(text.find(from), from.size(),
+                 std::string("<start><vertex ") + start + R"( angle="0"/></start>)");
+    const std::string config = tmp.file("start" + std::to_string(case_index++) + ".xml");
+    testing::write_file(config, text);
+    const Image off = shoot(config, 0, "robot,obstacles,beacons");
+    if (skipped_) GTEST_SKIP() << "no OpenGL 3.3 context";
+    const Image on = shoot(config, 0, "robot,obstacles,beacons,title,legend");
+    const Image title = shoot(config, 0, "robot,obstacles,beacons,title");
+    ASSERT_EQ(on.width, off.width);
+    ASSERT_EQ(on.height, off.height);
+    const Headless h(config, 0);
+    const PixelRect robot = robot_pixels(h, on, 2);
+    // Toggled off, the robot and the world are as the pixel check wants them.
+    const Counts n = check_pixels(off, h, true);
+    EXPECT_GT(n.robot, 10) << start;
+    // Toggled on: they add pixels (a box and its ink), and none of them on the robot.
+    int differing = 0, ink = 0, title_only = 0;
+    for (int y = 0; y < on.height; ++y) {
+      for (int x = 0; x < on.width; ++x) {
+        if (title.at(x, y) != off.at(x, y)) ++title_only;
+        if (on.at(x, y) == off.at(x, y)) continue;
+        ++differing;
+        if (close_to(on.at(x, y), palette::kAnnotationText)) ++ink;
+        ASSERT_FALSE(x >= robot.x && x < robot.x + robot.width && y >= robot.y &&
+                     y < robot.y + robot.height)
+            << start << ": pixel " << x << "," << y << " of an annotation covers the robot";
+      }
+    }
+    // The title strip is at least 300 × 20 pixels, the legend (robot, obstacle, beacon and the
+    // scale bar) at least 100 × 60; each holds text.
+    EXPECT_GT(title_only, 300 * 20) << start;
+    EXPECT_GT(differing, title_only + 100 * 60) << start;
+    EXPECT_GT(ink, 300) << start;
+  }
+}
+
 TEST_F(ViewerE2E, WindowOfAnotherShapeIsLetterboxed) {
   TempDir tmp;
   std::string text = testing::read_file(source_path("configs/example.xml"));
