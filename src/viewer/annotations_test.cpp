@@ -103,8 +103,8 @@ TEST(Legend, ListsTheColoursOfTheOverlaysShown) {
   std::sort(labels.begin(), labels.end());
   EXPECT_EQ(std::adjacent_find(labels.begin(), labels.end()), labels.end());
   for (const OverlayInfo& o : overlay_table()) {
-    if (o.overlay == Overlay::debug || o.overlay == Overlay::graph ||
-        o.overlay == Overlay::title || o.overlay == Overlay::legend)
+    if (o.overlay == Overlay::debug || o.overlay == Overlay::graph || o.overlay == Overlay::title ||
+        o.overlay == Overlay::legend)
       continue;
     OverlaySet one;
     one.set(o.overlay, true);

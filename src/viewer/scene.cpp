@@ -60,6 +60,28 @@ void draw_occupancy(const OccupancyGrid& map, Canvas& canvas) {
   }
 }
 
+}  // namespace
+
+void draw_truth(const TruthGrid& truth, Canvas& canvas) {
+  const Lattice& l = truth.lattice();
+  for (int j = 0; j < l.rows; ++j) {
+    int i = 0;
+    while (i < l.columns) {
+      if (!truth.observed(i, j)) {
+        ++i;
+        continue;
+      }
+      int run = i + 1;
+      while (run < l.columns && truth.observed(run, j)) ++run;
+      canvas.fill_rect({l.edge_x(i), l.edge_y(j)}, {l.edge_x(run), l.edge_y(j + 1)},
+                       palette::kTruthCell);
+      i = run;
+    }
+  }
+}
+
+namespace {
+
 /// Which of the running strategy's layers are on.
 LayerSet strategy_layers_on(const Simulation& sim, const OverlaySet& on) {
   LayerSet layers;
@@ -149,6 +171,7 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
 
   if (on.on(Overlay::occupancy)) draw_occupancy(behaviour.occupancy(), canvas);
   if (on.on(Overlay::grid)) draw_grid(grid, canvas);
+  if (on.on(Overlay::truth)) draw_truth(sim.truth(), canvas);
   if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::map);
 
   if (on.on(Overlay::obstacles)) {

@@ -25,6 +25,10 @@ struct SceneCache {
 void draw_world(const SimController& controller, const OverlaySet& overlays,
                 const SceneCache& cache, Canvas& canvas);
 
+/// The ground truth's observed cells (docs/truth.md), row by row in runs of observed cells, each
+/// run one rectangle in palette::kTruthCell; unobserved and unreachable cells are not drawn.
+void draw_truth(const TruthGrid& truth, Canvas& canvas);
+
 /// The cells the collision query sums for the next forward step of the strategy's size from the
 /// believed pose (docs/overview.md#collision-query): overlay(after) \ overlay(before).
 std::vector<CellIndex> collision_cells(const Simulation& sim);

@@ -397,7 +397,7 @@ void draw_graph(const Simulation& sim, PanelPlacer& placer, const PixelRect& rob
   placer.place(robot);
   ImGui::SetNextWindowSize(ImVec2(kGraphWidth, kGraphHeight), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(kPanelAlpha);
-  if (!ImGui::Begin("Graph: completeness and accuracy")) {
+  if (!ImGui::Begin("Graph: completeness, accuracy, coverage")) {
     ImGui::End();
     return;
   }
@@ -428,15 +428,18 @@ void draw_graph(const Simulation& sim, PanelPlacer& placer, const PixelRect& rob
     }
     dl->AddRect(p0, p1, axis);
     dl->AddText(ImVec2((p0.x + p1.x) / 2 - 40, p1.y + 16), axis, "simulated time (s)");
-    std::vector<ImVec2> c, a;
+    std::vector<ImVec2> c, a, v;
     for (const MapSample& s : samples) {
       c.emplace_back(px(s.time), py(s.completeness));
       a.emplace_back(px(s.time), py(s.accuracy));
+      v.emplace_back(px(s.time), py(s.coverage));
     }
     dl->AddPolyline(c.data(), static_cast<int>(c.size()), to_imgui(palette::kCompleteness), 0, 2);
     dl->AddPolyline(a.data(), static_cast<int>(a.size()), to_imgui(palette::kAccuracy), 0, 2);
+    dl->AddPolyline(v.data(), static_cast<int>(v.size()), to_imgui(palette::kCoverage), 0, 2);
     dl->AddText(ImVec2(p0.x + 4, origin.y), to_imgui(palette::kCompleteness), "completeness");
     dl->AddText(ImVec2(p0.x + 110, origin.y), to_imgui(palette::kAccuracy), "accuracy");
+    dl->AddText(ImVec2(p0.x + 190, origin.y), to_imgui(palette::kCoverage), "coverage");
   }
   ImGui::Dummy(avail);
   ImGui::End();

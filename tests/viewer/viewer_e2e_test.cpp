@@ -21,6 +21,7 @@
 #include "core/geometry/polygon.h"
 #include "core/random/rng.h"
 #include "core/sim/simulation.h"
+#include "core/truth/truth_grid.h"
 #include "io/config.h"
 #include "support.h"
 #include "viewer/canvas.h"
@@ -409,6 +410,55 @@ TEST_F(ViewerE2E, TitleStripAndLegendAppearToggleOffAndNeverCoverTheRobot) {
     EXPECT_GT(differing, title_only + 100 * 60) << start;
     EXPECT_GT(ink, 300) << start;
   }
+}
+
+TEST_F(ViewerE2E, TruthOverlayShadesExactlyTheObservedCells) {
+  // A 12 × 8 world with one box, truth cells of 0.5 (25 pixels in a 600 × 400 window).
+  std::string text = testing::read_file(source_path("configs/example.xml"));
+  const auto env0 = text.find("<environment width=\"50\"");
+  const auto env1 = text.find("</environment>");
+  ASSERT_NE(env1, std::string::npos);
+  text.replace(env0, env1 + 14 - env0,
+               R"(<environment width="12" height="8"><polygon><vertex x="4" y="2"/>)"
+               R"(<vertex x="6" y="2"/><vertex x="6" y="6"/><vertex x="4" y="6"/>)"
+               R"(</polygon></environment>)");
+  const std::string start = R"(<vertex x="5" y="5" angle="0"/>)";
+  text.replace(text.find(start), start.size(), R"(<vertex x="2" y="2" angle="90"/>)");
+  text.replace(text.find("<tests>1</tests>"), 16, "<tests>1</tests><truthCell>0.5</truthCell>");
+  const std::string display = R"(<display width="800" height="800">)";
+  text.replace(text.find(display), display.size(), R"(<display width="600" height="400">)");
+  TempDir tmp;
+  const std::string config = tmp.file("small.xml");
+  testing::write_file(config, text);
+  const Image img = shoot(config, 20, "truth");
+  if (skipped_) GTEST_SKIP() << "no OpenGL 3.3 context";
+  const Headless h(config, 20);
+  const TruthGrid& truth = h.sim->truth();
+  ASSERT_GT(truth.observed_count(), 20u);
+  ASSERT_LT(truth.observed_count(), truth.reachable_count());
+  const WorldToPixel map(fit_aspect(img.width, img.height, 12, 8), 12, 8);
+  // The shade blended over the background with its alpha, as the GL pipeline does.
+  const Rgba c = palette::kTruthCell, bg = palette::kBackground;
+  const auto blend = [&](std::uint8_t s, std::uint8_t d) {
+    return static_cast<std::uint8_t>(std::lround((s * c.a + d * (255 - c.a)) / 255.0));
+  };
+  const Rgba shaded{blend(c.r, bg.r), blend(c.g, bg.g), blend(c.b, bg.b), 255};
+  int observed = 0, other = 0;
+  const Lattice& l = truth.lattice();
+  for (int j = 0; j < l.rows; ++j) {
+    for (int i = 0; i < l.columns; ++i) {
+      const Vec2 px = map.to_pixel({l.edge_x(i) + l.cell / 2, l.edge_y(j) + l.cell / 2});
+      const Rgba got =
+          img.at(static_cast<int>(std::floor(px.x)), static_cast<int>(std::floor(px.y)));
+      const bool seen = truth.observed(i, j);
+      (seen ? observed : other) += 1;
+      EXPECT_TRUE(close_to(got, seen ? shaded : bg))
+          << "cell " << i << "," << j << (seen ? " observed" : " not observed") << ": got "
+          << int(got.r) << "," << int(got.g) << "," << int(got.b);
+    }
+  }
+  EXPECT_EQ(observed, static_cast<int>(truth.observed_count()));
+  EXPECT_GT(other, 0);
 }
 
 TEST_F(ViewerE2E, WindowOfAnotherShapeIsLetterboxed) {
