@@ -94,11 +94,10 @@ LayerSet strategy_layers_on(const Simulation& sim, const OverlaySet& on) {
   return layers;
 }
 
-void draw_ellipses(const Simulation& sim, Canvas& canvas) {
+void draw_ellipses(std::span<const BeliefRecord> records, double step_rate, Canvas& canvas) {
   // One ellipse per simulated second (every step_rate-th record): the 1σ contour of the
   // belief's axis-aligned Gaussian, radii √σx², √σy².
-  const auto records = sim.behaviour().localisation().records();
-  const auto every = static_cast<std::size_t>(std::max(1.0, std::round(sim.spec().step_rate)));
+  const auto every = static_cast<std::size_t>(std::max(1.0, std::round(step_rate)));
   std::array<Vec2, 24> pts;
   for (std::size_t k = 0; k < records.size(); k += every) {
     const BeliefRecord& r = records[k];
@@ -110,6 +109,62 @@ void draw_ellipses(const Simulation& sim, Canvas& canvas) {
     }
     canvas.polyline(pts, palette::kEllipse, 1.0f, true);
   }
+}
+
+/// The obstacles (map tiles, polygons; beacons in their colour) and their vertices.
+void draw_obstacles(const Environment& env, const OverlaySet& on, const SceneCache& cache,
+                    Canvas& canvas) {
+  if (on.on(Overlay::obstacles)) {
+    for (std::size_t k = 0; k < cache.map_tiles.size(); ++k) {
+      canvas.map_tile(k, cache.map_tiles[k], palette::kObstacle);
+    }
+  }
+  const auto obstacles = env.obstacles();
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    if (on.on(Overlay::beacons) && obstacles[k].beacon) {
+      draw_polygon(canvas, cache.triangles[k], palette::kBeacon);
+    } else if (on.on(Overlay::obstacles)) {
+      draw_polygon(canvas, cache.triangles[k], palette::kObstacle);
+    }
+  }
+  if (on.on(Overlay::vertices)) {
+    for (std::size_t k = 0; k < env.configured_obstacles(); ++k) {
+      for (Vec2 v : obstacles[k].vertices) canvas.dot(v, 2.5f, palette::kVertex);
+    }
+  }
+}
+
+/// The true path (green) and the believed path (magenta) of the records.
+void draw_paths(std::span<const Vec2> true_path, std::span<const BeliefRecord> records,
+                Canvas& canvas) {
+  canvas.polyline(true_path, palette::kTruePath, 1.5f, false);
+  std::vector<Vec2> believed;
+  believed.reserve(records.size());
+  for (const BeliefRecord& r : records) believed.push_back(r.position);
+  canvas.polyline(believed, palette::kBeliefPath, 1.0f, false);
+}
+
+/// Each beam with a range: the ray to its hit (lidar) and the hit (detector).
+void draw_beams(std::span<const Beam> beams, const OverlaySet& on, Canvas& canvas) {
+  for (const Beam& beam : beams) {
+    if (!beam.range) continue;
+    const Vec2 hit = beam.origin + *beam.range * Vec2{std::cos(beam.angle), std::sin(beam.angle)};
+    if (on.on(Overlay::lidar)) {
+      const std::array<Vec2, 2> ray = {beam.origin, hit};
+      canvas.polyline(ray, palette::kLidar, 1.0f, false);
+    }
+    if (on.on(Overlay::detector)) canvas.dot(hit, 3.5f, palette::kDetector);
+  }
+}
+
+/// The footprint at the true pose with its front edge, and the believed pose's outline.
+void draw_robot(const Pose& pose, const Pose& belief, const RobotParams& robot, Canvas& canvas) {
+  const auto body = footprint(pose, robot.width, robot.height);
+  canvas.fill_convex(body, palette::kRobot);
+  // Corners 0 and 1 are front-right and front-left: a thick front edge shows the heading.
+  const std::array<Vec2, 2> front = {body[0], body[1]};
+  canvas.polyline(front, palette::kRobotFront, 3.0f, false);
+  canvas.polyline(footprint(belief, robot.width, robot.height), palette::kBelief, 1.5f, true);
 }
 
 }  // namespace
@@ -174,24 +229,7 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
   if (on.on(Overlay::truth)) draw_truth(sim.truth(), canvas);
   if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::map);
 
-  if (on.on(Overlay::obstacles)) {
-    for (std::size_t k = 0; k < cache.map_tiles.size(); ++k) {
-      canvas.map_tile(k, cache.map_tiles[k], palette::kObstacle);
-    }
-  }
-  const auto obstacles = env.obstacles();
-  for (std::size_t k = 0; k < obstacles.size(); ++k) {
-    if (on.on(Overlay::beacons) && obstacles[k].beacon) {
-      draw_polygon(canvas, cache.triangles[k], palette::kBeacon);
-    } else if (on.on(Overlay::obstacles)) {
-      draw_polygon(canvas, cache.triangles[k], palette::kObstacle);
-    }
-  }
-  if (on.on(Overlay::vertices)) {
-    for (std::size_t k = 0; k < env.configured_obstacles(); ++k) {
-      for (Vec2 v : obstacles[k].vertices) canvas.dot(v, 2.5f, palette::kVertex);
-    }
-  }
+  draw_obstacles(env, on, cache, canvas);
   if (on.on(Overlay::mappings)) {
     for (const MappedPoint& p : grid.points()) canvas.dot(p.mean, 1.5f, palette::kMapping);
   }
@@ -206,34 +244,23 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
       cell_rect(canvas, c, grid.cell_size(), palette::kCollisionCell, true, 0);
   }
   if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::cells);
-  if (on.on(Overlay::path)) {
-    canvas.polyline(controller.true_path(), palette::kTruePath, 1.5f, false);
-    const auto records = behaviour.localisation().records();
-    std::vector<Vec2> believed;
-    believed.reserve(records.size());
-    for (const BeliefRecord& r : records) believed.push_back(r.position);
-    canvas.polyline(believed, palette::kBeliefPath, 1.0f, false);
-  }
-  if (on.on(Overlay::ellipses)) draw_ellipses(sim, canvas);
-
-  for (const Beam& beam : sim.shown_beams()) {
-    if (!beam.range) continue;
-    const Vec2 hit = beam.origin + *beam.range * Vec2{std::cos(beam.angle), std::sin(beam.angle)};
-    if (on.on(Overlay::lidar)) {
-      const std::array<Vec2, 2> ray = {beam.origin, hit};
-      canvas.polyline(ray, palette::kLidar, 1.0f, false);
-    }
-    if (on.on(Overlay::detector)) canvas.dot(hit, 3.5f, palette::kDetector);
-  }
+  const auto records = behaviour.localisation().records();
+  if (on.on(Overlay::path)) draw_paths(controller.true_path(), records, canvas);
+  if (on.on(Overlay::ellipses)) draw_ellipses(records, sim.spec().step_rate, canvas);
+  draw_beams(sim.shown_beams(), on, canvas);
   if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::top);
-  if (on.on(Overlay::robot)) {
-    const auto body = footprint(sim.pose(), robot.width, robot.height);
-    canvas.fill_convex(body, palette::kRobot);
-    // Corners 0 and 1 are front-right and front-left: a thick front edge shows the heading.
-    const std::array<Vec2, 2> front = {body[0], body[1]};
-    canvas.polyline(front, palette::kRobotFront, 3.0f, false);
-    canvas.polyline(footprint(belief, robot.width, robot.height), palette::kBelief, 1.5f, true);
-  }
+  if (on.on(Overlay::robot)) draw_robot(sim.pose(), belief, robot, canvas);
+}
+
+void draw_replay(const ReplayController& replay, const Environment& env,
+                 const ScenarioSpec& spec, const OverlaySet& on, const SceneCache& cache,
+                 Canvas& canvas) {
+  // draw_world's order, with the overlays a trace holds.
+  draw_obstacles(env, on, cache, canvas);
+  if (on.on(Overlay::path)) draw_paths(replay.true_path(), replay.records(), canvas);
+  if (on.on(Overlay::ellipses)) draw_ellipses(replay.records(), spec.step_rate, canvas);
+  draw_beams(replay.shown_beams(), on, canvas);
+  if (on.on(Overlay::robot)) draw_robot(replay.pose(), replay.belief(), spec.robot, canvas);
 }
 
 std::vector<std::string> debug_lines(const SimController& c) {

@@ -7,6 +7,7 @@
 #include "viewer/canvas.h"
 #include "viewer/controls.h"
 #include "viewer/overlays.h"
+#include "viewer/replay.h"
 
 namespace scout::viewer {
 
@@ -24,6 +25,13 @@ struct SceneCache {
 /// last so nothing hides it), reading the controller's simulation and never changing it.
 void draw_world(const SimController& controller, const OverlaySet& overlays,
                 const SceneCache& cache, Canvas& canvas);
+
+/// What a replay shows at its step (docs/viewer.md#replay): draw_world's drawing of the overlays a
+/// trace holds (obstacles, beacons, vertices, paths, ellipses, lidar, detector, robot), the same
+/// calls in the same order as the live run's at that step; the others draw nothing.
+void draw_replay(const ReplayController& replay, const Environment& env,
+                 const ScenarioSpec& spec, const OverlaySet& on, const SceneCache& cache,
+                 Canvas& canvas);
 
 /// The ground truth's observed cells (docs/truth.md), row by row in runs of observed cells, each
 /// run one rectangle in palette::kTruthCell; unobserved and unreachable cells are not drawn.
