@@ -25,6 +25,7 @@ struct ViewOptions {
   std::string speed;
   std::optional<double> at;
   std::string screenshot;
+  std::string replay;
 };
 
 int view_command(const ViewOptions& opt) {
@@ -40,6 +41,13 @@ int view_command(const ViewOptions& opt) {
                 " has tests 0.." + std::to_string(v.config.tests - 1));
   }
   v.first_test = static_cast<std::uint64_t>(opt.test.value_or(0));
+  if (!opt.replay.empty()) {
+    if (opt.test) usage_error("--replay plays the test its trace recorded: drop --test");
+    // Read and matched before any window opens: a bad trace is exit 2 with its line.
+    auto trace = std::make_shared<viewer::Trace>(viewer::read_trace(opt.replay));
+    v.first_test = viewer::match_trace(*trace, spec, static_cast<std::uint64_t>(v.config.tests));
+    v.replay = std::move(trace);
+  }
   if (!opt.overlays.empty()) {
     std::string bad;
     v.overlays = viewer::OverlaySet::parse(opt.overlays, bad);
@@ -92,6 +100,9 @@ Subcommand add_view(CLI::App& app) {
   cmd->add_option("--at", opt->at,
                   "run to this simulated time, print the frame rate and real-time factor, exit");
   cmd->add_option("--screenshot", opt->screenshot, "with --at: save a PNG of the window to FILE");
+  cmd->add_option("--replay", opt->replay,
+                  "play TRACE.jsonl (written by run --trace with this CONFIG) instead of "
+                  "simulating: pause, step, speed and a slider to seek");
   return {cmd, [opt] { return view_command(*opt); }};
 }
 

@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -145,7 +145,8 @@ TraceStep read_step(const Fields& f, std::uint64_t expected) {
 
 Trace read_trace(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw io::InputError(path, 0, "cannot read the trace: " + std::string(std::strerror(errno)));
+  if (!in)
+    throw io::InputError(path, 0, "cannot read the trace: " + std::string(std::strerror(errno)));
   Trace t;
   t.path = path;
   std::string text;
@@ -177,7 +178,8 @@ Trace read_trace(const std::string& path) {
     }
     t.steps.push_back(read_step(f, t.steps.size() + 1));
   }
-  if (in.bad()) throw io::InputError(path, line, "cannot read the trace: " + std::string(std::strerror(errno)));
+  if (in.bad())
+    throw io::InputError(path, line, "cannot read the trace: " + std::string(std::strerror(errno)));
   if (line == 0) throw io::InputError(path, 0, "empty: not a Scout trace");
   if (t.steps.empty()) throw io::InputError(path, line, "the trace has no step lines");
   return t;
@@ -207,8 +209,8 @@ std::uint64_t match_trace(const Trace& trace, const ScenarioSpec& spec, std::uin
   }
   throw io::InputError(trace.path, 1,
                        "seed " + std::to_string(trace.seed) + " is no test's of the config (base " +
-                           "seed " + std::to_string(spec.base_seed) + ", " +
-                           std::to_string(tests) + " tests, strategy " + spec.strategy +
+                           "seed " + std::to_string(spec.base_seed) + ", " + std::to_string(tests) +
+                           " tests, strategy " + spec.strategy +
                            "): give the config and --seed it was recorded with");
 }
 
@@ -251,8 +253,7 @@ void ReplayController::advance_to(std::uint64_t k) {
     const TraceStep& s = trace_->steps[at_];
     const bool single = s.beams.size() == 1 && !s.scan;
     localisation_.step(s.step, Command{s.command, s.motion.requested}, s.motion,
-                       single ? s.beams[0].range : std::nullopt,
-                       single ? s.beams[0].bearing : 0.0);
+                       single ? s.beams[0].range : std::nullopt, single ? s.beams[0].bearing : 0.0);
     localisation_.trim();
     if (s.fix) localisation_.fix(s.pose);
   }
@@ -292,8 +293,8 @@ std::span<const Beam> ReplayController::shown_beams() const {
 }
 
 std::span<const MapSample> ReplayController::samples() const {
-  const auto n = std::upper_bound(sample_step_.begin(), sample_step_.end(), at_) -
-                 sample_step_.begin();
+  const auto n =
+      std::upper_bound(sample_step_.begin(), sample_step_.end(), at_) - sample_step_.begin();
   return {samples_.data(), static_cast<std::size_t>(n)};
 }
 

@@ -215,8 +215,9 @@ TEST_F(Replay, BadTracesAreOneLocatedError) {
   std::string rate = header;
   rate.replace(rate.find("\"step_rate\":60"), 14, "\"step_rate\":30");
   EXPECT_EQ(error_of(rate + "\n" + l1 + "\n"),
-            path + ":1: the trace's step_rate is 30 but the config's is 60: it was recorded "
-                   "with another config");
+            path +
+                ":1: the trace's step_rate is 30 but the config's is 60: it was recorded "
+                "with another config");
   ScenarioSpec other = *spec;
   other.base_seed += 1;
   std::ofstream(path, std::ios::trunc) << header << "\n" << l1 << "\n";

@@ -252,9 +252,17 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
   if (on.on(Overlay::robot)) draw_robot(sim.pose(), belief, robot, canvas);
 }
 
-void draw_replay(const ReplayController& replay, const Environment& env,
-                 const ScenarioSpec& spec, const OverlaySet& on, const SceneCache& cache,
-                 Canvas& canvas) {
+OverlaySet replay_drawn(const OverlaySet& on) {
+  OverlaySet out;
+  for (Overlay o : {Overlay::robot, Overlay::obstacles, Overlay::beacons, Overlay::vertices,
+                    Overlay::path, Overlay::ellipses, Overlay::lidar, Overlay::detector,
+                    Overlay::debug, Overlay::graph, Overlay::title, Overlay::legend})
+    out.set(o, on.on(o));
+  return out;
+}
+
+void draw_replay(const ReplayController& replay, const Environment& env, const ScenarioSpec& spec,
+                 const OverlaySet& on, const SceneCache& cache, Canvas& canvas) {
   // draw_world's order, with the overlays a trace holds.
   draw_obstacles(env, on, cache, canvas);
   if (on.on(Overlay::path)) draw_paths(replay.true_path(), replay.records(), canvas);
@@ -303,6 +311,36 @@ std::vector<std::string> debug_lines(const SimController& c) {
   add(std::snprintf(buf, sizeof buf, "speed %s  %.1f× real time  %.0f fps",
                     std::string(label(c.speed())).c_str(), c.rates().real_time_factor(),
                     c.rates().frame_rate()));
+  return lines;
+}
+
+std::vector<std::string> replay_lines(const ReplayController& r) {
+  const Pose pose = r.pose(), belief = r.belief();
+  const TraceStep* s = r.current();
+  char buf[256];
+  std::vector<std::string> lines;
+  auto add = [&](int n) {
+    if (n > 0)
+      lines.emplace_back(buf, std::min<std::size_t>(static_cast<std::size_t>(n), sizeof buf - 1));
+  };
+  add(std::snprintf(buf, sizeof buf, "replay of %s  seed %llu", r.trace().path.c_str(),
+                    static_cast<unsigned long long>(r.trace().seed)));
+  add(std::snprintf(buf, sizeof buf, "time %.3f s  step %llu / %llu%s", r.time(),
+                    static_cast<unsigned long long>(r.position()),
+                    static_cast<unsigned long long>(r.last()), r.paused() ? "  paused" : ""));
+  add(std::snprintf(buf, sizeof buf, "pose   (%.3f, %.3f) %.1f°", pose.position.x, pose.position.y,
+                    pose.heading * kRadToDeg));
+  add(std::snprintf(buf, sizeof buf, "belief (%.3f, %.3f) %.1f°", belief.position.x,
+                    belief.position.y, belief.heading * kRadToDeg));
+  if (s != nullptr) {
+    add(std::snprintf(buf, sizeof buf, "var    x %.4f  y %.4f%s%s", s->var_x, s->var_y,
+                      s->fix ? "  fix" : "", s->motion.collided ? "  collided" : ""));
+    add(std::snprintf(buf, sizeof buf, "completeness %.4f  accuracy %.4f  coverage %.4f",
+                      s->completeness, s->accuracy, s->coverage));
+  }
+  add(std::snprintf(buf, sizeof buf, "speed %s  %.1f× real time  %.0f fps",
+                    std::string(label(r.speed())).c_str(), r.rates().real_time_factor(),
+                    r.rates().frame_rate()));
   return lines;
 }
 

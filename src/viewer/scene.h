@@ -29,9 +29,11 @@ void draw_world(const SimController& controller, const OverlaySet& overlays,
 /// What a replay shows at its step (docs/viewer.md#replay): draw_world's drawing of the overlays a
 /// trace holds (obstacles, beacons, vertices, paths, ellipses, lidar, detector, robot), the same
 /// calls in the same order as the live run's at that step; the others draw nothing.
-void draw_replay(const ReplayController& replay, const Environment& env,
-                 const ScenarioSpec& spec, const OverlaySet& on, const SceneCache& cache,
-                 Canvas& canvas);
+void draw_replay(const ReplayController& replay, const Environment& env, const ScenarioSpec& spec,
+                 const OverlaySet& on, const SceneCache& cache, Canvas& canvas);
+
+/// The overlays of `on` that a replay draws: those a trace holds, the panels and annotations.
+OverlaySet replay_drawn(const OverlaySet& on);
 
 /// The ground truth's observed cells (docs/truth.md), row by row in runs of observed cells, each
 /// run one rectangle in palette::kTruthCell; unobserved and unreachable cells are not drawn.
@@ -45,6 +47,10 @@ std::vector<CellIndex> collision_cells(const Simulation& sim);
 /// metrics, the strategy's status line ("strategy: …", one "; "-separated clause a line, the
 /// later ones indented under the first), speed and rates.
 std::vector<std::string> debug_lines(const SimController& controller);
+
+/// The replay panel's lines: the trace and its seed, time and step (of the trace's last),
+/// true pose, belief, the step's variances and events, its metrics, speed and rates.
+std::vector<std::string> replay_lines(const ReplayController& replay);
 
 /// The graph window's x-axis (thesis 3.5): it rescales as samples arrive so the data spans the
 /// whole width: [0, max(1, latest sample time)] seconds, with ticks every `tick` seconds.

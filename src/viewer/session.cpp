@@ -12,9 +12,38 @@ ViewerSession::ViewerSession(SimController controller, OverlaySet overlays, doub
       world_height_(world_height),
       lower_left_(lower_left) {}
 
+bool apply_camera(Action action, Camera& camera, double world_width, double world_height,
+                  Vec2 centre) {
+  const double pan = ViewerSession::kPanStep * std::max(world_width, world_height) / camera.zoom;
+  switch (action) {
+    case Action::zoom_in:
+      camera.zoom_about(ViewerSession::kZoomStep, centre + camera.pan, centre);
+      return true;
+    case Action::zoom_out:
+      camera.zoom_about(1 / ViewerSession::kZoomStep, centre + camera.pan, centre);
+      return true;
+    case Action::pan_left:
+      camera.pan.x -= pan;
+      return true;
+    case Action::pan_right:
+      camera.pan.x += pan;
+      return true;
+    case Action::pan_up:
+      camera.pan.y += pan;
+      return true;
+    case Action::pan_down:
+      camera.pan.y -= pan;
+      return true;
+    case Action::reset_view:
+      camera = Camera{};
+      return true;
+    default:
+      return false;
+  }
+}
+
 void ViewerSession::apply(const KeyBinding& b) {
-  const double pan = kPanStep * std::max(world_width_, world_height_) / camera_.zoom;
-  const Vec2 centre = world_centre();
+  if (apply_camera(b.action, camera_, world_width_, world_height_, world_centre())) return;
   switch (b.action) {
     case Action::toggle_pause:
       controller_.toggle_pause();
@@ -41,26 +70,13 @@ void ViewerSession::apply(const KeyBinding& b) {
       map_export_ = true;
       break;
     case Action::zoom_in:
-      camera_.zoom_about(kZoomStep, centre + camera_.pan, centre);
-      break;
     case Action::zoom_out:
-      camera_.zoom_about(1 / kZoomStep, centre + camera_.pan, centre);
-      break;
     case Action::pan_left:
-      camera_.pan.x -= pan;
-      break;
     case Action::pan_right:
-      camera_.pan.x += pan;
-      break;
     case Action::pan_up:
-      camera_.pan.y += pan;
-      break;
     case Action::pan_down:
-      camera_.pan.y -= pan;
-      break;
     case Action::reset_view:
-      camera_ = Camera{};
-      break;
+      break;  // apply_camera's
     case Action::quit:
       quit_ = true;
       break;

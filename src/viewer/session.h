@@ -6,6 +6,11 @@
 
 namespace scout::viewer {
 
+/// Carries out a zoom, pan or reset on `camera` over a world of that size whose centre is
+/// `centre`, as keys do (docs/viewer.md); false for any other action.
+bool apply_camera(Action action, Camera& camera, double world_width, double world_height,
+                  Vec2 centre);
+
 /// The viewer's state between frames, apart from the window: the test being run, the overlays
 /// on, the camera, and what the user asked of the window (a screenshot, to quit). Keys and menu
 /// items act on it through apply().

@@ -377,10 +377,10 @@ class PanelPlacer {
 };
 
 /// The robot's box on screen, true and believed footprints, with a few pixels to spare.
-PixelRect robot_box(const Simulation& sim, const WorldToPixel& map) {
-  const RobotParams& robot = sim.spec().robot;
+PixelRect robot_box(const Pose& pose, const Pose& belief, const RobotParams& robot,
+                    const WorldToPixel& map) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const Pose& p : {sim.pose(), sim.behaviour().belief()}) {
+  for (const Pose& p : {pose, belief}) {
     for (Vec2 v : footprint(p, robot.width, robot.height)) {
       const Vec2 q = map.to_pixel(v);
       x0 = std::min(x0, q.x), y0 = std::min(y0, q.y);
@@ -393,7 +393,7 @@ PixelRect robot_box(const Simulation& sim, const WorldToPixel& map) {
 
 constexpr float kGraphWidth = 340, kGraphHeight = 200;
 
-void draw_graph(const Simulation& sim, PanelPlacer& placer, const PixelRect& robot) {
+void draw_graph(std::span<const MapSample> samples, PanelPlacer& placer, const PixelRect& robot) {
   placer.place(robot);
   ImGui::SetNextWindowSize(ImVec2(kGraphWidth, kGraphHeight), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(kPanelAlpha);
@@ -402,7 +402,6 @@ void draw_graph(const Simulation& sim, PanelPlacer& placer, const PixelRect& rob
     return;
   }
   placer.record();
-  const auto& samples = sim.samples();
   const GraphAxis x_axis = graph_x_axis(samples.empty() ? 0.0 : samples.back().time);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -532,6 +531,32 @@ void draw_annotations(const TitleInfo& title, const OverlaySet& on, const WorldT
   }
 }
 
+/// The replay's panel: where it is in the trace, a slider to seek, pause, step and speed.
+void draw_replay_panel(ReplayController& replay, PanelPlacer& placer, const PixelRect& robot) {
+  placer.place(robot);
+  ImGui::SetNextWindowBgAlpha(kPanelAlpha);
+  if (ImGui::Begin("Replay", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    placer.record();
+    for (const std::string& line : replay_lines(replay)) ImGui::TextUnformatted(line.c_str());
+    std::uint64_t at = replay.position();
+    const std::uint64_t lo = 0, hi = replay.last();
+    ImGui::SetNextItemWidth(260);
+    if (ImGui::SliderScalar("step", ImGuiDataType_U64, &at, &lo, &hi)) replay.seek(at);
+    if (ImGui::Button(replay.paused() ? "Play" : "Pause")) replay.toggle_pause();
+    ImGui::SameLine();
+    if (ImGui::Button("Step")) {
+      replay.set_paused(true);
+      replay.single_step();
+    }
+    for (Speed sp : {Speed::x1, Speed::x2, Speed::x5, Speed::x10, Speed::max}) {
+      ImGui::SameLine();
+      if (ImGui::RadioButton(std::string(label(sp)).c_str(), replay.speed() == sp))
+        replay.set_speed(sp);
+    }
+  }
+  ImGui::End();
+}
+
 /// The right-click menu: every control and overlay, each with its key.
 void context_menu(ViewerSession& session) {
   if (!ImGui::BeginPopupContextVoid("menu")) return;
@@ -577,7 +602,166 @@ bool display_available() {
   return true;
 }
 
+namespace {
+
+/// The viewer on a recorded trace (docs/viewer.md#replay): the same window, canvas, overlays,
+/// annotations and graph, the state read from the trace by a ReplayController.
+int run_replay(const ViewerOptions& options) {
+  const io::Config& config = options.config;
+  const auto spec = std::make_shared<const ScenarioSpec>(config.scenario);
+  const auto env = build_environment(spec->environment);
+  const double world_w = spec->environment.width, world_h = spec->environment.height;
+  const Vec2 lower_left = env->lower_left();
+  const Vec2 world_centre{lower_left.x + world_w / 2, lower_left.y + world_h / 2};
+  std::optional<io::AtomicFile> shot;
+  if (!options.screenshot.empty()) shot.emplace(options.screenshot);
+
+  KeyQueue keys;
+  const std::string title = "Scout — replay of " + options.replay->path + " — " + spec->strategy;
+  Window window(config.display.width, config.display.height, title, &keys);
+  glfwSwapInterval(options.at ? 0 : 1);
+
+  ReplayController replay(options.replay, *spec);
+  replay.set_speed(options.speed);
+  OverlaySet overlays = options.overlays.value_or(OverlaySet::from_config(config.display.overlays));
+  Camera camera;
+  const SceneCache cache(*env);
+  MapTextures map_textures;
+  PanelPlacer debug_panel(10, false, 0, true), graph_panel(10, true, kGraphHeight, false);
+  int screenshots = 0;
+  if (options.at) {
+    replay.seek(static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate)));
+    replay.set_paused(true);
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::uint64_t frames = 0;
+  int settled = 0;
+  constexpr int kSettleFrames = 2;
+  double last = glfwGetTime();
+  bool quit = false;
+  while (!glfwWindowShouldClose(window.get()) && !quit) {
+    glfwPollEvents();
+    const double now = glfwGetTime();
+    const double frame_seconds = frames == 0 ? 0.0 : now - last;
+    last = now;
+    ++frames;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    const ImGuiIO& io = ImGui::GetIO();
+    const PixelRect viewport = fit_aspect(io.DisplaySize.x, io.DisplaySize.y, world_w, world_h);
+    bool screenshot = false;
+    if (!options.at) {
+      for (int k : keys.keys) {
+        const auto b = binding_for_key(k);
+        if (!b) continue;
+        if (apply_camera(b->action, camera, world_w, world_h, world_centre)) continue;
+        switch (b->action) {
+          case Action::toggle_pause:
+            replay.toggle_pause();
+            break;
+          case Action::single_step:
+            replay.single_step();
+            break;
+          case Action::restart:
+            replay.seek(0);
+            break;
+          case Action::set_speed:
+            replay.set_speed(b->speed);
+            break;
+          case Action::toggle_overlay:
+            overlays.toggle(b->overlay);
+            break;
+          case Action::screenshot:
+            screenshot = true;
+            break;
+          case Action::quit:
+            quit = true;
+            break;
+          default:  // next test and map export: a trace holds one test and no map
+            break;
+        }
+      }
+      if (!io.WantCaptureMouse && viewport.width > 0) {
+        const WorldToPixel map(viewport, world_w, world_h, camera, lower_left);
+        if (io.MouseWheel != 0) {
+          const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
+          camera.zoom_about(std::pow(1.15, io.MouseWheel), anchor, world_centre);
+        }
+        if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+          camera.pan.x -= io.MouseDelta.x / map.scale();
+          camera.pan.y += io.MouseDelta.y / map.scale();
+        }
+      }
+    }
+    keys.keys.clear();
+    replay.frame(frame_seconds);
+
+    ImDrawList* bg = ImGui::GetBackgroundDrawList();
+    const ImVec2 v0(static_cast<float>(viewport.x), static_cast<float>(viewport.y));
+    const ImVec2 v1(static_cast<float>(viewport.x + viewport.width),
+                    static_cast<float>(viewport.y + viewport.height));
+    bg->PushClipRect(v0, v1, false);
+    bg->AddRectFilled(v0, v1, to_imgui(palette::kBackground));
+    const WorldToPixel map(viewport, world_w, world_h, camera, lower_left);
+    ImGuiCanvas canvas(bg, map, static_cast<int>(io.DisplaySize.x),
+                       static_cast<int>(io.DisplaySize.y), map_textures);
+    draw_replay(replay, *env, *spec, overlays, cache, canvas);
+    bg->PopClipRect();
+    const PixelRect robot = robot_box(replay.pose(), replay.belief(), spec->robot, map);
+    std::vector<PixelRect> panels;
+    if (overlays.on(Overlay::debug)) {
+      draw_replay_panel(replay, debug_panel, robot);
+      panels.push_back(debug_panel.shown());
+    }
+    if (overlays.on(Overlay::graph)) {
+      draw_graph(replay.samples(), graph_panel, robot);
+      panels.push_back(graph_panel.shown());
+    }
+    const TitleInfo title_info{"replay of " + options.replay->path, spec->strategy, spec->base_seed,
+                               options.first_test, replay.time()};
+    draw_annotations(title_info, replay_drawn(overlays), map, viewport, robot, std::move(panels));
+
+    ImGui::Render();
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(window.get(), &fb_w, &fb_h);
+    glViewport(0, 0, fb_w, fb_h);
+    const Rgba bar = palette::kLetterbox;
+    glClearColor(bar.r / 255.0f, bar.g / 255.0f, bar.b / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (screenshot) {
+      const std::string path = "scout-replay-step" + std::to_string(replay.position()) + "-" +
+                               std::to_string(screenshots++) + ".png";
+      write_png(path, capture_png(fb_w, fb_h));
+      std::printf("screenshot: %s\n", path.c_str());
+      std::fflush(stdout);
+    }
+    if (options.at && ++settled > kSettleFrames) {
+      if (shot) {
+        shot->write(capture_png(fb_w, fb_h));
+        shot->commit();
+      }
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      std::printf(
+          "view: replay at step %llu of %llu (%.3f s simulated), %llu frames in %.3f s "
+          "wall, %d × %d pixels\n",
+          static_cast<unsigned long long>(replay.position()),
+          static_cast<unsigned long long>(replay.last()), replay.time(),
+          static_cast<unsigned long long>(frames), wall, fb_w, fb_h);
+      std::fflush(stdout);
+      break;
+    }
+    glfwSwapBuffers(window.get());
+  }
+  return 0;
+}
+
+}  // namespace
+
 int run_viewer(const ViewerOptions& options) {
+  if (options.replay) return run_replay(options);
   const io::Config& config = options.config;
   const auto spec = std::make_shared<const ScenarioSpec>(config.scenario);
   const auto env = build_environment(spec->environment);
@@ -673,14 +857,15 @@ int run_viewer(const ViewerOptions& options) {
                        static_cast<int>(io.DisplaySize.y), map_textures);
     draw_world(controller, session.overlays(), cache, canvas);
     bg->PopClipRect();
-    const PixelRect robot = robot_box(controller.sim(), map);
+    const PixelRect robot =
+        robot_box(controller.sim().pose(), controller.sim().behaviour().belief(), spec->robot, map);
     std::vector<PixelRect> panels;
     if (session.overlays().on(Overlay::debug)) {
       draw_debug(controller, debug_panel, robot);
       panels.push_back(debug_panel.shown());
     }
     if (session.overlays().on(Overlay::graph)) {
-      draw_graph(controller.sim(), graph_panel, robot);
+      draw_graph(controller.sim().samples(), graph_panel, robot);
       panels.push_back(graph_panel.shown());
     }
     const TitleInfo title_info{config.path, spec->strategy, spec->base_seed,

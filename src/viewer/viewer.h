@@ -1,12 +1,14 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "io/config.h"
 #include "viewer/controls.h"
 #include "viewer/overlays.h"
+#include "viewer/replay.h"
 
 namespace scout::viewer {
 
@@ -20,6 +22,8 @@ struct ViewerOptions {
   /// Run to this simulated time, save `screenshot` (if any), print the frame rate and exit.
   std::optional<double> at;
   std::string screenshot;
+  /// Play this trace (of test `first_test`, match_trace) instead of simulating.
+  std::shared_ptr<const Trace> replay;
 };
 
 /// Whether a display server is named in the environment (DISPLAY or WAYLAND_DISPLAY) and GLFW

@@ -461,6 +461,31 @@ TEST_F(ViewerE2E, TruthOverlayShadesExactlyTheObservedCells) {
   EXPECT_GT(other, 0);
 }
 
+TEST_F(ViewerE2E, ReplayOfATraceDrawsTheSamePixelsAsTheLiveRun) {
+  const std::string config = source_path("configs/example.xml");
+  const std::string trace = dir_.file("t.jsonl");
+  const auto r = run_scout({"run", config, "--headless", "--runtime", "50", "--trace", trace});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string shown = "robot,obstacles,beacons,vertices,path,ellipses,lidar,detector";
+  for (double t : {0.0, 17.5, 45.0}) {
+    const Image live = shoot(config, t, shown);
+    if (skipped_) GTEST_SKIP() << "no OpenGL 3.3 context";
+    char at[32];
+    std::snprintf(at, sizeof at, "%g", t);
+    const std::string png = dir_.file("replay" + std::to_string(shots_++) + ".png");
+    const auto o = run_scout(
+        {"view", config, "--replay", trace, "--at", at, "--screenshot", png, "--overlays", shown});
+    ASSERT_EQ(o.exit_code, 0) << o.err;
+    const Image replay = load_png(png);
+    ASSERT_EQ(replay.width, live.width);
+    ASSERT_EQ(replay.height, live.height);
+    int differing = 0;
+    for (int y = 0; y < live.height; ++y)
+      for (int x = 0; x < live.width; ++x) differing += live.at(x, y) != replay.at(x, y);
+    EXPECT_EQ(differing, 0) << "at " << t << " s";
+  }
+}
+
 TEST_F(ViewerE2E, WindowOfAnotherShapeIsLetterboxed) {
   TempDir tmp;
   std::string text = testing::read_file(source_path("configs/example.xml"));
@@ -532,8 +557,25 @@ TEST(ViewerCli, BadInputIsOneLineAndExitTwoBeforeAnyWindow) {
     std::string message;
   };
   TempDir tmp;
+  testing::write_file(tmp.file("bad.jsonl"), "{\"format\":\"scout-trace\",\"version\":2}\n");
+  const std::string trace = tmp.file("t.jsonl");
+  std::string slow_text = testing::read_file(config);
+  slow_text.replace(slow_text.find("<tests>1</tests>"), 16,
+                    "<tests>1</tests><stepRate>30</stepRate>");
+  const std::string slow = tmp.file("slow.xml");
+  testing::write_file(slow, slow_text);
+  ASSERT_EQ(run_scout({"run", config, "--headless", "--runtime", "1", "--trace", trace}).exit_code,
+            0);
   const std::vector<Case> cases = {
       {{"view", tmp.file("missing.xml")}, "missing.xml"},
+      {{"view", config, "--replay", tmp.file("none.jsonl")}, "none.jsonl: cannot read the trace"},
+      {{"view", config, "--replay", tmp.file("bad.jsonl")},
+       "bad.jsonl:1: not a Scout trace (format \"scout-trace\", version 1)"},
+      {{"view", config, "--replay", trace, "--seed", "2"}, "t.jsonl:1: seed "},
+      {{"view", config, "--replay", trace, "--test", "0"}, "--replay plays the test its trace"},
+      {{"view", slow, "--replay", trace},
+       "t.jsonl:1: the trace's step_rate is 60 but the config's is 30: it was recorded with "
+       "another config"},
       {{"view", config, "--screenshot", tmp.file("a.png")}, "--screenshot needs --at"},
       {{"view", config, "--at", "1", "--overlays", "robot,lasers"}, "unknown overlay \"lasers\""},
       {{"view", config, "--speed", "3"}, "--speed must be"},
