@@ -9,6 +9,7 @@
 #include "io/config.h"
 #include "io/suite.h"
 #ifdef SCOUT_HAVE_VIEWER
+#include "viewer/recording.h"
 #include "viewer/viewer.h"
 #endif
 
@@ -26,6 +27,8 @@ struct ViewOptions {
   std::optional<double> at;
   std::string screenshot;
   std::string replay;
+  std::string record;
+  std::optional<int> fps;
 };
 
 int view_command(const ViewOptions& opt) {
@@ -56,6 +59,12 @@ int view_command(const ViewOptions& opt) {
   if (opt.at && (!std::isfinite(*opt.at) || *opt.at < 0))
     usage_error("--at must be a finite number of seconds >= 0");
   if (!opt.screenshot.empty() && !opt.at) usage_error("--screenshot needs --at SECONDS");
+  if (opt.fps && opt.record.empty()) usage_error("--fps needs --record DIR or FILE.mp4");
+  if (opt.fps && (*opt.fps < viewer::Recorder::kMinFps || *opt.fps > viewer::Recorder::kMaxFps))
+    usage_error("--fps must be a whole number from " + std::to_string(viewer::Recorder::kMinFps) +
+                " to " + std::to_string(viewer::Recorder::kMaxFps));
+  v.record = opt.record;
+  v.record_fps = opt.fps.value_or(10);
   v.at = opt.at;
   v.screenshot = opt.screenshot;
   // A run to a given time goes as fast as it can unless a speed is asked for.
@@ -100,6 +109,11 @@ Subcommand add_view(CLI::App& app) {
   cmd->add_option("--at", opt->at,
                   "run to this simulated time, print the frame rate and real-time factor, exit");
   cmd->add_option("--screenshot", opt->screenshot, "with --at: save a PNG of the window to FILE");
+  cmd->add_option("--record", opt->record,
+                  "write the test's frames, one per 1/fps simulated seconds, to a new or empty "
+                  "folder DIR (frame-000000.png, ...) or encode FILE.mp4 with ffmpeg; until --at "
+                  "or the test's end");
+  cmd->add_option("--fps", opt->fps, "with --record: frames per simulated second (default 10)");
   cmd->add_option("--replay", opt->replay,
                   "play TRACE.jsonl (written by run --trace with this CONFIG) instead of "
                   "simulating: pause, step, speed and a slider to seek");

@@ -8,7 +8,8 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 find_package(OpenGL REQUIRED)
 
-add_library(scout_viewer_model STATIC annotations.cpp canvas.cpp controls.cpp overlays.cpp replay.cpp
+add_library(scout_viewer_model STATIC annotations.cpp canvas.cpp controls.cpp overlays.cpp
+                                      recording.cpp replay.cpp
                                       scene.cpp session.cpp
                                       screenshot.cpp view_math.cpp)
 target_link_libraries(scout_viewer_model PUBLIC scout_io PRIVATE PkgConfig::STB scout_flags)

@@ -1,5 +1,6 @@
 #include "viewer/annotations.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -15,7 +16,7 @@ std::string title_text(const TitleInfo& i) {
   return i.source + "  |  " + i.strategy + tail;
 }
 
-std::vector<LegendEntry> legend_entries(const OverlaySet& on) {
+std::vector<LegendEntry> legend_entries(const OverlaySet& on, std::span<const DrawLayer> layers) {
   std::vector<LegendEntry> out;
   for (const OverlayInfo& o : overlay_table()) {
     if (!on.on(o.overlay)) continue;
@@ -72,7 +73,9 @@ std::vector<LegendEntry> legend_entries(const OverlaySet& on) {
       case Overlay::legend:
         break;
       default:  // a strategy's layer, drawn in the strategy's own colours
-        out.push_back({Swatch::none, {}, o.label + " (strategy)"});
+        if (std::any_of(layers.begin(), layers.end(),
+                        [&](const DrawLayer& l) { return l.name == o.name; }))
+          out.push_back({Swatch::none, {}, o.label + " (strategy)"});
         break;
     }
   }
@@ -102,12 +105,20 @@ std::optional<PixelRect> place_annotation(std::span<const PixelRect> candidates,
                                           const PixelRect& robot,
                                           std::span<const PixelRect> avoid) {
   std::optional<PixelRect> fallback;
+  double least = 0;
   for (const PixelRect& c : candidates) {
     if (overlaps(c, robot)) continue;
-    bool free = true;
-    for (const PixelRect& a : avoid) free = free && !overlaps(c, a);
-    if (free) return c;
-    if (!fallback) fallback = c;
+    double covered = 0;
+    for (const PixelRect& a : avoid) {
+      const double w = std::min(c.x + c.width, a.x + a.width) - std::max(c.x, a.x);
+      const double h = std::min(c.y + c.height, a.y + a.height) - std::max(c.y, a.y);
+      if (w > 0 && h > 0) covered += w * h;
+    }
+    if (covered == 0) return c;
+    if (!fallback || covered < least) {
+      fallback = c;
+      least = covered;
+    }
   }
   return fallback;
 }

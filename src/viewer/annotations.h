@@ -43,8 +43,10 @@ struct LegendEntry {
 
 /// The legend's lines for the overlays that are on (in the overlay table's order), with the
 /// palette's colours: true and believed pose, obstacles, beacons, grid shading, and the rest.
-/// The strategy layers that are on are named without a swatch (they draw in their own colours).
-std::vector<LegendEntry> legend_entries(const OverlaySet& on);
+/// The layers of `layers` (the running strategy's) that are on are named without a swatch: they
+/// draw in their own colours; other strategies' layers are left out.
+std::vector<LegendEntry> legend_entries(const OverlaySet& on,
+                                        std::span<const DrawLayer> layers = {});
 
 /// A scale bar: `units` world units (1, 2 or 5 × 10^k) drawn `pixels` long.
 struct ScaleBar {
@@ -58,8 +60,9 @@ std::optional<ScaleBar> scale_bar(double pixels_per_unit, double max_pixels);
 std::string scale_label(double units);
 
 /// Where an annotation goes: the first of `candidates` that meets neither the robot's box nor
-/// any of `avoid` (the panels, an annotation already placed); else the first that does not meet
-/// the robot; nullopt when every one would cover the robot, so the robot is never hidden.
+/// any of `avoid` (the panels, an annotation already placed); else, of those that do not meet the
+/// robot, the first that covers the least area of `avoid`; nullopt when every one would cover
+/// the robot, so the robot is never hidden.
 std::optional<PixelRect> place_annotation(std::span<const PixelRect> candidates,
                                           const PixelRect& robot, std::span<const PixelRect> avoid);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "core/strategy/strategy.h"
 #include "viewer/canvas.h"
 
 namespace scout::viewer {
@@ -61,6 +62,9 @@ TEST(Annotations, ArePlacedOffTheRobotThenOffThePanels) {
   EXPECT_EQ(place_annotation(c, on_first, panel), c[2]);
   const std::vector<PixelRect> everywhere = {{0, 0, 400, 400}};
   EXPECT_EQ(place_annotation(c, on_first, everywhere), c[1]);  // off the robot wins
+  // Covered anyway: the one covering least of the panels (c[2]: 10 × 50 of 50 × 50).
+  const std::vector<PixelRect> mostly = {{0, 0, 210, 400}};
+  EXPECT_EQ(place_annotation(c, on_first, mostly), c[2]);
   const PixelRect huge{-10, -10, 1000, 1000};
   EXPECT_FALSE(place_annotation(c, huge, {}));
 }
@@ -96,8 +100,10 @@ TEST(Legend, ListsTheColoursOfTheOverlaysShown) {
   EXPECT_EQ(e[2].colour, palette::kBeacon);
   EXPECT_EQ(e[3].colour, probability_shade(0.25));
   EXPECT_EQ(e[4].colour, probability_shade(1.0));
-  // Every overlay that draws in the world has at least one line, each label distinct.
-  const auto all = legend_entries(OverlaySet::all());
+  // Every overlay that draws in the world has at least one line, each label distinct; a
+  // strategy layer only when the running strategy has it.
+  const auto layers = strategy_layers();
+  const auto all = legend_entries(OverlaySet::all(), layers);
   std::vector<std::string> labels;
   for (const LegendEntry& x : all) labels.push_back(x.label);
   std::sort(labels.begin(), labels.end());
@@ -108,7 +114,9 @@ TEST(Legend, ListsTheColoursOfTheOverlaysShown) {
       continue;
     OverlaySet one;
     one.set(o.overlay, true);
-    EXPECT_FALSE(legend_entries(one).empty()) << o.name;
+    EXPECT_FALSE(legend_entries(one, layers).empty()) << o.name;
+    const bool own = static_cast<int>(o.overlay) < kStrategyOverlays;
+    EXPECT_EQ(legend_entries(one).empty(), !own) << o.name;
   }
 }
 

@@ -25,6 +25,7 @@
 #include "io/atomic_file.h"
 #include "io/map.h"
 #include "viewer/annotations.h"
+#include "viewer/recording.h"
 #include "viewer/scene.h"
 #include "viewer/screenshot.h"
 #include "viewer/session.h"
@@ -464,6 +465,9 @@ ImVec2 im(double x, double y) {
 void draw_annotations(const TitleInfo& title, const OverlaySet& on, const WorldToPixel& map,
                       const PixelRect& viewport, const PixelRect& robot,
                       std::vector<PixelRect> avoid) {
+  const StrategyInfo* strategy = find_strategy(title.strategy);
+  const std::span<const DrawLayer> layers =
+      strategy ? std::span<const DrawLayer>(strategy->layers) : std::span<const DrawLayer>();
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   const ImGuiIO& io = ImGui::GetIO();
   const ImU32 box = to_imgui(palette::kAnnotationBox), ink = to_imgui(palette::kAnnotationText);
@@ -481,7 +485,7 @@ void draw_annotations(const TitleInfo& title, const OverlaySet& on, const WorldT
     }
   }
   if (!on.on(Overlay::legend)) return;
-  const std::vector<LegendEntry> entries = legend_entries(on);
+  const std::vector<LegendEntry> entries = legend_entries(on, layers);
   constexpr double kSwatch = 12, kBarMax = 120;
   const double row = line + 3;
   double label_width = 0;
@@ -606,7 +610,7 @@ namespace {
 
 /// The viewer on a recorded trace (docs/viewer.md#replay): the same window, canvas, overlays,
 /// annotations and graph, the state read from the trace by a ReplayController.
-int run_replay(const ViewerOptions& options) {
+int run_replay(const ViewerOptions& options, Recorder* recorder) {
   const io::Config& config = options.config;
   const auto spec = std::make_shared<const ScenarioSpec>(config.scenario);
   const auto env = build_environment(spec->environment);
@@ -619,17 +623,21 @@ int run_replay(const ViewerOptions& options) {
   KeyQueue keys;
   const std::string title = "Scout — replay of " + options.replay->path + " — " + spec->strategy;
   Window window(config.display.width, config.display.height, title, &keys);
-  glfwSwapInterval(options.at ? 0 : 1);
+  const bool batch = options.at || recorder != nullptr;
+  glfwSwapInterval(batch ? 0 : 1);
 
   ReplayController replay(options.replay, *spec);
-  replay.set_speed(options.speed);
+  replay.set_speed(recorder ? Speed::x1 : options.speed);
   OverlaySet overlays = options.overlays.value_or(OverlaySet::from_config(config.display.overlays));
   Camera camera;
   const SceneCache cache(*env);
   MapTextures map_textures;
   PanelPlacer debug_panel(10, false, 0, true), graph_panel(10, true, kGraphHeight, false);
   int screenshots = 0;
-  if (options.at) {
+  const std::uint64_t end =
+      options.at ? static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate))
+                 : replay.last();
+  if (options.at && !recorder) {
     replay.seek(static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate)));
     replay.set_paused(true);
   }
@@ -642,7 +650,9 @@ int run_replay(const ViewerOptions& options) {
   while (!glfwWindowShouldClose(window.get()) && !quit) {
     glfwPollEvents();
     const double now = glfwGetTime();
-    const double frame_seconds = frames == 0 ? 0.0 : now - last;
+    const double frame_seconds = recorder ? (frames <= kSettleFrames ? 0.0 : recorder->interval())
+                                 : frames == 0 ? 0.0
+                                               : now - last;
     last = now;
     ++frames;
     ImGui_ImplOpenGL3_NewFrame();
@@ -651,7 +661,7 @@ int run_replay(const ViewerOptions& options) {
     const ImGuiIO& io = ImGui::GetIO();
     const PixelRect viewport = fit_aspect(io.DisplaySize.x, io.DisplaySize.y, world_w, world_h);
     bool screenshot = false;
-    if (!options.at) {
+    if (!batch) {
       for (int k : keys.keys) {
         const auto b = binding_for_key(k);
         if (!b) continue;
@@ -696,6 +706,7 @@ int run_replay(const ViewerOptions& options) {
     }
     keys.keys.clear();
     replay.frame(frame_seconds);
+    if (recorder && replay.position() > end) replay.seek(end);
 
     ImDrawList* bg = ImGui::GetBackgroundDrawList();
     const ImVec2 v0(static_cast<float>(viewport.x), static_cast<float>(viewport.y));
@@ -737,7 +748,14 @@ int run_replay(const ViewerOptions& options) {
       std::printf("screenshot: %s\n", path.c_str());
       std::fflush(stdout);
     }
-    if (options.at && ++settled > kSettleFrames) {
+    bool finished = false;
+    if (recorder) {
+      if (frames > kSettleFrames) recorder->write(capture_png(fb_w, fb_h));
+      finished = frames > kSettleFrames && replay.position() >= std::min(end, replay.last());
+    } else {
+      finished = options.at && ++settled > kSettleFrames;
+    }
+    if (finished) {
       if (shot) {
         shot->write(capture_png(fb_w, fb_h));
         shot->commit();
@@ -760,8 +778,10 @@ int run_replay(const ViewerOptions& options) {
 
 }  // namespace
 
-int run_viewer(const ViewerOptions& options) {
-  if (options.replay) return run_replay(options);
+namespace {
+
+/// The viewer on a live run (docs/viewer.md).
+int run_live(const ViewerOptions& options, Recorder* recorder) {
   const io::Config& config = options.config;
   const auto spec = std::make_shared<const ScenarioSpec>(config.scenario);
   const auto env = build_environment(spec->environment);
@@ -777,7 +797,9 @@ int run_viewer(const ViewerOptions& options) {
   KeyQueue keys;
   const std::string title = "Scout — " + config.path + " — " + spec->strategy;
   Window window(config.display.width, config.display.height, title, &keys);
-  glfwSwapInterval(options.at ? 0 : 1);
+  // A run to a time or a recording is a batch job: no vsync, no input.
+  const bool batch = options.at || recorder != nullptr;
+  glfwSwapInterval(batch ? 0 : 1);
 
   ViewerSession session(SimController(spec, env, options.first_test),
                         options.overlays.value_or(OverlaySet::from_config(config.display.overlays)),
@@ -787,7 +809,7 @@ int run_viewer(const ViewerOptions& options) {
   MapTextures map_textures;  // after the window: deleted while its context still exists
   PanelPlacer debug_panel(10, false, 0, true), graph_panel(10, true, kGraphHeight, false);
   int screenshots = 0;
-  controller.set_speed(options.speed);
+  controller.set_speed(recorder ? Speed::x1 : options.speed);
   const std::optional<std::uint64_t> stop_step =
       options.at
           ? std::optional(static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate)))
@@ -802,7 +824,11 @@ int run_viewer(const ViewerOptions& options) {
   while (!glfwWindowShouldClose(window.get()) && !session.quit_requested()) {
     glfwPollEvents();
     const double now = glfwGetTime();
-    const double frame_seconds = frames == 0 ? 0.0 : now - last;
+    // A recording's frames are a fixed simulated interval apart, never the wall clock's, after
+    // a few frames at the start for ImGui to size its panels.
+    const double frame_seconds = recorder ? (frames <= kSettleFrames ? 0.0 : recorder->interval())
+                                 : frames == 0 ? 0.0
+                                               : now - last;
     last = now;
     ++frames;
 
@@ -813,11 +839,11 @@ int run_viewer(const ViewerOptions& options) {
     const PixelRect viewport = fit_aspect(io.DisplaySize.x, io.DisplaySize.y, world_w, world_h);
 
     // A run to a time (--at) is a batch job: it takes no input, so nothing can stop it early.
-    if (!options.at) {
+    if (!batch) {
       for (int k : keys.keys) session.press(k);
     }
     keys.keys.clear();
-    if (!options.at && !io.WantCaptureMouse && viewport.width > 0) {
+    if (!batch && !io.WantCaptureMouse && viewport.width > 0) {
       const WorldToPixel map(viewport, world_w, world_h, session.camera(), lower_left);
       if (io.MouseWheel != 0) {
         const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
@@ -828,7 +854,7 @@ int run_viewer(const ViewerOptions& options) {
         session.camera().pan.y += io.MouseDelta.y / map.scale();
       }
     }
-    if (!options.at) context_menu(session);
+    if (!batch) context_menu(session);
 
     controller.frame(frame_seconds);
     if (frames % 30 == 0) {
@@ -841,7 +867,7 @@ int run_viewer(const ViewerOptions& options) {
       glfwSetWindowTitle(window.get(), (title + status).c_str());
     }
     const Simulation& sim = controller.sim();
-    if (!options.at && sim.finished() && !controller.paused() &&
+    if (!batch && sim.finished() && !controller.paused() &&
         controller.test_index() + 1 < static_cast<std::uint64_t>(config.tests)) {
       controller.next_test();  // the seed's automation: the config's tests in sequence
     }
@@ -884,8 +910,13 @@ int run_viewer(const ViewerOptions& options) {
     const Simulation& shown = controller.sim();
     // ImGui sizes a new window during its first frames: a run to a time renders a few frames
     // more (paused, so the simulation stays where it is) before it captures.
-    if (stop_step && (shown.metrics().steps >= *stop_step || shown.finished())) ++settled;
-    const bool at_reached = settled > kSettleFrames;
+    const bool done = (stop_step && shown.metrics().steps >= *stop_step) || shown.finished();
+    if (stop_step && done) ++settled;
+    bool at_reached = settled > kSettleFrames;
+    if (recorder) {
+      if (frames > kSettleFrames) recorder->write(capture_png(fb_w, fb_h));
+      at_reached = frames > kSettleFrames && done;
+    }
     if (session.take_screenshot_request()) {
       const std::string path = "scout-test" + std::to_string(controller.test_index()) + "-step" +
                                std::to_string(shown.metrics().steps) + "-" +
@@ -924,6 +955,24 @@ int run_viewer(const ViewerOptions& options) {
     glfwSwapBuffers(window.get());
   }
   return 0;
+}
+
+}  // namespace
+
+int run_viewer(const ViewerOptions& options) {
+  // Checked before any window opens: ffmpeg for an MP4, a new or empty folder for frames.
+  std::optional<Recorder> recorder;
+  if (!options.record.empty()) recorder.emplace(options.record, options.record_fps);
+  const int code = options.replay ? run_replay(options, recorder ? &*recorder : nullptr)
+                                  : run_live(options, recorder ? &*recorder : nullptr);
+  if (recorder) {
+    recorder->finish();
+    std::printf("record: %llu frames at %d per simulated second in %s\n",
+                static_cast<unsigned long long>(recorder->frames()), recorder->fps(),
+                recorder->target().c_str());
+    std::fflush(stdout);
+  }
+  return code;
 }
 
 }  // namespace scout::viewer

@@ -22,6 +22,9 @@ struct ViewerOptions {
   /// Run to this simulated time, save `screenshot` (if any), print the frame rate and exit.
   std::optional<double> at;
   std::string screenshot;
+  /// Record the run's frames (docs/viewer.md#video): a folder of numbered PNGs, or FILE.mp4.
+  std::string record;
+  int record_fps = 10;  ///< Frames per simulated second of a recording.
   /// Play this trace (of test `first_test`, match_trace) instead of simulating.
   std::shared_ptr<const Trace> replay;
 };

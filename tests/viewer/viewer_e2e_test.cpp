@@ -486,6 +486,63 @@ TEST_F(ViewerE2E, ReplayOfATraceDrawsTheSamePixelsAsTheLiveRun) {
   }
 }
 
+TEST_F(ViewerE2E, TwoRecordingsOfASeedAreByteIdenticalFrames) {
+  const std::string config = source_path("configs/example.xml");
+  std::vector<std::vector<std::string>> runs;
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = dir_.file("rec" + std::to_string(k));
+    const auto o = run_scout(
+        {"view", config, "--at", "2", "--record", out, "--fps", "5", "--overlays", "all"});
+    if (o.exit_code != 0 && !gl_required() && o.err.find("no display") != std::string::npos)
+      GTEST_SKIP() << "no display";
+    ASSERT_EQ(o.exit_code, 0) << o.err;
+    EXPECT_NE(o.out.find("record: 11 frames at 5 per simulated second"), std::string::npos)
+        << o.out;
+    std::vector<std::string> frames;
+    for (int f = 0; f < 11; ++f) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame-%06d.png", f);
+      frames.push_back(testing::read_file(out + name));
+      EXPECT_FALSE(frames.back().empty());
+    }
+    EXPECT_FALSE(std::filesystem::exists(out + "/frame-000011.png"));
+    runs.push_back(frames);
+  }
+  for (int f = 0; f < 11; ++f) EXPECT_TRUE(runs[0][f] == runs[1][f]) << "frame " << f;
+  EXPECT_FALSE(runs[0][0] == runs[0][10]);
+  // Frame 7 is the world at 1.4 s: the screenshot of a run to that time shows the same.
+  const std::string shown = "robot,obstacles,beacons,path,lidar";
+  const std::string out = dir_.file("rec-world");
+  ASSERT_EQ(
+      run_scout({"view", config, "--at", "2", "--record", out, "--fps", "5", "--overlays", shown})
+          .exit_code,
+      0);
+  const Image frame = load_png(out + "/frame-000007.png");
+  const Image shot = shoot(config, 1.4, shown);
+  ASSERT_EQ(frame.width, shot.width);
+  int differing = 0;
+  for (int y = 0; y < shot.height; ++y)
+    for (int x = 0; x < shot.width; ++x) differing += frame.at(x, y) != shot.at(x, y);
+  EXPECT_EQ(differing, 0);
+}
+
+TEST_F(ViewerE2E, RecordingAnMp4EncodesItWithFfmpeg) {
+  const std::string config = source_path("configs/example.xml");
+  if (system("command -v ffmpeg > /dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg not installed";
+  const std::string mp4 = dir_.file("v.mp4");
+  const auto o = run_scout({"view", config, "--at", "1", "--record", mp4});
+  if (o.exit_code != 0 && !gl_required() && o.err.find("no display") != std::string::npos)
+    GTEST_SKIP() << "no display";
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const std::string video = testing::read_file(mp4);
+  ASSERT_GT(video.size(), 1000u);
+  EXPECT_EQ(video.substr(4, 4), "ftyp");  // an ISO media file's first box
+  // Nothing left beside it: no partial file, no frames.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir_.file("")),
+                          std::filesystem::directory_iterator()),
+            1);
+}
+
 TEST_F(ViewerE2E, WindowOfAnotherShapeIsLetterboxed) {
   TempDir tmp;
   std::string text = testing::read_file(source_path("configs/example.xml"));
@@ -568,6 +625,9 @@ TEST(ViewerCli, BadInputIsOneLineAndExitTwoBeforeAnyWindow) {
             0);
   const std::vector<Case> cases = {
       {{"view", tmp.file("missing.xml")}, "missing.xml"},
+      {{"view", config, "--fps", "10"}, "--fps needs --record"},
+      {{"view", config, "--record", tmp.file("r"), "--fps", "3"}, "--fps must be a whole number"},
+      {{"view", config, "--record", tmp.file("bad.jsonl")}, "--record needs a folder"},
       {{"view", config, "--replay", tmp.file("none.jsonl")}, "none.jsonl: cannot read the trace"},
       {{"view", config, "--replay", tmp.file("bad.jsonl")},
        "bad.jsonl:1: not a Scout trace (format \"scout-trace\", version 1)"},
