@@ -13,3 +13,9 @@ target_compile_definitions(scout_map_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_S
 add_executable(scout_truth_bench truth_bench.cpp)
 target_link_libraries(scout_truth_bench PRIVATE scout_io benchmark::benchmark scout_flags)
 target_compile_definitions(scout_truth_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET scout_viewer_model)
+  add_executable(scout_viewer_bench viewer_bench.cpp)
+  target_link_libraries(scout_viewer_bench PRIVATE scout_viewer_model benchmark::benchmark
+                                                   scout_flags)
+  target_compile_definitions(scout_viewer_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
