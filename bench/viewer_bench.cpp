@@ -89,3 +89,4 @@ BENCHMARK(BM_DrawTruth)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace scout::viewer
+BENCHMARK_MAIN();

@@ -74,13 +74,17 @@ Recorder::Recorder(const std::string& target, int fps) : target_(target), fps_(f
                            "empty folder");
   } else if (!fs::create_directories(dir_, ec) || ec) {
     throw io::InputError(target, 0, "cannot create the folder: " + ec.message());
+  } else {
+    created_ = true;
   }
 }
 
 Recorder::~Recorder() {
+  std::error_code ec;
   if (mp4_) {
-    std::error_code ec;
     fs::remove_all(dir_, ec);  // the frames of an MP4 that was not finished, or already encoded
+  } else if (created_ && !finished_ && frames_ == 0) {
+    fs::remove(dir_, ec);  // a run that failed before its first frame leaves no folder
   }
 }
 
@@ -90,8 +94,9 @@ void Recorder::write(const std::string& png) {
 }
 
 void Recorder::finish() {
-  if (finished_ || !mp4_) return;
+  if (finished_) return;
   finished_ = true;
+  if (!mp4_) return;
   const std::string partial = target_ + ".partial";
   const std::string rate = std::to_string(fps_);
   const std::string input = (fs::path(dir_) / "frame-%06d.png").string();

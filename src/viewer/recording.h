@@ -42,6 +42,7 @@ class Recorder {
   int fps_;
   std::uint64_t frames_ = 0;
   bool finished_ = false;
+  bool created_ = false;  ///< The folder is ours: removed again if no frame was written.
 };
 
 /// The path of `program` found in the PATH's folders (an executable regular file), or nullopt.

@@ -47,6 +47,14 @@ TEST_F(Recording, WritesNumberedFramesIntoANewFolder) {
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 2);
 }
 
+TEST_F(Recording, AFolderItCreatedIsRemovedWhenNoFrameWasWritten) {
+  const std::string out = (dir_ / "unused").string();
+  { Recorder r(out, 10); }
+  EXPECT_FALSE(fs::exists(out));
+  { Recorder r(dir_.string(), 10); }  // not its own: kept
+  EXPECT_TRUE(fs::exists(dir_));
+}
+
 TEST_F(Recording, RefusesAFolderThatHoldsFilesAndAFile) {
   std::ofstream(dir_ / "old.png") << "x";
   try {
