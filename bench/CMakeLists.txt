@@ -15,3 +15,9 @@ target_link_libraries(scout_truth_bench PRIVATE scout_io benchmark::benchmark sc
 target_compile_definitions(scout_truth_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(scout_frontier_bench frontier_bench.cpp)
 target_link_libraries(scout_frontier_bench PRIVATE scout_core benchmark::benchmark scout_flags)
+if(TARGET scout_viewer_model)
+  add_executable(scout_viewer_bench viewer_bench.cpp)
+  target_link_libraries(scout_viewer_bench PRIVATE scout_viewer_model benchmark::benchmark
+                                                   scout_flags)
+  target_compile_definitions(scout_viewer_bench PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

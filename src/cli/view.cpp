@@ -9,6 +9,7 @@
 #include "io/config.h"
 #include "io/suite.h"
 #ifdef SCOUT_HAVE_VIEWER
+#include "viewer/recording.h"
 #include "viewer/viewer.h"
 #endif
 
@@ -25,6 +26,9 @@ struct ViewOptions {
   std::string speed;
   std::optional<double> at;
   std::string screenshot;
+  std::string replay;
+  std::string record;
+  std::optional<int> fps;
 };
 
 int view_command(const ViewOptions& opt) {
@@ -40,6 +44,13 @@ int view_command(const ViewOptions& opt) {
                 " has tests 0.." + std::to_string(v.config.tests - 1));
   }
   v.first_test = static_cast<std::uint64_t>(opt.test.value_or(0));
+  if (!opt.replay.empty()) {
+    if (opt.test) usage_error("--replay plays the test its trace recorded: drop --test");
+    // Read and matched before any window opens: a bad trace is exit 2 with its line.
+    auto trace = std::make_shared<viewer::Trace>(viewer::read_trace(opt.replay));
+    v.first_test = viewer::match_trace(*trace, spec, static_cast<std::uint64_t>(v.config.tests));
+    v.replay = std::move(trace);
+  }
   if (!opt.overlays.empty()) {
     std::string bad;
     v.overlays = viewer::OverlaySet::parse(opt.overlays, bad);
@@ -48,6 +59,12 @@ int view_command(const ViewOptions& opt) {
   if (opt.at && (!std::isfinite(*opt.at) || *opt.at < 0))
     usage_error("--at must be a finite number of seconds >= 0");
   if (!opt.screenshot.empty() && !opt.at) usage_error("--screenshot needs --at SECONDS");
+  if (opt.fps && opt.record.empty()) usage_error("--fps needs --record DIR or FILE.mp4");
+  if (opt.fps && (*opt.fps < viewer::Recorder::kMinFps || *opt.fps > viewer::Recorder::kMaxFps))
+    usage_error("--fps must be a whole number from " + std::to_string(viewer::Recorder::kMinFps) +
+                " to " + std::to_string(viewer::Recorder::kMaxFps));
+  v.record = opt.record;
+  v.record_fps = opt.fps.value_or(10);
   v.at = opt.at;
   v.screenshot = opt.screenshot;
   // A run to a given time goes as fast as it can unless a speed is asked for.
@@ -92,6 +109,14 @@ Subcommand add_view(CLI::App& app) {
   cmd->add_option("--at", opt->at,
                   "run to this simulated time, print the frame rate and real-time factor, exit");
   cmd->add_option("--screenshot", opt->screenshot, "with --at: save a PNG of the window to FILE");
+  cmd->add_option("--record", opt->record,
+                  "write the test's frames, one per 1/fps simulated seconds, to a new or empty "
+                  "folder DIR (frame-000000.png, ...) or encode FILE.mp4 with ffmpeg; until --at "
+                  "or the test's end");
+  cmd->add_option("--fps", opt->fps, "with --record: frames per simulated second (default 10)");
+  cmd->add_option("--replay", opt->replay,
+                  "play TRACE.jsonl (written by run --trace with this CONFIG) instead of "
+                  "simulating: pause, step, speed and a slider to seek");
   return {cmd, [opt] { return view_command(*opt); }};
 }
 

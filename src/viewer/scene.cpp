@@ -60,6 +60,28 @@ void draw_occupancy(const OccupancyGrid& map, Canvas& canvas) {
   }
 }
 
+}  // namespace
+
+void draw_truth(const TruthGrid& truth, Canvas& canvas) {
+  const Lattice& l = truth.lattice();
+  for (int j = 0; j < l.rows; ++j) {
+    int i = 0;
+    while (i < l.columns) {
+      if (!truth.observed(i, j)) {
+        ++i;
+        continue;
+      }
+      int run = i + 1;
+      while (run < l.columns && truth.observed(run, j)) ++run;
+      canvas.fill_rect({l.edge_x(i), l.edge_y(j)}, {l.edge_x(run), l.edge_y(j + 1)},
+                       palette::kTruthCell);
+      i = run;
+    }
+  }
+}
+
+namespace {
+
 /// Which of the running strategy's layers are on.
 LayerSet strategy_layers_on(const Simulation& sim, const OverlaySet& on) {
   LayerSet layers;
@@ -72,11 +94,10 @@ LayerSet strategy_layers_on(const Simulation& sim, const OverlaySet& on) {
   return layers;
 }
 
-void draw_ellipses(const Simulation& sim, Canvas& canvas) {
+void draw_ellipses(std::span<const BeliefRecord> records, double step_rate, Canvas& canvas) {
   // One ellipse per simulated second (every step_rate-th record): the 1σ contour of the
   // belief's axis-aligned Gaussian, radii √σx², √σy².
-  const auto records = sim.behaviour().localisation().records();
-  const auto every = static_cast<std::size_t>(std::max(1.0, std::round(sim.spec().step_rate)));
+  const auto every = static_cast<std::size_t>(std::max(1.0, std::round(step_rate)));
   std::array<Vec2, 24> pts;
   for (std::size_t k = 0; k < records.size(); k += every) {
     const BeliefRecord& r = records[k];
@@ -88,6 +109,62 @@ void draw_ellipses(const Simulation& sim, Canvas& canvas) {
     }
     canvas.polyline(pts, palette::kEllipse, 1.0f, true);
   }
+}
+
+/// The obstacles (map tiles, polygons; beacons in their colour) and their vertices.
+void draw_obstacles(const Environment& env, const OverlaySet& on, const SceneCache& cache,
+                    Canvas& canvas) {
+  if (on.on(Overlay::obstacles)) {
+    for (std::size_t k = 0; k < cache.map_tiles.size(); ++k) {
+      canvas.map_tile(k, cache.map_tiles[k], palette::kObstacle);
+    }
+  }
+  const auto obstacles = env.obstacles();
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    if (on.on(Overlay::beacons) && obstacles[k].beacon) {
+      draw_polygon(canvas, cache.triangles[k], palette::kBeacon);
+    } else if (on.on(Overlay::obstacles)) {
+      draw_polygon(canvas, cache.triangles[k], palette::kObstacle);
+    }
+  }
+  if (on.on(Overlay::vertices)) {
+    for (std::size_t k = 0; k < env.configured_obstacles(); ++k) {
+      for (Vec2 v : obstacles[k].vertices) canvas.dot(v, 2.5f, palette::kVertex);
+    }
+  }
+}
+
+/// The true path (green) and the believed path (magenta) of the records.
+void draw_paths(std::span<const Vec2> true_path, std::span<const BeliefRecord> records,
+                Canvas& canvas) {
+  canvas.polyline(true_path, palette::kTruePath, 1.5f, false);
+  std::vector<Vec2> believed;
+  believed.reserve(records.size());
+  for (const BeliefRecord& r : records) believed.push_back(r.position);
+  canvas.polyline(believed, palette::kBeliefPath, 1.0f, false);
+}
+
+/// Each beam with a range: the ray to its hit (lidar) and the hit (detector).
+void draw_beams(std::span<const Beam> beams, const OverlaySet& on, Canvas& canvas) {
+  for (const Beam& beam : beams) {
+    if (!beam.range) continue;
+    const Vec2 hit = beam.origin + *beam.range * Vec2{std::cos(beam.angle), std::sin(beam.angle)};
+    if (on.on(Overlay::lidar)) {
+      const std::array<Vec2, 2> ray = {beam.origin, hit};
+      canvas.polyline(ray, palette::kLidar, 1.0f, false);
+    }
+    if (on.on(Overlay::detector)) canvas.dot(hit, 3.5f, palette::kDetector);
+  }
+}
+
+/// The footprint at the true pose with its front edge, and the believed pose's outline.
+void draw_robot(const Pose& pose, const Pose& belief, const RobotParams& robot, Canvas& canvas) {
+  const auto body = footprint(pose, robot.width, robot.height);
+  canvas.fill_convex(body, palette::kRobot);
+  // Corners 0 and 1 are front-right and front-left: a thick front edge shows the heading.
+  const std::array<Vec2, 2> front = {body[0], body[1]};
+  canvas.polyline(front, palette::kRobotFront, 3.0f, false);
+  canvas.polyline(footprint(belief, robot.width, robot.height), palette::kBelief, 1.5f, true);
 }
 
 }  // namespace
@@ -149,26 +226,10 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
 
   if (on.on(Overlay::occupancy)) draw_occupancy(behaviour.occupancy(), canvas);
   if (on.on(Overlay::grid)) draw_grid(grid, canvas);
+  if (on.on(Overlay::truth)) draw_truth(sim.truth(), canvas);
   if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::map);
 
-  if (on.on(Overlay::obstacles)) {
-    for (std::size_t k = 0; k < cache.map_tiles.size(); ++k) {
-      canvas.map_tile(k, cache.map_tiles[k], palette::kObstacle);
-    }
-  }
-  const auto obstacles = env.obstacles();
-  for (std::size_t k = 0; k < obstacles.size(); ++k) {
-    if (on.on(Overlay::beacons) && obstacles[k].beacon) {
-      draw_polygon(canvas, cache.triangles[k], palette::kBeacon);
-    } else if (on.on(Overlay::obstacles)) {
-      draw_polygon(canvas, cache.triangles[k], palette::kObstacle);
-    }
-  }
-  if (on.on(Overlay::vertices)) {
-    for (std::size_t k = 0; k < env.configured_obstacles(); ++k) {
-      for (Vec2 v : obstacles[k].vertices) canvas.dot(v, 2.5f, palette::kVertex);
-    }
-  }
+  draw_obstacles(env, on, cache, canvas);
   if (on.on(Overlay::mappings)) {
     for (const MappedPoint& p : grid.points()) canvas.dot(p.mean, 1.5f, palette::kMapping);
   }
@@ -183,34 +244,31 @@ void draw_world(const SimController& controller, const OverlaySet& on, const Sce
       cell_rect(canvas, c, grid.cell_size(), palette::kCollisionCell, true, 0);
   }
   if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::cells);
-  if (on.on(Overlay::path)) {
-    canvas.polyline(controller.true_path(), palette::kTruePath, 1.5f, false);
-    const auto records = behaviour.localisation().records();
-    std::vector<Vec2> believed;
-    believed.reserve(records.size());
-    for (const BeliefRecord& r : records) believed.push_back(r.position);
-    canvas.polyline(believed, palette::kBeliefPath, 1.0f, false);
-  }
-  if (on.on(Overlay::ellipses)) draw_ellipses(sim, canvas);
-
-  for (const Beam& beam : sim.shown_beams()) {
-    if (!beam.range) continue;
-    const Vec2 hit = beam.origin + *beam.range * Vec2{std::cos(beam.angle), std::sin(beam.angle)};
-    if (on.on(Overlay::lidar)) {
-      const std::array<Vec2, 2> ray = {beam.origin, hit};
-      canvas.polyline(ray, palette::kLidar, 1.0f, false);
-    }
-    if (on.on(Overlay::detector)) canvas.dot(hit, 3.5f, palette::kDetector);
-  }
+  const auto records = behaviour.localisation().records();
+  if (on.on(Overlay::path)) draw_paths(controller.true_path(), records, canvas);
+  if (on.on(Overlay::ellipses)) draw_ellipses(records, sim.spec().step_rate, canvas);
+  draw_beams(sim.shown_beams(), on, canvas);
   if (layers.any()) strategy.draw(canvas, behaviour, layers, DrawStage::top);
-  if (on.on(Overlay::robot)) {
-    const auto body = footprint(sim.pose(), robot.width, robot.height);
-    canvas.fill_convex(body, palette::kRobot);
-    // Corners 0 and 1 are front-right and front-left: a thick front edge shows the heading.
-    const std::array<Vec2, 2> front = {body[0], body[1]};
-    canvas.polyline(front, palette::kRobotFront, 3.0f, false);
-    canvas.polyline(footprint(belief, robot.width, robot.height), palette::kBelief, 1.5f, true);
-  }
+  if (on.on(Overlay::robot)) draw_robot(sim.pose(), belief, robot, canvas);
+}
+
+OverlaySet replay_drawn(const OverlaySet& on) {
+  OverlaySet out;
+  for (Overlay o : {Overlay::robot, Overlay::obstacles, Overlay::beacons, Overlay::vertices,
+                    Overlay::path, Overlay::ellipses, Overlay::lidar, Overlay::detector,
+                    Overlay::debug, Overlay::graph, Overlay::title, Overlay::legend})
+    out.set(o, on.on(o));
+  return out;
+}
+
+void draw_replay(const ReplayController& replay, const Environment& env, const ScenarioSpec& spec,
+                 const OverlaySet& on, const SceneCache& cache, Canvas& canvas) {
+  // draw_world's order, with the overlays a trace holds.
+  draw_obstacles(env, on, cache, canvas);
+  if (on.on(Overlay::path)) draw_paths(replay.true_path(), replay.records(), canvas);
+  if (on.on(Overlay::ellipses)) draw_ellipses(replay.records(), spec.step_rate, canvas);
+  draw_beams(replay.shown_beams(), on, canvas);
+  if (on.on(Overlay::robot)) draw_robot(replay.pose(), replay.belief(), spec.robot, canvas);
 }
 
 std::vector<std::string> debug_lines(const SimController& c) {
@@ -253,6 +311,36 @@ std::vector<std::string> debug_lines(const SimController& c) {
   add(std::snprintf(buf, sizeof buf, "speed %s  %.1f× real time  %.0f fps",
                     std::string(label(c.speed())).c_str(), c.rates().real_time_factor(),
                     c.rates().frame_rate()));
+  return lines;
+}
+
+std::vector<std::string> replay_lines(const ReplayController& r) {
+  const Pose pose = r.pose(), belief = r.belief();
+  const TraceStep* s = r.current();
+  char buf[256];
+  std::vector<std::string> lines;
+  auto add = [&](int n) {
+    if (n > 0)
+      lines.emplace_back(buf, std::min<std::size_t>(static_cast<std::size_t>(n), sizeof buf - 1));
+  };
+  add(std::snprintf(buf, sizeof buf, "replay of %s  seed %llu", r.trace().path.c_str(),
+                    static_cast<unsigned long long>(r.trace().seed)));
+  add(std::snprintf(buf, sizeof buf, "time %.3f s  step %llu / %llu%s", r.time(),
+                    static_cast<unsigned long long>(r.position()),
+                    static_cast<unsigned long long>(r.last()), r.paused() ? "  paused" : ""));
+  add(std::snprintf(buf, sizeof buf, "pose   (%.3f, %.3f) %.1f°", pose.position.x, pose.position.y,
+                    pose.heading * kRadToDeg));
+  add(std::snprintf(buf, sizeof buf, "belief (%.3f, %.3f) %.1f°", belief.position.x,
+                    belief.position.y, belief.heading * kRadToDeg));
+  if (s != nullptr) {
+    add(std::snprintf(buf, sizeof buf, "var    x %.4f  y %.4f%s%s", s->var_x, s->var_y,
+                      s->fix ? "  fix" : "", s->motion.collided ? "  collided" : ""));
+    add(std::snprintf(buf, sizeof buf, "completeness %.4f  accuracy %.4f  coverage %.4f",
+                      s->completeness, s->accuracy, s->coverage));
+  }
+  add(std::snprintf(buf, sizeof buf, "speed %s  %.1f× real time  %.0f fps",
+                    std::string(label(r.speed())).c_str(), r.rates().real_time_factor(),
+                    r.rates().frame_rate()));
   return lines;
 }
 

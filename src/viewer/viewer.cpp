@@ -24,6 +24,8 @@
 #include "core/sim/simulation.h"
 #include "io/atomic_file.h"
 #include "io/map.h"
+#include "viewer/annotations.h"
+#include "viewer/recording.h"
 #include "viewer/scene.h"
 #include "viewer/screenshot.h"
 #include "viewer/session.h"
@@ -354,7 +356,10 @@ class PanelPlacer {
     if (!known_) placed_ = pos;
     known_ = true;
     size_ = size;
+    shown_ = {pos.x, pos.y, size.x, size.y};
   }
+  /// Where the panel was last drawn (after record()).
+  const PixelRect& shown() const { return shown_; }
 
  private:
   float margin_;
@@ -363,6 +368,7 @@ class PanelPlacer {
   bool auto_size_;
   bool known_ = false, user_moved_ = false, right_ = false;
   ImVec2 placed_, size_;
+  PixelRect shown_;
 
   ImVec2 corner(const ImVec2& display, bool right) const {
     return ImVec2(right ? display.x - size_.x - margin_ : margin_,
@@ -372,10 +378,10 @@ class PanelPlacer {
 };
 
 /// The robot's box on screen, true and believed footprints, with a few pixels to spare.
-PixelRect robot_box(const Simulation& sim, const WorldToPixel& map) {
-  const RobotParams& robot = sim.spec().robot;
+PixelRect robot_box(const Pose& pose, const Pose& belief, const RobotParams& robot,
+                    const WorldToPixel& map) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const Pose& p : {sim.pose(), sim.behaviour().belief()}) {
+  for (const Pose& p : {pose, belief}) {
     for (Vec2 v : footprint(p, robot.width, robot.height)) {
       const Vec2 q = map.to_pixel(v);
       x0 = std::min(x0, q.x), y0 = std::min(y0, q.y);
@@ -388,16 +394,15 @@ PixelRect robot_box(const Simulation& sim, const WorldToPixel& map) {
 
 constexpr float kGraphWidth = 340, kGraphHeight = 200;
 
-void draw_graph(const Simulation& sim, PanelPlacer& placer, const PixelRect& robot) {
+void draw_graph(std::span<const MapSample> samples, PanelPlacer& placer, const PixelRect& robot) {
   placer.place(robot);
   ImGui::SetNextWindowSize(ImVec2(kGraphWidth, kGraphHeight), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(kPanelAlpha);
-  if (!ImGui::Begin("Graph: completeness and accuracy")) {
+  if (!ImGui::Begin("Graph: completeness, accuracy, coverage")) {
     ImGui::End();
     return;
   }
   placer.record();
-  const auto& samples = sim.samples();
   const GraphAxis x_axis = graph_x_axis(samples.empty() ? 0.0 : samples.back().time);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -423,15 +428,18 @@ void draw_graph(const Simulation& sim, PanelPlacer& placer, const PixelRect& rob
     }
     dl->AddRect(p0, p1, axis);
     dl->AddText(ImVec2((p0.x + p1.x) / 2 - 40, p1.y + 16), axis, "simulated time (s)");
-    std::vector<ImVec2> c, a;
+    std::vector<ImVec2> c, a, v;
     for (const MapSample& s : samples) {
       c.emplace_back(px(s.time), py(s.completeness));
       a.emplace_back(px(s.time), py(s.accuracy));
+      v.emplace_back(px(s.time), py(s.coverage));
     }
     dl->AddPolyline(c.data(), static_cast<int>(c.size()), to_imgui(palette::kCompleteness), 0, 2);
     dl->AddPolyline(a.data(), static_cast<int>(a.size()), to_imgui(palette::kAccuracy), 0, 2);
+    dl->AddPolyline(v.data(), static_cast<int>(v.size()), to_imgui(palette::kCoverage), 0, 2);
     dl->AddText(ImVec2(p0.x + 4, origin.y), to_imgui(palette::kCompleteness), "completeness");
     dl->AddText(ImVec2(p0.x + 110, origin.y), to_imgui(palette::kAccuracy), "accuracy");
+    dl->AddText(ImVec2(p0.x + 190, origin.y), to_imgui(palette::kCoverage), "coverage");
   }
   ImGui::Dummy(avail);
   ImGui::End();
@@ -443,6 +451,112 @@ void draw_debug(const SimController& controller, PanelPlacer& placer, const Pixe
   if (ImGui::Begin("Debug", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     placer.record();
     for (const std::string& line : debug_lines(controller)) ImGui::TextUnformatted(line.c_str());
+  }
+  ImGui::End();
+}
+
+ImVec2 im(double x, double y) {
+  return ImVec2(static_cast<float>(x), static_cast<float>(y));
+}
+
+/// The title strip and the legend with its scale bar (docs/viewer.md), each where it covers
+/// neither the robot nor a panel in `avoid` (or, failing that, not the robot), on the
+/// foreground so screenshots hold them.
+void draw_annotations(const TitleInfo& title, const OverlaySet& on, const WorldToPixel& map,
+                      const PixelRect& viewport, const PixelRect& robot,
+                      std::vector<PixelRect> avoid) {
+  const StrategyInfo* strategy = find_strategy(title.strategy);
+  const std::span<const DrawLayer> layers =
+      strategy ? std::span<const DrawLayer>(strategy->layers) : std::span<const DrawLayer>();
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImU32 box = to_imgui(palette::kAnnotationBox), ink = to_imgui(palette::kAnnotationText);
+  const float line = ImGui::GetTextLineHeight();
+  constexpr double kMargin = 6, kPad = 5;
+  if (on.on(Overlay::title)) {
+    const std::string text = title_text(title);
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    const auto at = place_annotation(
+        title_candidates(viewport, size.x + 2 * kPad, size.y + 2 * kPad, kMargin), robot, avoid);
+    if (at) {
+      dl->AddRectFilled(im(at->x, at->y), im(at->x + at->width, at->y + at->height), box, 3.0f);
+      dl->AddText(im(at->x + kPad, at->y + kPad), ink, text.c_str());
+      avoid.push_back(*at);
+    }
+  }
+  if (!on.on(Overlay::legend)) return;
+  const std::vector<LegendEntry> entries = legend_entries(on, layers);
+  constexpr double kSwatch = 12, kBarMax = 120;
+  const double row = line + 3;
+  double label_width = 0;
+  for (const LegendEntry& e : entries)
+    label_width =
+        std::max(label_width, static_cast<double>(ImGui::CalcTextSize(e.label.c_str()).x));
+  const auto bar = scale_bar(map.scale(), kBarMax);
+  const double width = std::max(kSwatch + 6 + label_width, bar ? kBarMax : 0.0) + 2 * kPad;
+  const double height =
+      static_cast<double>(entries.size()) * row + (bar ? line + 10 : 0.0) + 2 * kPad;
+  const auto at = place_annotation(
+      legend_candidates(io.DisplaySize.x, io.DisplaySize.y, width, height, kMargin), robot, avoid);
+  if (!at) return;
+  dl->AddRectFilled(im(at->x, at->y), im(at->x + width, at->y + height), box, 3.0f);
+  double y = at->y + kPad;
+  const double x = at->x + kPad;
+  for (const LegendEntry& e : entries) {
+    const double cy = y + line / 2;
+    const ImU32 c = to_imgui(e.colour);
+    switch (e.swatch) {
+      case Swatch::fill:
+        dl->AddRectFilled(im(x, cy - kSwatch / 2), im(x + kSwatch, cy + kSwatch / 2), c);
+        break;
+      case Swatch::outline:
+        dl->AddRect(im(x + 1, cy - kSwatch / 2 + 1), im(x + kSwatch - 1, cy + kSwatch / 2 - 1), c,
+                    0.0f, 0, 2.0f);
+        break;
+      case Swatch::line:
+        dl->AddLine(im(x, cy), im(x + kSwatch, cy), c, 2.0f);
+        break;
+      case Swatch::dot:
+        dl->AddCircleFilled(im(x + kSwatch / 2, cy), 3.0f, c, 8);
+        break;
+      case Swatch::none:
+        break;
+    }
+    dl->AddText(im(x + kSwatch + 6, y), ink, e.label.c_str());
+    y += row;
+  }
+  if (bar) {
+    const std::string text = scale_label(bar->units);
+    dl->AddText(im(x, y), ink, text.c_str());
+    const double by = y + line + 4;
+    dl->AddLine(im(x, by), im(x + bar->pixels, by), ink, 2.0f);
+    dl->AddLine(im(x, by - 4), im(x, by + 2), ink, 1.0f);
+    dl->AddLine(im(x + bar->pixels, by - 4), im(x + bar->pixels, by + 2), ink, 1.0f);
+  }
+}
+
+/// The replay's panel: where it is in the trace, a slider to seek, pause, step and speed.
+void draw_replay_panel(ReplayController& replay, PanelPlacer& placer, const PixelRect& robot) {
+  placer.place(robot);
+  ImGui::SetNextWindowBgAlpha(kPanelAlpha);
+  if (ImGui::Begin("Replay", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    placer.record();
+    for (const std::string& line : replay_lines(replay)) ImGui::TextUnformatted(line.c_str());
+    std::uint64_t at = replay.position();
+    const std::uint64_t lo = 0, hi = replay.last();
+    ImGui::SetNextItemWidth(260);
+    if (ImGui::SliderScalar("step", ImGuiDataType_U64, &at, &lo, &hi)) replay.seek(at);
+    if (ImGui::Button(replay.paused() ? "Play" : "Pause")) replay.toggle_pause();
+    ImGui::SameLine();
+    if (ImGui::Button("Step")) {
+      replay.set_paused(true);
+      replay.single_step();
+    }
+    for (Speed sp : {Speed::x1, Speed::x2, Speed::x5, Speed::x10, Speed::max}) {
+      ImGui::SameLine();
+      if (ImGui::RadioButton(std::string(label(sp)).c_str(), replay.speed() == sp))
+        replay.set_speed(sp);
+    }
   }
   ImGui::End();
 }
@@ -492,7 +606,182 @@ bool display_available() {
   return true;
 }
 
-int run_viewer(const ViewerOptions& options) {
+namespace {
+
+/// The viewer on a recorded trace (docs/viewer.md#replay): the same window, canvas, overlays,
+/// annotations and graph, the state read from the trace by a ReplayController.
+int run_replay(const ViewerOptions& options, Recorder* recorder) {
+  const io::Config& config = options.config;
+  const auto spec = std::make_shared<const ScenarioSpec>(config.scenario);
+  const auto env = build_environment(spec->environment);
+  const double world_w = spec->environment.width, world_h = spec->environment.height;
+  const Vec2 lower_left = env->lower_left();
+  const Vec2 world_centre{lower_left.x + world_w / 2, lower_left.y + world_h / 2};
+  std::optional<io::AtomicFile> shot;
+  if (!options.screenshot.empty()) shot.emplace(options.screenshot);
+
+  KeyQueue keys;
+  const std::string title = "Scout — replay of " + options.replay->path + " — " + spec->strategy;
+  Window window(config.display.width, config.display.height, title, &keys);
+  const bool batch = options.at || recorder != nullptr;
+  glfwSwapInterval(batch ? 0 : 1);
+
+  ReplayController replay(options.replay, *spec);
+  replay.set_speed(recorder ? Speed::x1 : options.speed);
+  OverlaySet overlays = options.overlays.value_or(OverlaySet::from_config(config.display.overlays));
+  Camera camera;
+  const SceneCache cache(*env);
+  MapTextures map_textures;
+  PanelPlacer debug_panel(10, false, 0, true), graph_panel(10, true, kGraphHeight, false);
+  int screenshots = 0;
+  const std::uint64_t end =
+      options.at ? static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate))
+                 : replay.last();
+  if (options.at && !recorder) {
+    replay.seek(static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate)));
+    replay.set_paused(true);
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::uint64_t frames = 0;
+  int settled = 0;
+  constexpr int kSettleFrames = 2;
+  double last = glfwGetTime();
+  bool quit = false;
+  while (!glfwWindowShouldClose(window.get()) && !quit) {
+    glfwPollEvents();
+    const double now = glfwGetTime();
+    const double frame_seconds = recorder ? (frames <= kSettleFrames ? 0.0 : recorder->interval())
+                                 : frames == 0 ? 0.0
+                                               : now - last;
+    last = now;
+    ++frames;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    const ImGuiIO& io = ImGui::GetIO();
+    const PixelRect viewport = fit_aspect(io.DisplaySize.x, io.DisplaySize.y, world_w, world_h);
+    bool screenshot = false;
+    if (!batch) {
+      for (int k : keys.keys) {
+        const auto b = binding_for_key(k);
+        if (!b) continue;
+        if (apply_camera(b->action, camera, world_w, world_h, world_centre)) continue;
+        switch (b->action) {
+          case Action::toggle_pause:
+            replay.toggle_pause();
+            break;
+          case Action::single_step:
+            replay.single_step();
+            break;
+          case Action::restart:
+            replay.seek(0);
+            break;
+          case Action::set_speed:
+            replay.set_speed(b->speed);
+            break;
+          case Action::toggle_overlay:
+            overlays.toggle(b->overlay);
+            break;
+          case Action::screenshot:
+            screenshot = true;
+            break;
+          case Action::quit:
+            quit = true;
+            break;
+          default:  // next test and map export: a trace holds one test and no map
+            break;
+        }
+      }
+      if (!io.WantCaptureMouse && viewport.width > 0) {
+        const WorldToPixel map(viewport, world_w, world_h, camera, lower_left);
+        if (io.MouseWheel != 0) {
+          const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
+          camera.zoom_about(std::pow(1.15, io.MouseWheel), anchor, world_centre);
+        }
+        if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+          camera.pan.x -= io.MouseDelta.x / map.scale();
+          camera.pan.y += io.MouseDelta.y / map.scale();
+        }
+      }
+    }
+    keys.keys.clear();
+    replay.frame(frame_seconds);
+    if (recorder && replay.position() > end) replay.seek(end);
+
+    ImDrawList* bg = ImGui::GetBackgroundDrawList();
+    const ImVec2 v0(static_cast<float>(viewport.x), static_cast<float>(viewport.y));
+    const ImVec2 v1(static_cast<float>(viewport.x + viewport.width),
+                    static_cast<float>(viewport.y + viewport.height));
+    bg->PushClipRect(v0, v1, false);
+    bg->AddRectFilled(v0, v1, to_imgui(palette::kBackground));
+    const WorldToPixel map(viewport, world_w, world_h, camera, lower_left);
+    ImGuiCanvas canvas(bg, map, static_cast<int>(io.DisplaySize.x),
+                       static_cast<int>(io.DisplaySize.y), map_textures);
+    draw_replay(replay, *env, *spec, overlays, cache, canvas);
+    bg->PopClipRect();
+    const PixelRect robot = robot_box(replay.pose(), replay.belief(), spec->robot, map);
+    std::vector<PixelRect> panels;
+    if (overlays.on(Overlay::debug)) {
+      draw_replay_panel(replay, debug_panel, robot);
+      panels.push_back(debug_panel.shown());
+    }
+    if (overlays.on(Overlay::graph)) {
+      draw_graph(replay.samples(), graph_panel, robot);
+      panels.push_back(graph_panel.shown());
+    }
+    const TitleInfo title_info{"replay of " + options.replay->path, spec->strategy, spec->base_seed,
+                               options.first_test, replay.time()};
+    draw_annotations(title_info, replay_drawn(overlays), map, viewport, robot, std::move(panels));
+
+    ImGui::Render();
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(window.get(), &fb_w, &fb_h);
+    glViewport(0, 0, fb_w, fb_h);
+    const Rgba bar = palette::kLetterbox;
+    glClearColor(bar.r / 255.0f, bar.g / 255.0f, bar.b / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (screenshot) {
+      const std::string path = "scout-replay-step" + std::to_string(replay.position()) + "-" +
+                               std::to_string(screenshots++) + ".png";
+      write_png(path, capture_png(fb_w, fb_h));
+      std::printf("screenshot: %s\n", path.c_str());
+      std::fflush(stdout);
+    }
+    bool finished = false;
+    if (recorder) {
+      if (frames > kSettleFrames) recorder->write(capture_png(fb_w, fb_h));
+      finished = frames > kSettleFrames && replay.position() >= std::min(end, replay.last());
+    } else {
+      finished = options.at && ++settled > kSettleFrames;
+    }
+    if (finished) {
+      if (shot) {
+        shot->write(capture_png(fb_w, fb_h));
+        shot->commit();
+      }
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      std::printf(
+          "view: replay at step %llu of %llu (%.3f s simulated), %llu frames in %.3f s "
+          "wall, %d × %d pixels\n",
+          static_cast<unsigned long long>(replay.position()),
+          static_cast<unsigned long long>(replay.last()), replay.time(),
+          static_cast<unsigned long long>(frames), wall, fb_w, fb_h);
+      std::fflush(stdout);
+      break;
+    }
+    glfwSwapBuffers(window.get());
+  }
+  return 0;
+}
+
+}  // namespace
+
+namespace {
+
+/// The viewer on a live run (docs/viewer.md).
+int run_live(const ViewerOptions& options, Recorder* recorder) {
   const io::Config& config = options.config;
   // The occupancy overlay and the export key need the map whatever the run reads.
   ScenarioSpec viewed = config.scenario;
@@ -511,7 +800,9 @@ int run_viewer(const ViewerOptions& options) {
   KeyQueue keys;
   const std::string title = "Scout — " + config.path + " — " + spec->strategy;
   Window window(config.display.width, config.display.height, title, &keys);
-  glfwSwapInterval(options.at ? 0 : 1);
+  // A run to a time or a recording is a batch job: no vsync, no input.
+  const bool batch = options.at || recorder != nullptr;
+  glfwSwapInterval(batch ? 0 : 1);
 
   ViewerSession session(SimController(spec, env, options.first_test),
                         options.overlays.value_or(OverlaySet::from_config(config.display.overlays)),
@@ -521,7 +812,7 @@ int run_viewer(const ViewerOptions& options) {
   MapTextures map_textures;  // after the window: deleted while its context still exists
   PanelPlacer debug_panel(10, false, 0, true), graph_panel(10, true, kGraphHeight, false);
   int screenshots = 0;
-  controller.set_speed(options.speed);
+  controller.set_speed(recorder ? Speed::x1 : options.speed);
   const std::optional<std::uint64_t> stop_step =
       options.at
           ? std::optional(static_cast<std::uint64_t>(std::llround(*options.at * spec->step_rate)))
@@ -536,7 +827,11 @@ int run_viewer(const ViewerOptions& options) {
   while (!glfwWindowShouldClose(window.get()) && !session.quit_requested()) {
     glfwPollEvents();
     const double now = glfwGetTime();
-    const double frame_seconds = frames == 0 ? 0.0 : now - last;
+    // A recording's frames are a fixed simulated interval apart, never the wall clock's, after
+    // a few frames at the start for ImGui to size its panels.
+    const double frame_seconds = recorder ? (frames <= kSettleFrames ? 0.0 : recorder->interval())
+                                 : frames == 0 ? 0.0
+                                               : now - last;
     last = now;
     ++frames;
 
@@ -547,11 +842,11 @@ int run_viewer(const ViewerOptions& options) {
     const PixelRect viewport = fit_aspect(io.DisplaySize.x, io.DisplaySize.y, world_w, world_h);
 
     // A run to a time (--at) is a batch job: it takes no input, so nothing can stop it early.
-    if (!options.at) {
+    if (!batch) {
       for (int k : keys.keys) session.press(k);
     }
     keys.keys.clear();
-    if (!options.at && !io.WantCaptureMouse && viewport.width > 0) {
+    if (!batch && !io.WantCaptureMouse && viewport.width > 0) {
       const WorldToPixel map(viewport, world_w, world_h, session.camera(), lower_left);
       if (io.MouseWheel != 0) {
         const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
@@ -562,7 +857,7 @@ int run_viewer(const ViewerOptions& options) {
         session.camera().pan.y += io.MouseDelta.y / map.scale();
       }
     }
-    if (!options.at) context_menu(session);
+    if (!batch) context_menu(session);
 
     controller.frame(frame_seconds);
     if (frames % 30 == 0) {
@@ -575,7 +870,7 @@ int run_viewer(const ViewerOptions& options) {
       glfwSetWindowTitle(window.get(), (title + status).c_str());
     }
     const Simulation& sim = controller.sim();
-    if (!options.at && sim.finished() && !controller.paused() &&
+    if (!batch && sim.finished() && !controller.paused() &&
         controller.test_index() + 1 < static_cast<std::uint64_t>(config.tests)) {
       controller.next_test();  // the seed's automation: the config's tests in sequence
     }
@@ -591,9 +886,20 @@ int run_viewer(const ViewerOptions& options) {
                        static_cast<int>(io.DisplaySize.y), map_textures);
     draw_world(controller, session.overlays(), cache, canvas);
     bg->PopClipRect();
-    const PixelRect robot = robot_box(controller.sim(), map);
-    if (session.overlays().on(Overlay::debug)) draw_debug(controller, debug_panel, robot);
-    if (session.overlays().on(Overlay::graph)) draw_graph(controller.sim(), graph_panel, robot);
+    const PixelRect robot =
+        robot_box(controller.sim().pose(), controller.sim().behaviour().belief(), spec->robot, map);
+    std::vector<PixelRect> panels;
+    if (session.overlays().on(Overlay::debug)) {
+      draw_debug(controller, debug_panel, robot);
+      panels.push_back(debug_panel.shown());
+    }
+    if (session.overlays().on(Overlay::graph)) {
+      draw_graph(controller.sim().samples(), graph_panel, robot);
+      panels.push_back(graph_panel.shown());
+    }
+    const TitleInfo title_info{config.path, spec->strategy, spec->base_seed,
+                               controller.test_index(), controller.sim().metrics().sim_time};
+    draw_annotations(title_info, session.overlays(), map, viewport, robot, std::move(panels));
 
     ImGui::Render();
     int fb_w = 0, fb_h = 0;
@@ -607,8 +913,13 @@ int run_viewer(const ViewerOptions& options) {
     const Simulation& shown = controller.sim();
     // ImGui sizes a new window during its first frames: a run to a time renders a few frames
     // more (paused, so the simulation stays where it is) before it captures.
-    if (stop_step && (shown.metrics().steps >= *stop_step || shown.finished())) ++settled;
-    const bool at_reached = settled > kSettleFrames;
+    const bool done = (stop_step && shown.metrics().steps >= *stop_step) || shown.finished();
+    if (stop_step && done) ++settled;
+    bool at_reached = settled > kSettleFrames;
+    if (recorder) {
+      if (frames > kSettleFrames) recorder->write(capture_png(fb_w, fb_h));
+      at_reached = frames > kSettleFrames && done;
+    }
     if (session.take_screenshot_request()) {
       const std::string path = "scout-test" + std::to_string(controller.test_index()) + "-step" +
                                std::to_string(shown.metrics().steps) + "-" +
@@ -647,6 +958,24 @@ int run_viewer(const ViewerOptions& options) {
     glfwSwapBuffers(window.get());
   }
   return 0;
+}
+
+}  // namespace
+
+int run_viewer(const ViewerOptions& options) {
+  // Checked before any window opens: ffmpeg for an MP4, a new or empty folder for frames.
+  std::optional<Recorder> recorder;
+  if (!options.record.empty()) recorder.emplace(options.record, options.record_fps);
+  const int code = options.replay ? run_replay(options, recorder ? &*recorder : nullptr)
+                                  : run_live(options, recorder ? &*recorder : nullptr);
+  if (recorder) {
+    recorder->finish();
+    std::printf("record: %llu frames at %d per simulated second in %s\n",
+                static_cast<unsigned long long>(recorder->frames()), recorder->fps(),
+                recorder->target().c_str());
+    std::fflush(stdout);
+  }
+  return code;
 }
 
 }  // namespace scout::viewer

@@ -21,6 +21,7 @@
 #include "core/geometry/polygon.h"
 #include "core/random/rng.h"
 #include "core/sim/simulation.h"
+#include "core/truth/truth_grid.h"
 #include "io/config.h"
 #include "support.h"
 #include "viewer/canvas.h"
@@ -348,6 +349,200 @@ TEST_F(ViewerE2E, TogglingAnOverlayOffChangesTheImageOnlyWhereItWas) {
   EXPECT_GT(differing, 0.8 * robot_pixels);
 }
 
+/// The pixel box of the robot (true and believed footprints) of a headless run, with `spare`
+/// pixels around it.
+PixelRect robot_pixels(const Headless& h, const Image& img, double spare) {
+  const double W = h.env->width(), Hh = h.env->height();
+  const WorldToPixel map(fit_aspect(img.width, img.height, W, Hh), W, Hh);
+  const RobotParams& r = h.config.scenario.robot;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const Pose& p : {h.sim->pose(), h.sim->behaviour().belief()}) {
+    for (Vec2 v : footprint(p, r.width, r.height)) {
+      const Vec2 q = map.to_pixel(v);
+      x0 = std::min(x0, q.x), y0 = std::min(y0, q.y);
+      x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+    }
+  }
+  return {x0 - spare, y0 - spare, x1 - x0 + 2 * spare, y1 - y0 + 2 * spare};
+}
+
+TEST_F(ViewerE2E, TitleStripAndLegendAppearToggleOffAndNeverCoverTheRobot) {
+  // The robot starts where each annotation stands by default: under the title strip (top
+  // centre) and under the legend (bottom right), then in an open corner.
+  const std::string base = testing::read_file(source_path("configs/example.xml"));
+  const std::string from = R"(<start><vertex x="5" y="5" angle="0"/></start>)";
+  ASSERT_NE(base.find(from), std::string::npos);
+  TempDir tmp;
+  int case_index = 0;
+  for (const char* start : {R"(x="25" y="48.8")", R"(x="47.5" y="1.5")", R"(x="5" y="5")"}) {
+    std::string text = base;
+    text.replace(text.find(from), from.size(),
+                 std::string("<start><vertex ") + start + R"( angle="0"/></start>)");
+    const std::string config = tmp.file("start" + std::to_string(case_index++) + ".xml");
+    testing::write_file(config, text);
+    const Image off = shoot(config, 0, "robot,obstacles,beacons");
+    if (skipped_) GTEST_SKIP() << "no OpenGL 3.3 context";
+    const Image on = shoot(config, 0, "robot,obstacles,beacons,title,legend");
+    const Image title = shoot(config, 0, "robot,obstacles,beacons,title");
+    ASSERT_EQ(on.width, off.width);
+    ASSERT_EQ(on.height, off.height);
+    const Headless h(config, 0);
+    const PixelRect robot = robot_pixels(h, on, 2);
+    // Toggled off, the robot and the world are as the pixel check wants them.
+    const Counts n = check_pixels(off, h, true);
+    EXPECT_GT(n.robot, 10) << start;
+    // Toggled on: they add pixels (a box and its ink), and none of them on the robot.
+    int differing = 0, ink = 0, title_only = 0;
+    for (int y = 0; y < on.height; ++y) {
+      for (int x = 0; x < on.width; ++x) {
+        if (title.at(x, y) != off.at(x, y)) ++title_only;
+        if (on.at(x, y) == off.at(x, y)) continue;
+        ++differing;
+        if (close_to(on.at(x, y), palette::kAnnotationText)) ++ink;
+        ASSERT_FALSE(x >= robot.x && x < robot.x + robot.width && y >= robot.y &&
+                     y < robot.y + robot.height)
+            << start << ": pixel " << x << "," << y << " of an annotation covers the robot";
+      }
+    }
+    // The title strip is at least 300 × 20 pixels, the legend (robot, obstacle, beacon and the
+    // scale bar) at least 100 × 60; each holds text.
+    EXPECT_GT(title_only, 300 * 20) << start;
+    EXPECT_GT(differing, title_only + 100 * 60) << start;
+    EXPECT_GT(ink, 300) << start;
+  }
+}
+
+TEST_F(ViewerE2E, TruthOverlayShadesExactlyTheObservedCells) {
+  // A 12 × 8 world with one box, truth cells of 0.5 (25 pixels in a 600 × 400 window).
+  std::string text = testing::read_file(source_path("configs/example.xml"));
+  const auto env0 = text.find("<environment width=\"50\"");
+  const auto env1 = text.find("</environment>");
+  ASSERT_NE(env1, std::string::npos);
+  text.replace(env0, env1 + 14 - env0,
+               R"(<environment width="12" height="8"><polygon><vertex x="4" y="2"/>)"
+               R"(<vertex x="6" y="2"/><vertex x="6" y="6"/><vertex x="4" y="6"/>)"
+               R"(</polygon></environment>)");
+  const std::string start = R"(<vertex x="5" y="5" angle="0"/>)";
+  text.replace(text.find(start), start.size(), R"(<vertex x="2" y="2" angle="90"/>)");
+  text.replace(text.find("<tests>1</tests>"), 16, "<tests>1</tests><truthCell>0.5</truthCell>");
+  const std::string display = R"(<display width="800" height="800">)";
+  text.replace(text.find(display), display.size(), R"(<display width="600" height="400">)");
+  TempDir tmp;
+  const std::string config = tmp.file("small.xml");
+  testing::write_file(config, text);
+  const Image img = shoot(config, 20, "truth");
+  if (skipped_) GTEST_SKIP() << "no OpenGL 3.3 context";
+  const Headless h(config, 20);
+  const TruthGrid& truth = h.sim->truth();
+  ASSERT_GT(truth.observed_count(), 20u);
+  ASSERT_LT(truth.observed_count(), truth.reachable_count());
+  const WorldToPixel map(fit_aspect(img.width, img.height, 12, 8), 12, 8);
+  // The shade blended over the background with its alpha, as the GL pipeline does.
+  const Rgba c = palette::kTruthCell, bg = palette::kBackground;
+  const auto blend = [&](std::uint8_t s, std::uint8_t d) {
+    return static_cast<std::uint8_t>(std::lround((s * c.a + d * (255 - c.a)) / 255.0));
+  };
+  const Rgba shaded{blend(c.r, bg.r), blend(c.g, bg.g), blend(c.b, bg.b), 255};
+  int observed = 0, other = 0;
+  const Lattice& l = truth.lattice();
+  for (int j = 0; j < l.rows; ++j) {
+    for (int i = 0; i < l.columns; ++i) {
+      const Vec2 px = map.to_pixel({l.edge_x(i) + l.cell / 2, l.edge_y(j) + l.cell / 2});
+      const Rgba got =
+          img.at(static_cast<int>(std::floor(px.x)), static_cast<int>(std::floor(px.y)));
+      const bool seen = truth.observed(i, j);
+      (seen ? observed : other) += 1;
+      EXPECT_TRUE(close_to(got, seen ? shaded : bg))
+          << "cell " << i << "," << j << (seen ? " observed" : " not observed") << ": got "
+          << int(got.r) << "," << int(got.g) << "," << int(got.b);
+    }
+  }
+  EXPECT_EQ(observed, static_cast<int>(truth.observed_count()));
+  EXPECT_GT(other, 0);
+}
+
+TEST_F(ViewerE2E, ReplayOfATraceDrawsTheSamePixelsAsTheLiveRun) {
+  const std::string config = source_path("configs/example.xml");
+  const std::string trace = dir_.file("t.jsonl");
+  const auto r = run_scout({"run", config, "--headless", "--runtime", "50", "--trace", trace});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string shown = "robot,obstacles,beacons,vertices,path,ellipses,lidar,detector";
+  for (double t : {0.0, 17.5, 45.0}) {
+    const Image live = shoot(config, t, shown);
+    if (skipped_) GTEST_SKIP() << "no OpenGL 3.3 context";
+    char at[32];
+    std::snprintf(at, sizeof at, "%g", t);
+    const std::string png = dir_.file("replay" + std::to_string(shots_++) + ".png");
+    const auto o = run_scout(
+        {"view", config, "--replay", trace, "--at", at, "--screenshot", png, "--overlays", shown});
+    ASSERT_EQ(o.exit_code, 0) << o.err;
+    const Image replay = load_png(png);
+    ASSERT_EQ(replay.width, live.width);
+    ASSERT_EQ(replay.height, live.height);
+    int differing = 0;
+    for (int y = 0; y < live.height; ++y)
+      for (int x = 0; x < live.width; ++x) differing += live.at(x, y) != replay.at(x, y);
+    EXPECT_EQ(differing, 0) << "at " << t << " s";
+  }
+}
+
+TEST_F(ViewerE2E, TwoRecordingsOfASeedAreByteIdenticalFrames) {
+  const std::string config = source_path("configs/example.xml");
+  std::vector<std::vector<std::string>> runs;
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = dir_.file("rec" + std::to_string(k));
+    const auto o = run_scout(
+        {"view", config, "--at", "2", "--record", out, "--fps", "5", "--overlays", "all"});
+    if (o.exit_code != 0 && !gl_required() && o.err.find("no display") != std::string::npos)
+      GTEST_SKIP() << "no display";
+    ASSERT_EQ(o.exit_code, 0) << o.err;
+    EXPECT_NE(o.out.find("record: 11 frames at 5 per simulated second"), std::string::npos)
+        << o.out;
+    std::vector<std::string> frames;
+    for (int f = 0; f < 11; ++f) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame-%06d.png", f);
+      frames.push_back(testing::read_file(out + name));
+      EXPECT_FALSE(frames.back().empty());
+    }
+    EXPECT_FALSE(std::filesystem::exists(out + "/frame-000011.png"));
+    runs.push_back(frames);
+  }
+  for (int f = 0; f < 11; ++f) EXPECT_TRUE(runs[0][f] == runs[1][f]) << "frame " << f;
+  EXPECT_FALSE(runs[0][0] == runs[0][10]);
+  // Frame 7 is the world at 1.4 s: the screenshot of a run to that time shows the same.
+  const std::string shown = "robot,obstacles,beacons,path,lidar";
+  const std::string out = dir_.file("rec-world");
+  ASSERT_EQ(
+      run_scout({"view", config, "--at", "2", "--record", out, "--fps", "5", "--overlays", shown})
+          .exit_code,
+      0);
+  const Image frame = load_png(out + "/frame-000007.png");
+  const Image shot = shoot(config, 1.4, shown);
+  ASSERT_EQ(frame.width, shot.width);
+  int differing = 0;
+  for (int y = 0; y < shot.height; ++y)
+    for (int x = 0; x < shot.width; ++x) differing += frame.at(x, y) != shot.at(x, y);
+  EXPECT_EQ(differing, 0);
+}
+
+TEST_F(ViewerE2E, RecordingAnMp4EncodesItWithFfmpeg) {
+  const std::string config = source_path("configs/example.xml");
+  if (system("command -v ffmpeg > /dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg not installed";
+  const std::string mp4 = dir_.file("v.mp4");
+  const auto o = run_scout({"view", config, "--at", "1", "--record", mp4});
+  if (o.exit_code != 0 && !gl_required() && o.err.find("no display") != std::string::npos)
+    GTEST_SKIP() << "no display";
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const std::string video = testing::read_file(mp4);
+  ASSERT_GT(video.size(), 1000u);
+  EXPECT_EQ(video.substr(4, 4), "ftyp");  // an ISO media file's first box
+  // Nothing left beside it: no partial file, no frames.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir_.file("")),
+                          std::filesystem::directory_iterator()),
+            1);
+}
+
 TEST_F(ViewerE2E, WindowOfAnotherShapeIsLetterboxed) {
   TempDir tmp;
   std::string text = testing::read_file(source_path("configs/example.xml"));
@@ -419,8 +614,28 @@ TEST(ViewerCli, BadInputIsOneLineAndExitTwoBeforeAnyWindow) {
     std::string message;
   };
   TempDir tmp;
+  testing::write_file(tmp.file("bad.jsonl"), "{\"format\":\"scout-trace\",\"version\":2}\n");
+  const std::string trace = tmp.file("t.jsonl");
+  std::string slow_text = testing::read_file(config);
+  slow_text.replace(slow_text.find("<tests>1</tests>"), 16,
+                    "<tests>1</tests><stepRate>30</stepRate>");
+  const std::string slow = tmp.file("slow.xml");
+  testing::write_file(slow, slow_text);
+  ASSERT_EQ(run_scout({"run", config, "--headless", "--runtime", "1", "--trace", trace}).exit_code,
+            0);
   const std::vector<Case> cases = {
       {{"view", tmp.file("missing.xml")}, "missing.xml"},
+      {{"view", config, "--fps", "10"}, "--fps needs --record"},
+      {{"view", config, "--record", tmp.file("r"), "--fps", "3"}, "--fps must be a whole number"},
+      {{"view", config, "--record", tmp.file("bad.jsonl")}, "--record needs a folder"},
+      {{"view", config, "--replay", tmp.file("none.jsonl")}, "none.jsonl: cannot read the trace"},
+      {{"view", config, "--replay", tmp.file("bad.jsonl")},
+       "bad.jsonl:1: not a Scout trace (format \"scout-trace\", version 1)"},
+      {{"view", config, "--replay", trace, "--seed", "2"}, "t.jsonl:1: seed "},
+      {{"view", config, "--replay", trace, "--test", "0"}, "--replay plays the test its trace"},
+      {{"view", slow, "--replay", trace},
+       "t.jsonl:1: the trace's step_rate is 60 but the config's is 30: it was recorded with "
+       "another config"},
       {{"view", config, "--screenshot", tmp.file("a.png")}, "--screenshot needs --at"},
       {{"view", config, "--at", "1", "--overlays", "robot,lasers"}, "unknown overlay \"lasers\""},
       {{"view", config, "--speed", "3"}, "--speed must be"},

@@ -312,7 +312,7 @@ StrategyInfo frontier_info() {
        "turn on the spot while the waypoint is further off the heading, degrees"},
   };
   info.layers = {{"frontiers", "Frontier cells", 'Y'},
-                 {"frontierPlan", "Frontier goal and path", 'J'},
+                 {"frontierPlan", "Frontier goal and path", 'K'},
                  {"frontierBlacklist", "Blacklisted frontier goals", 'A'}};
   info.needs_occupancy = true;
   info.check = [](const StrategyParams&) -> std::optional<std::string> { return std::nullopt; };
