@@ -269,7 +269,7 @@ TEST(Report, BadDatabases) {
                              "missing.db: no such database file", out);
   testing::write_file(dir.file("text.db"), "this is not a database, just text\n");
   expect_error_and_no_output({"report", dir.file("text.db"), "--out", out},
-                             "text.db: cannot read the database", out);
+                             "text.db: not a Scout results database (the file is not SQLite)", out);
 
   const auto make = [&](const std::string& name, const std::vector<std::string>& sql) {
     sqlite3* db = nullptr;
@@ -315,7 +315,8 @@ TEST(Report, BadDatabases) {
   testing::write_file(dir.file("file"), "x");
   const auto o = run_scout({"report", dir.file("ok.db"), "--out", dir.file("file")});
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_NE(o.err.find("cannot create the output directory"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err, "scout: error: " + dir.file("file") +
+                       ": cannot create the output folder: it is a file, not a folder\n");
   // Usage.
   EXPECT_EQ(run_scout({"report"}).exit_code, 2);
   const auto help = run_scout({"report", "--help"});

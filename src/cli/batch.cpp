@@ -114,21 +114,20 @@ int batch_command(const BatchCliOptions& opt) {
   const eval::BatchLock lock(opt.db);
   eval::prepare_database(suite, opt.db);
   std::fprintf(stderr,
-               "batch: suite \"%s\": %zu environment%s × %zu strateg%s × %d tests × %g s, "
+               "batch: suite \"%s\": %zu environment%s × %zu strateg%s × %s × %g s, "
                "shard %llu/%llu, %d job%s, into %s\n",
                suite.name.c_str(), suite.environments.size(),
                suite.environments.size() == 1 ? "" : "s", suite.strategies.size(),
-               suite.strategies.size() == 1 ? "y" : "ies", suite.tests, suite.base.runtime,
-               static_cast<unsigned long long>(shard.index),
+               suite.strategies.size() == 1 ? "y" : "ies", counted(suite.tests, "test").c_str(),
+               suite.base.runtime, static_cast<unsigned long long>(shard.index),
                static_cast<unsigned long long>(shard.count), options.jobs,
                options.jobs == 1 ? "" : "s", opt.db.c_str());
   ProgressPrinter printer;
   const eval::BatchSummary s =
       eval::run_batch(suite, opt.db, options, [&](const eval::BatchProgress& p) { printer(p); });
-  std::printf("%s: %llu tests in this shard: %llu already done, %llu run in %.2f s\n",
-              opt.db.c_str(), static_cast<unsigned long long>(s.total),
-              static_cast<unsigned long long>(s.resumed), static_cast<unsigned long long>(s.ran),
-              s.wall_seconds);
+  std::printf("%s: %s in this shard: %llu already done, %llu run in %.2f s\n", opt.db.c_str(),
+              counted(s.total, "test").c_str(), static_cast<unsigned long long>(s.resumed),
+              static_cast<unsigned long long>(s.ran), s.wall_seconds);
   if (s.stopped) {
     std::fprintf(stderr, "stopped: %llu of %llu tests done; run the same command to resume\n",
                  static_cast<unsigned long long>(s.resumed + s.ran),

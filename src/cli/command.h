@@ -38,6 +38,17 @@ inline CLI::Validator decimal(std::uint64_t lo, std::uint64_t hi) {
       "INT", "decimal");
 }
 
+/// A path in double quotes for a message, whole (io::quote shortens long values).
+inline std::string quoted(const std::string& path) {
+  return "\"" + path + "\"";
+}
+
+/// `n` and the noun, singular for one ("1 test", "2 tests"; `plural` when not noun + "s").
+inline std::string counted(std::uint64_t n, const std::string& noun,
+                           const std::string& plural = "") {
+  return std::to_string(n) + " " + (n == 1 ? noun : plural.empty() ? noun + "s" : plural);
+}
+
 Subcommand add_run(CLI::App& app);
 Subcommand add_validate(CLI::App& app);
 Subcommand add_batch(CLI::App& app);

@@ -41,8 +41,9 @@ Subcommand add_merge(CLI::App& app) {
               inputs.insert(inputs.begin(), opt->output);
             }
             const std::int64_t rows = eval::merge_databases(opt->output, inputs);
-            std::printf("%s: %lld rows from %zu database%s\n", opt->output.c_str(),
-                        static_cast<long long>(rows), inputs.size(), inputs.size() == 1 ? "" : "s");
+            std::printf("%s: %s from %s\n", opt->output.c_str(),
+                        counted(static_cast<std::uint64_t>(rows), "row").c_str(),
+                        counted(inputs.size(), "database").c_str());
             return 0;
           }};
 }

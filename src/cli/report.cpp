@@ -1,6 +1,7 @@
 // `scout report DB [--out DIR] [--weights W]`: statistics, significance, rankings, application
 // scores and figures from a results database, as a Markdown report with CSVs and SVG/PNG plots.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cli/command.h"
@@ -28,6 +29,26 @@ struct ReportOptions {
   std::string out = "report";
   std::string weights;
 };
+
+/// Creates the report's folder (and its parents), or throws InputError saying why it cannot.
+void create_output_folder(const std::string& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (!ec && fs::is_directory(out)) return;
+  // The nearest part of the path that exists says why: a file in the way, or no permission.
+  fs::path blocker = fs::path(out);
+  while (!blocker.empty() && !fs::exists(fs::symlink_status(blocker)) &&
+         blocker.has_parent_path() && blocker.parent_path() != blocker) {
+    blocker = blocker.parent_path();
+  }
+  std::string why = ec ? ec.message() : "not a folder";
+  if (!blocker.empty() && fs::exists(blocker) && !fs::is_directory(blocker)) {
+    why = blocker.string() == out ? "it is a file, not a folder"
+                                  : quoted(blocker.string()) + " is a file, not a folder";
+  }
+  throw io::InputError(out, 0, "cannot create the output folder: " + why);
+}
 
 }  // namespace
 
@@ -63,8 +84,9 @@ Subcommand add_report(CLI::App& app) {
                 }
               }
             }
-            std::fprintf(stderr, "scout report: %zu tests from %s\n", input.runs.rows.size(),
-                         o->db.c_str());
+            create_output_folder(o->out);
+            std::fprintf(stderr, "scout report: %s from %s\n",
+                         counted(input.runs.rows.size(), "test").c_str(), o->db.c_str());
             const auto files = report::write_report(input, o->out);
             std::printf("%s/report.md: %zu files written to %s\n", o->out.c_str(), files.size(),
                         o->out.c_str());

@@ -336,7 +336,9 @@ TEST_F(ConfigTest, EncodingDeclarationIsIgnoredAndUtf8Required) {
   const std::string latin1 =
       write("latin1.xml", "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n" +
                               replace_line(kBase, 21, "    <strategy>caf\xe9</strategy>"));
-  EXPECT_TRUE(fails_with(latin1, latin1, 22, "not proper UTF-8"));
+  EXPECT_TRUE(fails_with(latin1, latin1, 22,
+                         "not UTF-8 (byte 0xE9); Scout reads UTF-8 only, whatever an encoding "
+                         "declaration says"));
 }
 
 // ---- Not XML, malformed XML ---------------------------------------------------------------
@@ -363,9 +365,18 @@ TEST_F(ConfigTest, EmptyFile) {
 
 TEST_F(ConfigTest, Utf16) {
   const std::string path = write("u16.xml", std::string("\xff\xfe<\0r\0/\0>\0", 10));
-  EXPECT_TRUE(fails_with(path, path, 1, "NUL"));
+  EXPECT_TRUE(fails_with(path, path, 1,
+                         "the file is UTF-16 (little-endian); Scout reads UTF-8 only (convert it, "
+                         "e.g. with iconv -t UTF-8)"));
   const std::string bom = write("bom.xml", "\xfe\xff<r/>");
-  EXPECT_TRUE(fails_with(bom, bom, 1, "UTF-16"));
+  EXPECT_TRUE(fails_with(bom, bom, 1, "the file is UTF-16 (big-endian)"));
+  // Without a byte-order mark, by the NUL bytes around the first '<'.
+  const std::string le = write("le.xml", std::string("<\0r\0/\0>\0", 8));
+  EXPECT_TRUE(fails_with(le, le, 1, "the file is UTF-16 (little-endian)"));
+  const std::string be = write("be.xml", std::string("\0<\0r\0/\0>", 8));
+  EXPECT_TRUE(fails_with(be, be, 1, "the file is UTF-16 (big-endian)"));
+  const std::string u32 = write("u32.xml", std::string("<\0\0\0r\0\0\0", 8));
+  EXPECT_TRUE(fails_with(u32, u32, 1, "the file is UTF-32 (little-endian)"));
 }
 
 TEST(NotXml, Truncated) {

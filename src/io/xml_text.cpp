@@ -1,6 +1,7 @@
 #include "io/xml_text.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "io/error.h"
 
@@ -25,6 +26,62 @@ std::size_t after(std::string_view text, std::size_t pos, std::string_view termi
 /// The position just after the literal opened by the quote at `pos`, or npos.
 std::size_t after_literal(std::string_view text, std::size_t pos) {
   return after(text, pos + 1, text.substr(pos, 1));
+}
+
+/// The wide encoding `text` starts in, by its byte-order mark or, without one, by the pattern of
+/// NUL bytes around a leading '<' (as XML 1.0's appendix F detects it); empty when neither.
+std::string_view wide_encoding(std::string_view text) {
+  if (at(text, 0, std::string_view("\x00\x00\xFE\xFF", 4)) ||
+      at(text, 0, std::string_view("\x00\x00\x00<", 4))) {
+    return "UTF-32 (big-endian)";
+  }
+  if (at(text, 0, std::string_view("\xFF\xFE\x00\x00", 4)) ||
+      at(text, 0, std::string_view("<\x00\x00\x00", 4))) {
+    return "UTF-32 (little-endian)";
+  }
+  if (at(text, 0, "\xFE\xFF") || at(text, 0, std::string_view("\x00<", 2))) {
+    return "UTF-16 (big-endian)";
+  }
+  if (at(text, 0, "\xFF\xFE") || at(text, 0, std::string_view("<\x00", 2))) {
+    return "UTF-16 (little-endian)";
+  }
+  return {};
+}
+
+/// The offset of the first byte of `text` that does not start or continue a well-formed UTF-8
+/// sequence (no overlong forms, surrogates or code points above U+10FFFF), or npos.
+std::size_t invalid_utf8(std::string_view text) {
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char lead = byte(pos);
+    if (lead < 0x80) {
+      ++pos;
+      continue;
+    }
+    std::size_t length = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
+    if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+      if (lead == 0xE0) lo = 0xA0;
+      if (lead == 0xED) hi = 0x9F;
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+      if (lead == 0xF0) lo = 0x90;
+      if (lead == 0xF4) hi = 0x8F;
+    } else {
+      return pos;
+    }
+    if (pos + length > text.size()) return pos;
+    if (byte(pos + 1) < lo || byte(pos + 1) > hi) return pos;
+    for (std::size_t k = 2; k < length; ++k) {
+      if (byte(pos + k) < 0x80 || byte(pos + k) > 0xBF) return pos;
+    }
+    pos += length;
+  }
+  return std::string_view::npos;
 }
 
 constexpr std::string_view kDoctype = "<!DOCTYPE";
@@ -73,12 +130,21 @@ long line_at(std::string_view text, std::size_t offset) {
 }
 
 void check_xml_text(std::string_view text, const std::string& file) {
+  if (const std::string_view wide = wide_encoding(text); !wide.empty()) {
+    throw InputError(file, 1,
+                     "the file is " + std::string(wide) +
+                         "; Scout reads UTF-8 only (convert it, e.g. with iconv -t UTF-8)");
+  }
   if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
     throw InputError(file, line_at(text, nul),
                      "not a text file (it contains a NUL byte); a Scout config is UTF-8 XML");
   }
-  if (at(text, 0, "\xFE\xFF") || at(text, 0, "\xFF\xFE")) {
-    throw InputError(file, 1, "the file is UTF-16 or UTF-32; a Scout config must be UTF-8");
+  if (const std::size_t bad = invalid_utf8(text); bad != std::string_view::npos) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
+    throw InputError(file, line_at(text, bad),
+                     std::string("not UTF-8 (byte ") + byte +
+                         "); Scout reads UTF-8 only, whatever an encoding declaration says");
   }
   std::size_t pos = at(text, 0, "\xEF\xBB\xBF") ? 3 : 0;
   while (pos < text.size() && is_xml_space(text[pos])) ++pos;

@@ -13,10 +13,10 @@ namespace scout::io {
 /// The 1-based line of byte `offset` in `text` (lines end at '\n', as libxml2 counts them).
 long line_at(std::string_view text, std::size_t offset);
 
-/// Throws InputError unless `text` can be a Scout XML file: UTF-8 (no NUL byte, no UTF-16 or
-/// UTF-32 byte-order mark) and, after an optional UTF-8 byte-order mark and white space,
-/// starting with '<'. This also keeps libxml2 from switching to an encoding the other text
-/// checks cannot read.
+/// Throws InputError unless `text` can be a Scout XML file: well-formed UTF-8 (not UTF-16 or
+/// UTF-32, named as such by byte-order mark or NUL pattern; no NUL byte) and, after an optional
+/// UTF-8 byte-order mark and white space, starting with '<'. This also keeps libxml2 from switching
+/// to an encoding the other text checks cannot read.
 void check_xml_text(std::string_view text, const std::string& file);
 
 /// Replaces the document type declaration (`<!DOCTYPE …>`, with its optional external id and

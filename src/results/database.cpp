@@ -262,9 +262,12 @@ ResultsDb::ResultsDb(std::string path, Mode mode, const RunSchema& schema)
     // A database made before versions has user_version 0 and is version 1.
     version_ = columns_.empty() ? 0 : std::max(1, stamped);
   } catch (const DbError& e) {
-    const std::string why = mode == Mode::create
-                                ? std::string("not a Scout results database: ") + e.what()
-                                : std::string("cannot read the database: ") + sqlite3_errmsg(db_);
+    // SQLite's "file is not a database" said once, in our words, whatever the mode.
+    const std::string why =
+        sqlite3_errcode(db_) == SQLITE_NOTADB
+            ? std::string("not a Scout results database (the file is not SQLite)")
+        : mode == Mode::create ? std::string("not a Scout results database: ") + e.what()
+                               : std::string("cannot read the database: ") + sqlite3_errmsg(db_);
     sqlite3_close(db_);
     db_ = nullptr;
     throw DbError(path_, why);

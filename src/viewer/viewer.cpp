@@ -232,8 +232,9 @@ class Window {
   Window(int width, int height, const std::string& title, KeyQueue* keys) {
     glfwSetErrorCallback([](int, const char* description) { last_error() = description; });
     if (!glfwInit())
-      throw std::runtime_error("no display for the viewer (" + last_error() +
-                               "); use --headless, or run under xvfb-run");
+      throw std::runtime_error(
+          "no display for the viewer (" + last_error() +
+          "); run it under xvfb-run -a, or without the viewer: scout run --headless");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
