@@ -65,7 +65,7 @@
   height CDATA #REQUIRED>
 <!ELEMENT default (robotV?, lidarV?, obstaclesV?, beaconsV?, overlayV?, collisionV?,
   detectorV?, ellipsesV?, pathV?, gridV?, occupancyV?, mappingsV?, verticesV?, trackerV?,
-  quadrantsV?, seekV?, frontiersV?, frontierPlanV?, frontierBlacklistV?, debugV?)>
+  quadrantsV?, seekV?, frontiersV?, frontierPlanV?, debugV?)>
 <!ELEMENT robotV EMPTY>
 <!ELEMENT lidarV EMPTY>
 <!ELEMENT obstaclesV EMPTY>
@@ -84,7 +84,6 @@
 <!ELEMENT seekV EMPTY>
 <!ELEMENT frontiersV EMPTY>
 <!ELEMENT frontierPlanV EMPTY>
-<!ELEMENT frontierBlacklistV EMPTY>
 <!ELEMENT debugV EMPTY>
 <!ELEMENT runtime (#PCDATA)>
 ]>

@@ -219,7 +219,7 @@ TEST(KeyMap, EveryShortcutLabelIsTheKeyBoundToItsAction) {
     EXPECT_EQ(b->action, Action::set_speed);
     EXPECT_EQ(b->speed, s);
   }
-  EXPECT_FALSE(binding_for_key('W'));  // no overlay or control uses W
+  EXPECT_FALSE(binding_for_key('7'));  // no overlay or control uses 7 (every letter is taken)
   EXPECT_FALSE(binding_for_key(kKeyEnter));
 }
 

@@ -27,7 +27,7 @@ std::set<std::string> dtd_overlay_names() {
 
 TEST(Overlays, EveryDtdOverlayIsKnownAndEveryOverlayButTheViewersOwnIsInTheDtd) {
   const std::set<std::string> dtd = dtd_overlay_names();
-  EXPECT_EQ(dtd.size(), 20u);
+  EXPECT_EQ(dtd.size(), 19u);
   for (const std::string& n : dtd) {
     const auto o = find_overlay(n + "V");
     ASSERT_TRUE(o) << n;
@@ -57,8 +57,8 @@ TEST(Overlays, TableHasDistinctOverlaysNamesAndKeysThatNoControlUses) {
     EXPECT_EQ(b->action, Action::toggle_overlay);
     EXPECT_EQ(b->overlay, i.overlay);
   }
-  // The viewer's 15 and the registry's tracker, quadrants, seek and frontier's three.
-  EXPECT_EQ(overlay_table().size(), static_cast<std::size_t>(kStrategyOverlays) + 6u);
+  // The viewer's own and the registry's tracker, quadrants, seek and frontier's two.
+  EXPECT_EQ(overlay_table().size(), static_cast<std::size_t>(kStrategyOverlays) + 5u);
   EXPECT_EQ(overlay_table().back().overlay, Overlay::graph);
 }
 
@@ -86,7 +86,7 @@ TEST(Overlays, EveryRegisteredStrategyLayerIsAnOverlayADefaultElementAndInTheHel
       EXPECT_TRUE(OverlaySet::from_config(element).on(*o));
     }
   }
-  EXPECT_EQ(layers, 8u);  // tracker; quadrants and seek for each quadrant strategy; frontier's 3
+  EXPECT_EQ(layers, 7u);  // tracker; quadrants and seek for each quadrant strategy; frontier's 2
   // The <default> content model: the viewer's overlays, the strategies' layers, debugV.
   const std::string text(io::config_dtd());
   const std::string model = text.substr(text.find("<!ELEMENT default ("));

@@ -55,7 +55,7 @@ TEST_F(Session, OverlayKeysToggleEvenWhilePaused) {
   s.press('G');
   s.press('R');
   EXPECT_EQ(s.overlays(), OverlaySet::from_config(config_.display.overlays));
-  s.press('W');  // unbound: nothing changes
+  s.press('7');  // unbound: nothing changes
   EXPECT_EQ(s.overlays(), OverlaySet::from_config(config_.display.overlays));
 }
 

@@ -156,7 +156,7 @@ namespace {
 
 constexpr std::size_t kFrontiersLayer = 0;
 constexpr std::size_t kPlanLayer = 1;
-constexpr std::size_t kBlacklistLayer = 2;
+constexpr std::size_t kBlacklistLayer = kPlanLayer;  // one layer: the viewer has no key left
 constexpr Rgba kFrontierColour{0, 170, 200, 150};
 constexpr Rgba kPathColour{230, 120, 0, 255};
 constexpr Rgba kGoalColour{230, 60, 0, 255};
@@ -312,8 +312,7 @@ StrategyInfo frontier_info() {
        "turn on the spot while the waypoint is further off the heading, degrees"},
   };
   info.layers = {{"frontiers", "Frontier cells", 'Y'},
-                 {"frontierPlan", "Frontier goal and path", 'K'},
-                 {"frontierBlacklist", "Blacklisted frontier goals", 'A'}};
+                 {"frontierPlan", "Frontier goal, path and blacklisted goals", 'A'}};
   info.needs_occupancy = true;
   info.check = [](const StrategyParams&) -> std::optional<std::string> { return std::nullopt; };
   info.make = [](const StrategyParams& p) -> std::unique_ptr<Strategy> {
