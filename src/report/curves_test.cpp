@@ -10,11 +10,11 @@ namespace {
 TEST(Curves, CoverageBandMeanAndIntervalOverTests) {
   // Pair (e, x): three tests sampled at 0, 1, 2 s, the second exiting early after 1 s (its 0.4
   // holds at 2 s). Samples of other pairs are ignored.
-  const std::vector<CoveragePoint> points = {{"e", "x", 0, 0.0, 0.0, ""}, {"e", "x", 0, 1.0, 0.2, ""},
-                                             {"e", "x", 0, 2.0, 0.4, ""}, {"e", "x", 1, 0.0, 0.0, ""},
-                                             {"e", "x", 1, 1.0, 0.4, ""}, {"e", "x", 2, 0.0, 0.0, ""},
-                                             {"e", "x", 2, 1.0, 0.3, ""}, {"e", "x", 2, 2.0, 0.5, ""},
-                                             {"e", "y", 0, 0.0, 0.9, ""}, {"f", "x", 0, 3.0, 0.9, ""}};
+  const std::vector<CoveragePoint> points = {
+      {"e", "x", 0, 0.0, 0.0, ""}, {"e", "x", 0, 1.0, 0.2, ""}, {"e", "x", 0, 2.0, 0.4, ""},
+      {"e", "x", 1, 0.0, 0.0, ""}, {"e", "x", 1, 1.0, 0.4, ""}, {"e", "x", 2, 0.0, 0.0, ""},
+      {"e", "x", 2, 1.0, 0.3, ""}, {"e", "x", 2, 2.0, 0.5, ""}, {"e", "y", 0, 0.0, 0.9, ""},
+      {"f", "x", 0, 3.0, 0.9, ""}};
   const BandCurve c = coverage_band(points, "e", "x");
   EXPECT_EQ(c.label, "x");
   ASSERT_EQ(c.x, (std::vector<double>{0.0, 1.0, 2.0}));

@@ -290,7 +290,8 @@ std::string variant_sections(const stats::Runs& runs, Sink& sink,
       for (const std::string& st : strategies) {
         curves.push_back(coverage_band(coverage, e, st));
       }
-      coverage_stems[i] = stem_for("coverage-", sink.prefix.empty() ? e : sink.prefix + "-" + e, stems);
+      coverage_stems[i] =
+          stem_for("coverage-", sink.prefix.empty() ? e : sink.prefix + "-" + e, stems);
       band_plot(
           (dir / coverage_stems[i]).string(),
           {e + ": coverage (mean, 95 % CI)", "simulated time (s)", "coverage of the true world"},
@@ -361,7 +362,8 @@ std::string variant_sections(const stats::Runs& runs, Sink& sink,
       md += "![" + cell(environments[i]) + ": t90 survival](" + survival_stems[i] + ".png)\n\n";
     }
   }
-  md += h + " All environments combined\n\nEvery test of a strategy pooled (thesis Table 5.4).\n\n" +
+  md += h +
+        " All environments combined\n\nEvery test of a strategy pooled (thesis Table 5.4).\n\n" +
         stats_table(combined) + "\n";
   if (truth) md += truth_table(combined) + "\n";
   md += leads_table(combined, runs) + "\n";
@@ -418,9 +420,9 @@ std::string variant_sections(const stats::Runs& runs, Sink& sink,
     }
     md += "\n" + h +
           " Application scores\n\nScore = rank sums · weights (six weights: the criteria "
-        "c_mean, c_var, a_mean, a_var, e_mean, e_frac in order; NAME=W: the criteria named); "
-        "lower is better (thesis 5.5.2).\n\n"
-        "| application | weights |";
+          "c_mean, c_var, a_mean, a_var, e_mean, e_frac in order; NAME=W: the criteria named); "
+          "lower is better (thesis 5.5.2).\n\n"
+          "| application | weights |";
     rule = "|---|---|";
     for (const std::string& st : table.strategies) {
       md += " " + cell(st) + " |";

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "core/sim/run_record.h"
-#include "report/report.h"
 #include "report/curves.h"
+#include "report/report.h"
 #include "stats/summary.h"
 
 namespace scout::report {

@@ -85,8 +85,8 @@ TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {
 TEST(StatsCsv, SurvivalColumnsAreChecked) {
   const RunSchema schema = schema_up_to(run_schema(), 2);
   const std::string header = stats_header(schema) + "\n";
-  // The variant (none), the thesis's and the coverage columns, then t50, t90, t99 (median, low, high, frac), then
-  // ate, ates and f1.
+  // The variant (none), the thesis's and the coverage columns, then t50, t90, t99 (median, low,
+  // high, frac), then ate, ates and f1.
   const std::string head = "e,,x,4,0.5,0,0.5,0,,0,0.8,0,";
   const std::string tail = ",0.2,0,0.1,0,0.7,0\n";
   const auto csv = [&](const std::string& t90) {
