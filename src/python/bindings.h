@@ -1,5 +1,6 @@
 #pragma once
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <optional>
@@ -52,5 +53,8 @@ py::object pose_array(double x, double y, double heading);
 py::dict grid_dict(const GridModel& grid);
 /// The occupancy map's stored rectangle as NumPy arrays (docs/python.md).
 py::dict occupancy_dict(const OccupancyGrid& map);
+/// The classes of `cells` × `cells` occupancy cells centred on the cell holding `centre` (the
+/// extra cell of an even width on the low side), row 0 the lowest y; unknown outside the map.
+py::array_t<std::uint8_t> occupancy_patch(const OccupancyGrid& map, Vec2 centre, int cells);
 
 }  // namespace scout::python

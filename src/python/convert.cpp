@@ -1,5 +1,6 @@
 #include <pybind11/numpy.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -159,6 +160,17 @@ py::dict occupancy_dict(const OccupancyGrid& map) {
   d["origin"] = origin;
   d["cell"] = map.cell_size();
   return d;
+}
+
+py::array_t<std::uint8_t> occupancy_patch(const OccupancyGrid& map, Vec2 centre, int cells) {
+  int i = 0, j = 0;
+  map.cell_of(centre, i, j);
+  std::vector<CellClass> classes;
+  map.copy_classes(i - cells / 2, j - cells / 2, cells, cells, classes);
+  py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(cells), static_cast<py::ssize_t>(cells)});
+  std::transform(classes.begin(), classes.end(), out.mutable_data(),
+                 [](CellClass c) { return static_cast<std::uint8_t>(c); });
+  return out;
 }
 
 }  // namespace scout::python

@@ -109,7 +109,9 @@ class ExplorationEnv(_Base):
     (2,)) = (move, turn) as fractions of a step's maximum; the larger magnitude is executed
     (move on a tie), positive forward / left. Observation: {"scan": the last step's beams as rows
     (bearing °, range or -1 when nothing was measured, beacon 0/1), padded with (0, -1, 0) to
-    `scan_beams` rows; "belief": (x, y, θ°, σx², σy²)}. Reward: coverage gained this step (see
+    `scan_beams` rows; "belief": (x, y, θ°, σx², σy²); with occupancy_patch=n also "occupancy":
+    the n × n cells of the robot's occupancy map centred on the cell of the believed position,
+    row 0 the lowest y, 0 unknown / 1 free / 2 occupied}. Reward: coverage gained this step (see
     _coverage). terminated: the robot was declared stuck; truncated: the runtime is over.
 
     Seeding follows Gymnasium: reset(seed=s) starts test 0 of base seed s; each later reset()
@@ -119,15 +121,21 @@ class ExplorationEnv(_Base):
     metadata = {"render_modes": []}
 
     def __init__(self, config, action="discrete", *, seed=None, runtime=None, set=None,
-                 scan_beams=1):
+                 scan_beams=1, occupancy_patch=None):
         from scout import Config, load_config
         self.config = config if isinstance(config, Config) else load_config(config)
         if action not in ("discrete", "continuous"):
             raise ValueError(f'action must be "discrete" or "continuous", got {action!r}')
         if not isinstance(scan_beams, int) or isinstance(scan_beams, bool) or scan_beams < 1:
             raise ValueError(f"scan_beams must be an integer ≥ 1, got {scan_beams!r}")
+        if occupancy_patch is not None and (
+                not isinstance(occupancy_patch, int) or isinstance(occupancy_patch, bool)
+                or not 1 <= occupancy_patch <= 4096):
+            raise ValueError(
+                f"occupancy_patch must be None or an integer from 1 to 4096, got {occupancy_patch!r}")
         self.action_mode = action
         self.scan_beams = scan_beams
+        self.occupancy_patch = occupancy_patch
         self._runtime = runtime
         self._set = set
         self._base_seed = self.config.seed if seed is None else seed
@@ -141,10 +149,13 @@ class ExplorationEnv(_Base):
             self.action_space = _box(-1.0, 1.0, (2,))
         scan_low = _np.tile(_np.array([0.0, -1.0, 0.0]), (scan_beams, 1))
         scan_high = _np.tile(_np.array([360.0, _np.inf, 1.0]), (scan_beams, 1))
-        self.observation_space = _dict({
+        spaces = {
             "scan": _box(scan_low, scan_high, (scan_beams, 3)),
             "belief": _box(_np.array([-_np.inf, -_np.inf, 0.0, 0.0, 0.0]), _np.inf, (5,)),
-        })
+        }
+        if occupancy_patch is not None:
+            spaces["occupancy"] = _box(0, 2, (occupancy_patch, occupancy_patch))
+        self.observation_space = _dict(spaces)
         # A Simulation now, so that a bad runtime or set is refused here rather than at reset().
         self._new_simulation(0)
 
@@ -156,7 +167,7 @@ class ExplorationEnv(_Base):
     def _new_simulation(self, test):
         from scout import Simulation
         self._sim = Simulation(self.config, self._base_seed, test, runtime=self._runtime,
-                               set=self._set)
+                               set=self._set, occupancy=self.occupancy_patch is not None)
         self._test = test
         self._coverage_before = self._coverage()
 
@@ -167,7 +178,10 @@ class ExplorationEnv(_Base):
 
     def _observation(self):
         scan, belief = self._sim._observation(self.scan_beams)
-        return {"scan": scan, "belief": belief}
+        observation = {"scan": scan, "belief": belief}
+        if self.occupancy_patch is not None:
+            observation["occupancy"] = self._sim._occupancy_patch(self.occupancy_patch)
+        return observation
 
     def _info(self):
         sim = self._sim
@@ -222,9 +236,8 @@ class ExplorationEnv(_Base):
         self._coverage_before = coverage
         terminated = sim.early_exit
         truncated = not terminated and sim.finished
-        scan, belief = sim._observation(self.scan_beams)
         info = {"coverage": coverage, "time": sim.time, "collided": sim.collided}
-        return {"scan": scan, "belief": belief}, reward, terminated, truncated, info
+        return self._observation(), reward, terminated, truncated, info
 
     def render(self):
         """Scout renders in its viewer (scout view); nothing here."""

@@ -285,6 +285,20 @@ void bind_simulation(py::module_& m) {
           "The occupancy map's stored cells: {'classes': rows × columns uint8 (0 unknown, 1 "
           "free, 2 occupied), 'log_odds': float32 (NaN when unknown), row 0 lowest y; 'origin': "
           "(x0, y0); 'cell': c}.")
+      .def(
+          "_occupancy_patch",
+          [](const PythonSimulation& s, int cells) {
+            const Behaviour& b = s.sim().behaviour();
+            if (!b.builds_occupancy()) throw std::runtime_error("this run builds no occupancy map");
+            if (cells < 1 || cells > 4096) {
+              throw std::invalid_argument("the patch must be 1 to 4096 cells wide, got " +
+                                          std::to_string(cells));
+            }
+            return occupancy_patch(b.occupancy(), b.belief().position, cells);
+          },
+          py::arg("cells"),
+          "ExplorationEnv's occupancy patch: cells × cells classes centred on the believed "
+          "position's cell.")
       .def("_observation", &PythonSimulation::observation, py::arg("beams"),
            "ExplorationEnv's observation: (scan rows padded to `beams`, belief and variances).")
       .def("series", &PythonSimulation::series,

@@ -189,3 +189,36 @@ print("ok")
                           text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert done.stdout == "ok\n"
+
+
+def test_the_occupancy_patch_is_the_map_around_the_belief():
+    # The patch is the occupancy map's cells centred on the believed position's cell (docs/python.md),
+    # checked against the whole map as sim.occupancy() gives it, padded with unknown cells.
+    n = 21
+    env = scout.ExplorationEnv(str(CONFIGS / "example.xml"), seed=5, runtime=20, occupancy_patch=n)
+    assert env.observation_space["occupancy"].shape == (n, n)
+    obs, _ = env.reset(seed=5)
+    known = 0
+    for k in range(600):
+        obs, _, terminated, truncated, _ = env.step(cycle(k))
+        if k % 50 != 49:
+            continue
+        assert env.observation_space.contains(obs)
+        whole = env.simulation.occupancy()
+        classes, cell, origin = whole["classes"], whole["cell"], whole["origin"]
+        x, y = env.simulation.belief[:2]
+        i = math.floor((x - origin[0]) / cell) - n // 2
+        j = math.floor((y - origin[1]) / cell) - n // 2
+        padded = np.zeros((classes.shape[0] + 2 * n, classes.shape[1] + 2 * n), np.uint8)
+        padded[n:n + classes.shape[0], n:n + classes.shape[1]] = classes
+        want = padded[j + n:j + 2 * n, i + n:i + 2 * n]
+        assert np.array_equal(obs["occupancy"], want), k
+        known = max(known, int(np.count_nonzero(want)))
+        if terminated or truncated:
+            break
+    assert known > 20  # the robot saw some of its surroundings
+    again = scout.ExplorationEnv(str(CONFIGS / "example.xml"), seed=5, runtime=20, occupancy_patch=n)
+    first, _ = again.reset(seed=5)
+    assert first["occupancy"].shape == (n, n) and not first["occupancy"].any()
+    with pytest.raises(ValueError, match="occupancy_patch must be"):
+        scout.ExplorationEnv(str(CONFIGS / "example.xml"), occupancy_patch=0)
