@@ -59,6 +59,10 @@ class ProgressPrinter {
   ProgressPrinter() : terminal_(::isatty(STDERR_FILENO) == 1) {}
 
   void operator()(const eval::BatchProgress& p) {
+    if (p.preparing) {
+      prepare(p);
+      return;
+    }
     const double fraction = p.total > 0 ? double(p.done) / double(p.total) : 1.0;
     const std::uint64_t ran = p.done - p.resumed;
     const double rate = p.elapsed_seconds > 0 ? double(ran) / p.elapsed_seconds : 0.0;
@@ -83,6 +87,24 @@ class ProgressPrinter {
  private:
   bool terminal_;
   int last_step_ = -1;
+  bool announced_ = false;
+
+  /// Says what it is doing once building the environments and truth grids has taken a second
+  /// (a terminal sees the count; a log gets one line).
+  void prepare(const eval::BatchProgress& p) {
+    if (p.elapsed_seconds < 1.0) return;
+    if (terminal_) {
+      std::fprintf(stderr, "\rbatch: building environments and ground-truth grids: %llu/%llu\033[K",
+                   static_cast<unsigned long long>(p.done),
+                   static_cast<unsigned long long>(p.total));
+      if (p.done == p.total) std::fputs("\r\033[K", stderr);
+    } else if (!announced_) {
+      std::fprintf(stderr, "batch: building environments and ground-truth grids (%llu)…\n",
+                   static_cast<unsigned long long>(p.total));
+    }
+    announced_ = true;
+    std::fflush(stderr);
+  }
 };
 
 int batch_command(const BatchCliOptions& opt) {

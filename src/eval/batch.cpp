@@ -408,10 +408,24 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
 
-  // Immutable per-pair state, shared by every worker.
-  std::vector<std::shared_ptr<const Environment>> environments;
-  for (const EnvironmentSpec& e : suite.environments) environments.push_back(build_environment(e));
+  // Immutable per-pair state, shared by every worker; building it is reported (a large map and
+  // its truth grid take a while).
   const std::vector<io::Variant> variants = suite.variants();
+  const std::uint64_t to_prepare =
+      suite.environments.size() *
+      (1 + variants.size() * static_cast<std::uint64_t>(suite.strategies.size()));
+  std::uint64_t prepared = 0;
+  const auto prepared_one = [&] {
+    ++prepared;
+    if (!progress) return;
+    progress({prepared, to_prepare, 0,
+              std::chrono::duration<double>(Clock::now() - started).count(), true});
+  };
+  std::vector<std::shared_ptr<const Environment>> environments;
+  for (const EnvironmentSpec& e : suite.environments) {
+    environments.push_back(build_environment(e));
+    prepared_one();
+  }
   std::vector<std::shared_ptr<const ScenarioSpec>> scenarios;
   std::vector<std::shared_ptr<const TruthGrid>> truths;  // built once, copied by each test
   for (const io::Variant& v : variants) {
@@ -421,6 +435,7 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
         if (!options.maps_dir.empty()) spec.build_occupancy = true;  // every test's map is written
         scenarios.push_back(std::make_shared<const ScenarioSpec>(std::move(spec)));
         truths.push_back(build_truth(*scenarios.back(), *environments[e]));
+        prepared_one();
       }
     }
   }
@@ -495,7 +510,7 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
     const auto report = [&] {
       if (!progress) return;
       progress({summary.resumed + finished.load(), summary.total, summary.resumed,
-                std::chrono::duration<double>(Clock::now() - started).count()});
+                std::chrono::duration<double>(Clock::now() - started).count(), false});
     };
     {
       std::unique_lock lock(wait_mutex);
@@ -514,7 +529,8 @@ BatchSummary run_batch(const io::Suite& suite, const std::string& db_path,
   summary.stopped = summary.resumed + summary.ran < summary.total && stopping();
   summary.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
   if (progress)
-    progress({summary.resumed + summary.ran, summary.total, summary.resumed, summary.wall_seconds});
+    progress({summary.resumed + summary.ran, summary.total, summary.resumed, summary.wall_seconds,
+              false});
   return summary;
 }
 

@@ -46,6 +46,9 @@ struct BatchProgress {
   std::uint64_t total = 0;
   std::uint64_t resumed = 0;   ///< Found already in the database at the start.
   double elapsed_seconds = 0;  ///< Since the batch started.
+  /// Before the first test: the environments and ground-truth grids built so far (`done`) of
+  /// all to build (`total`), one report after each; `resumed` is 0 then.
+  bool preparing = false;
 };
 
 struct BatchSummary {

@@ -77,6 +77,27 @@ TEST(Shard, Parses) {
   EXPECT_FALSE(parse_shard("a/2"));
 }
 
+// Building the environments and truth grids is reported before the first test (the CLI says
+// so once it takes a second): one report per environment and per (environment, strategy) grid,
+// counting up, then the tests' progress.
+TEST_F(Batch, PreparingIsReportedOncePerEnvironmentAndTruthGridBeforeTheTests) {
+  std::vector<BatchProgress> seen;
+  run_batch(suite_, db("p.db"), {1, {}}, [&](const BatchProgress& p) { seen.push_back(p); });
+  const std::uint64_t grids = suite_.environments.size() * suite_.strategies.size();
+  const std::uint64_t to_prepare = suite_.environments.size() + grids;
+  ASSERT_GT(seen.size(), to_prepare);
+  for (std::uint64_t k = 0; k < to_prepare; ++k) {
+    EXPECT_TRUE(seen[k].preparing) << k;
+    EXPECT_EQ(seen[k].done, k + 1);
+    EXPECT_EQ(seen[k].total, to_prepare);
+  }
+  for (std::size_t k = to_prepare; k < seen.size(); ++k) {
+    EXPECT_FALSE(seen[k].preparing) << k;
+    EXPECT_EQ(seen[k].total, 18u);
+  }
+  EXPECT_EQ(seen.back().done, 18u);
+}
+
 TEST_F(Batch, RowsAreEachTestsOwnRunWhateverTheJobs) {
   const BatchSummary one = run_batch(suite_, db("one.db"), {1, {}});
   EXPECT_EQ(one.total, 18u);

@@ -391,9 +391,8 @@ void apply_settings(Suite& suite, const std::vector<Setting>& settings) {
   }
   for (const Variant& variant : suite.variants()) {
     for (std::size_t k = 0; k < suite.environments.size(); ++k) {
-      ScenarioSpec scenario = suite.base;
-      scenario.environment = suite.environments[k];
-      for (const auto& [parameter, value] : variant.values) apply(scenario, *parameter, value);
+      // As the batch will run it: the environment's own start pose, the variant's values.
+      const ScenarioSpec scenario = suite.scenario(variant, k, 0);
       const std::vector<ParameterDefect> defects = validate(scenario);
       if (!defects.empty()) {
         refuse(defects.front(), settings, suite.environments[k].name);

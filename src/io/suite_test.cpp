@@ -77,6 +77,26 @@ TEST(SeedSuite, IsTheSeedProtocol) {
   EXPECT_EQ(s.total_tests(), 1200u);
 }
 
+// The map suite gives tb3_sandbox its own start pose (the office base's is outside that map):
+// settings are checked against the scenario the batch runs, the environment's start included.
+TEST(MapSuite, SettingsAreCheckedWithEachEnvironmentsOwnStart) {
+  Suite s = load_suite((kConfigs / "maps/suite.xml").string());
+  ASSERT_EQ(s.environments.size(), 2u);
+  ASSERT_TRUE(s.environments[1].start.has_value());
+  EXPECT_NO_THROW(apply_settings(s, {}));
+  EXPECT_NO_THROW(apply_settings(s, parse_settings({"robot.noise=0.01"}, std::nullopt)));
+  EXPECT_EQ(s.base.robot.noise, 0.01);
+  // Without its own start, the base's pose leaves tb3_sandbox: refused, naming it.
+  s.environments[1].start.reset();
+  try {
+    apply_settings(s, {});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("environment \"tb3_sandbox\""), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SeedEnvironments, MatchTheThesisDescriptions) {
   // Thesis 5.1: one and two are 50 × 50 with one beacon, three is 70 × 70 with two beacons near
   // the centre; two is far more occluded than one.
