@@ -42,6 +42,25 @@ RunRecord run(std::string strategy, std::int64_t test, std::optional<double> t90
   return r;
 }
 
+// Rows of an older Scout in a migrated database have no ground truth: their coverage is unknown,
+// left out of the statistics, not a 0 that drags the mean down.
+TEST(ReportInputs, FieldsUnknownInOlderRowsAreLeftOut) {
+  std::vector<RunRecord> records = {run("x", 0, 10.0, 120.0, 0.8), run("x", 1, 20.0, 120.0, 0.6),
+                                    run("x", 2, std::nullopt, 120.0, 0.0)};
+  records[2].unknown = {"coverage"};
+  const stats::Runs runs = stats_input(records);
+  const std::size_t c = runs.column("coverage").value();
+  EXPECT_EQ(runs.rows[0].values[c], 0.8);
+  EXPECT_FALSE(runs.rows[2].values[c].has_value());
+  const std::vector<stats::PairStats> s = stats::summarise(runs);
+  ASSERT_EQ(s.size(), 1u);
+  const stats::FieldStats* f = s[0].field("coverage");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->count, 2);
+  EXPECT_DOUBLE_EQ(*f->mean, 0.7);
+  EXPECT_DOUBLE_EQ(s[0].c_mean, 0.5);  // completeness is known in every row
+}
+
 class ReportTruth : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -65,7 +65,12 @@ stats::Runs stats_input(const std::vector<RunRecord>& records, const RunSchema& 
   for (const RunRecord& r : records) {
     stats::RunRow row{r.environment, r.strategy, static_cast<int>(r.test), {}, r.variant};
     row.values.reserve(fields.size());
-    for (const RunField* f : fields) row.values.push_back(number_of(f->get(r)));
+    for (const RunField* f : fields) {
+      // A field older rows lack is unknown there, left out of the statistics.
+      const bool unknown =
+          std::find(r.unknown.begin(), r.unknown.end(), f->name) != r.unknown.end();
+      row.values.push_back(unknown ? std::nullopt : number_of(f->get(r)));
+    }
     runs.rows.push_back(std::move(row));
   }
   return runs;

@@ -594,6 +594,9 @@ std::vector<RunRecord> ResultsDb::rows(const std::vector<std::string>& fields) {
         }
       }
       f.set(r, values[i]);
+      if (!f.nullable && std::holds_alternative<std::monostate>(values[i])) {
+        r.unknown.push_back(f.name);
+      }
     }
     if (r.environment.empty() || r.strategy.empty()) {
       throw DbError(path_, where + "empty environment or strategy");

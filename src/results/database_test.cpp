@@ -3,8 +3,10 @@
 #include "results/database.h"
 
 #include <gtest/gtest.h>
+
 #include <sqlite3.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <filesystem>
 #include <fstream>
@@ -234,8 +236,10 @@ TEST(RunSchemaTest, OpeningTheOldDatabaseForWritingMigratesIt) {
   ResultsDb db(plain, ResultsDb::Mode::read_only);
   EXPECT_EQ(db.version(), 3);
   for (const RunRecord& r : db.rows()) {
-    EXPECT_EQ(r.coverage, 0.0);  // NULL: never set
-    EXPECT_EQ(r.variant, "");    // the old rows are of no sweep
+    EXPECT_EQ(r.coverage, 0.0);  // NULL: never set, and said to be unknown
+    EXPECT_NE(std::find(r.unknown.begin(), r.unknown.end(), "coverage"), r.unknown.end());
+    EXPECT_EQ(std::find(r.unknown.begin(), r.unknown.end(), "completeness"), r.unknown.end());
+    EXPECT_EQ(r.variant, "");  // the old rows are of no sweep
   }
 }
 

@@ -64,6 +64,9 @@ struct RunRecord : RunMetrics {
   double wall_seconds = 0.0;
   /// The per-second series (the results database's `series` table; not a field of the schema).
   std::vector<MapSample> series;
+  /// Fields a reader found NULL in a row written before they existed (a migrated or merged
+  /// older database): unknown, not their default value (docs/evaluation.md, "Versions").
+  std::vector<std::string> unknown;
 };
 
 /// How a field is stored: SQLite INTEGER (integer, unsigned, boolean), REAL or TEXT.
