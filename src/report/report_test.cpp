@@ -12,6 +12,18 @@
 #include "report/runs_db.h"
 #include "report/stats_csv.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+// The report's figures reach fontconfig through PLplot's cairo drivers, which keeps its
+// configuration until the process ends (as in src/cli/report.cpp): suppressed by library, so
+// leaks of our own still fail the sanitizer tests.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libfontconfig.so\n";
+}
+extern "C" const char* __lsan_default_options() {
+  return "print_suppressions=0";
+}
+#endif
+
 namespace scout::report {
 namespace {
 

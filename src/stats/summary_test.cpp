@@ -179,8 +179,9 @@ TEST(StatsSummary, SurvivalColumnIsKaplanMeierNotTheMeanOfTheReached) {
   EXPECT_FALSE(f->median_high.has_value());
   EXPECT_FALSE(f->mean.has_value());
   // None reached: no median, fraction 0.
-  const FieldStats* none =
-      summarise(survival_runs({{std::nullopt, 120.0}, {std::nullopt, 60.0}})).at(0).field("t90");
+  const std::vector<PairStats> never =
+      summarise(survival_runs({{std::nullopt, 120.0}, {std::nullopt, 60.0}}));
+  const FieldStats* none = never.at(0).field("t90");
   ASSERT_NE(none, nullptr);
   EXPECT_EQ(none->frac, 0.0);
   EXPECT_FALSE(none->median.has_value());
