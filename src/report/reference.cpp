@@ -4,6 +4,7 @@
 #include <charconv>
 #include <limits>
 
+#include "report/stats_csv.h"
 #include "stats/kendall.h"
 #include "stats/ranking.h"
 
@@ -23,16 +24,6 @@ const stats::PairStats* find(const std::vector<stats::PairStats>& rows, const st
     if (s.environment == env && s.strategy == strategy) return &s;
   }
   return nullptr;
-}
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
 }
 
 /// The rows of one environment of both tables, over the strategies both have.

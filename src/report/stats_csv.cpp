@@ -20,16 +20,6 @@ std::string number(double v) {
   return std::string(buf, r.ptr);
 }
 
-std::string field(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 /// Splits one CSV line into fields (RFC 4180 quoting, no line breaks inside quotes).
 std::vector<std::string> split(const std::string& line, const std::string& path, long n) {
   std::vector<std::string> out;
@@ -117,12 +107,22 @@ std::string stats_header(const RunSchema& schema) {
   return out;
 }
 
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
 std::string format_stats_csv(const std::vector<stats::PairStats>& stats, const RunSchema& schema) {
   const std::vector<const RunField*> fields = summarised(schema);
   std::string out = stats_header(schema) + "\n";
   for (const stats::PairStats& s : stats) {
-    out += field(s.environment) + "," + field(s.variant) + "," + field(s.strategy) + "," +
-           std::to_string(s.n);
+    out += csv_field(s.environment) + "," + csv_field(s.variant) + "," + csv_field(s.strategy) +
+           "," + std::to_string(s.n);
     for (const RunField* f : fields) {
       const stats::FieldStats* fs = s.field(f->key);
       const stats::FieldStats none;

@@ -14,6 +14,10 @@ namespace scout::report {
 /// KEY_low, KEY_high and KEY_frac for a survival time).
 std::string stats_header(const RunSchema& schema = run_schema());
 
+/// `s` as one CSV field: quoted (quotes doubled) when it holds a comma, quote or line break
+/// (RFC 4180).
+std::string csv_field(const std::string& s);
+
 /// The statistics table as CSV text: the header, then one line per pair with numbers in their
 /// shortest round-trip form, a mean empty when there was no value (e_mean with no early exit).
 /// Names holding a comma, quote or line break are quoted (RFC 4180).
