@@ -47,7 +47,8 @@ int view_command(const ViewOptions& opt) {
   if (!opt.replay.empty()) {
     if (opt.test) usage_error("--replay plays the test its trace recorded: drop --test");
     // Read and matched before any window opens: a bad trace is exit 2 with its line.
-    auto trace = std::make_shared<viewer::Trace>(viewer::read_trace(opt.replay));
+    auto trace = std::make_shared<viewer::Trace>(
+        viewer::read_trace(opt.replay, viewer::TraceLimits::of(spec)));
     v.first_test = viewer::match_trace(*trace, spec, static_cast<std::uint64_t>(v.config.tests));
     v.replay = std::move(trace);
   }

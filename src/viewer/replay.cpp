@@ -80,7 +80,7 @@ std::optional<CommandKind> command_of(const std::string& name) {
   return std::nullopt;
 }
 
-TraceStep read_step(const Fields& f, std::uint64_t expected) {
+TraceStep read_step(const Fields& f, std::uint64_t expected, std::size_t max_beams) {
   TraceStep s;
   s.step = f.unsigned_number(f.at(f.root(), "step"), "step");
   if (s.step != expected)
@@ -113,6 +113,9 @@ TraceStep read_step(const Fields& f, std::uint64_t expected) {
     const json& beacons = f.at(scan, "beacons");
     if (!ranges.is_array() || !beacons.is_array())
       f.fail("\"scan\" has no arrays \"ranges\" and \"beacons\"");
+    if (ranges.size() > max_beams)
+      f.fail("\"ranges\" holds " + std::to_string(ranges.size()) + " beams, more than the " +
+             "config's " + std::to_string(max_beams));
     s.scan = true;
     for (std::size_t k = 0; k < ranges.size(); ++k) {
       Beam b;
@@ -141,9 +144,36 @@ TraceStep read_step(const Fields& f, std::uint64_t expected) {
   return s;
 }
 
+/// Reads one line (without its '\n') into `out` through `buffer`, whose size bounds the line:
+/// false at the end of the input or on a read error (the stream's state says which). A line that
+/// does not fit sets `too_long`; nothing past it is read.
+bool read_line(std::istream& in, std::vector<char>& buffer, std::string& out, bool& too_long) {
+  too_long = false;
+  in.getline(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+  const std::streamsize n = in.gcount();
+  if (in.bad() || (n == 0 && in.eof())) return false;
+  // getline fails without reaching the end when it filled the buffer before any '\n'.
+  if (in.fail() && !in.eof()) {
+    too_long = true;
+    return true;
+  }
+  // n counts the '\n' when one was read: always, except on a last line without one.
+  out.assign(buffer.data(), static_cast<std::size_t>(in.eof() ? n : n - 1));
+  return true;
+}
+
 }  // namespace
 
-Trace read_trace(const std::string& path) {
+TraceLimits TraceLimits::of(const ScenarioSpec& spec) {
+  TraceLimits l;
+  // As the simulation counts its steps (docs/overview.md#the-step-loop).
+  l.steps = static_cast<std::uint64_t>(std::clamp(std::round(spec.runtime * spec.step_rate), 1.0,
+                                                  0x1p53));
+  l.beams = spec.lidar_beams ? static_cast<std::size_t>(*spec.lidar_beams) : 1;
+  return l;
+}
+
+Trace read_trace(const std::string& path, const TraceLimits& limits) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw io::InputError(path, 0, "cannot read the trace: " + std::string(std::strerror(errno)));
@@ -151,8 +181,17 @@ Trace read_trace(const std::string& path) {
   t.path = path;
   std::string text;
   long line = 0;
-  while (std::getline(in, text)) {
+  // getline stores at most size − 1 bytes and a terminating zero, and fails when a line has
+  // more (a '\n' right after the last stored byte still ends the line).
+  std::vector<char> buffer(limits.max_line_bytes() + 1);
+  bool too_long = false;
+  while (read_line(in, buffer, text, too_long)) {
     ++line;
+    if (too_long)
+      throw io::InputError(path, line,
+                           "longer than " + std::to_string(limits.max_line_bytes()) +
+                               " bytes, the most a step line of " + std::to_string(limits.beams) +
+                               (limits.beams == 1 ? " beam" : " beams") + " can take");
     const json j = json::parse(text, nullptr, false);
     if (j.is_discarded() || !j.is_object()) throw io::InputError(path, line, "not a JSON object");
     const Fields f(path, line, j);
@@ -176,7 +215,10 @@ Trace read_trace(const std::string& path) {
       }
       continue;
     }
-    t.steps.push_back(read_step(f, t.steps.size() + 1));
+    if (t.steps.size() == limits.steps)
+      f.fail("more steps than the config's runtime holds (" + std::to_string(limits.steps) +
+             "): give the --runtime the trace was recorded with");
+    t.steps.push_back(read_step(f, t.steps.size() + 1, limits.beams));
   }
   if (in.bad())
     throw io::InputError(path, line, "cannot read the trace: " + std::string(std::strerror(errno)));

@@ -43,9 +43,24 @@ struct Trace {
   std::vector<TraceStep> steps;
 };
 
+/// What a trace of one config can hold, so that reading one takes memory bounded by the config
+/// (its runtime and beams), never by the file: at most `steps` step lines, each at most
+/// max_line_bytes() long.
+struct TraceLimits {
+  std::uint64_t steps = 0;  ///< The steps of a run of the config, runtime × step rate.
+  std::size_t beams = 1;    ///< Beams per step: the lidar's, or the rotating beam's one.
+
+  static TraceLimits of(const ScenarioSpec& spec);
+  /// The longest line a step of `beams` beams can take: the fixed fields' few hundred bytes,
+  /// with room to spare, and a range and a beacon index of 17 significant digits per beam.
+  std::size_t max_line_bytes() const { return 4096 + 48 * beams; }
+};
+
 /// Reads a trace file. Throws io::InputError (`PATH:LINE: what is wrong`) for a file that is not
-/// a Scout trace: not JSON, a missing or mistyped field, steps out of order, no step line.
-Trace read_trace(const std::string& path);
+/// a Scout trace: not JSON, a missing or mistyped field, steps out of order, no step line, or
+/// one that the config cannot have recorded because it exceeds `limits` (more steps than its
+/// runtime, a line longer than its beams can make).
+Trace read_trace(const std::string& path, const TraceLimits& limits);
 
 /// Which test of `spec` (0 … tests − 1) recorded `trace`: its seed is that test's seed, and its
 /// header has the spec's step rate, robot and extent. Throws io::InputError at the trace's line 1

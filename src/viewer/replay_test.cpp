@@ -99,7 +99,7 @@ class Replay : public ::testing::Test {
         record(k);
       }
     }
-    const auto t = std::make_shared<const Trace>(read_trace(trace));
+    const auto t = std::make_shared<const Trace>(read_trace(trace, TraceLimits::of(*spec)));
     ASSERT_EQ(t->steps.size(), steps);
     EXPECT_EQ(match_trace(*t, *spec, 3), 1u);
     ReplayController replay(t, *spec);
@@ -149,7 +149,8 @@ TEST_F(Replay, PlaysPausesStepsAndStopsAtTheEnd) {
     out << io::trace_header(*spec, 7) << '\n';
     for (int k = 0; k < 120; ++k) out << io::trace_line(sim.step()) << '\n';
   }
-  ReplayController r(std::make_shared<const Trace>(read_trace(trace)), *spec);
+  ReplayController r(std::make_shared<const Trace>(read_trace(trace, TraceLimits::of(*spec))),
+                     *spec);
   EXPECT_EQ(r.last(), 120u);
   EXPECT_EQ(r.frame(0.25), 15);  // 1×: a quarter second of 60 Hz
   EXPECT_EQ(r.frame(0.5), 15);   // a stall catches up at most a quarter second
@@ -187,10 +188,11 @@ TEST_F(Replay, BadTracesAreOneLocatedError) {
   const std::string l1 = io::trace_line(sim.step());
   const std::string l2 = io::trace_line(sim.step());
   const std::string path = file("bad.jsonl");
-  const auto error_of = [&](const std::string& text) -> std::string {
+  const auto error_of = [&](const std::string& text,
+                            TraceLimits limits = TraceLimits{10, 1}) -> std::string {
     std::ofstream(path, std::ios::trunc) << text;
     try {
-      const Trace t = read_trace(path);
+      const Trace t = read_trace(path, limits);
       match_trace(t, *spec, 1);
     } catch (const io::InputError& e) {
       return e.located();
@@ -218,15 +220,51 @@ TEST_F(Replay, BadTracesAreOneLocatedError) {
             path +
                 ":1: the trace's step_rate is 30 but the config's is 60: it was recorded "
                 "with another config");
+  // Memory bounded by the config: no more steps than its runtime, no line longer than its beams
+  // can make (4096 + 48 bytes a beam), no scan of more beams.
+  EXPECT_EQ(error_of(header + "\n" + l1 + "\n" + l2 + "\n", TraceLimits{1, 1}),
+            path +
+                ":3: more steps than the config's runtime holds (1): give the --runtime the "
+                "trace was recorded with");
+  EXPECT_EQ((TraceLimits{1, 1}.max_line_bytes()), 4144u);
+  EXPECT_EQ((TraceLimits{1, 100}.max_line_bytes()), 8896u);
+  EXPECT_EQ(error_of(header + "\n" + std::string(4144, 'x') + "\n"),
+            path + ":2: not a JSON object");  // the longest line is read
+  EXPECT_EQ(error_of(header + "\n" + std::string(4144, 'x')), path + ":2: not a JSON object");
+  EXPECT_EQ(error_of(header + "\n" + std::string(4145, 'x') + "\n" + l2 + "\n"),
+            path + ":2: longer than 4144 bytes, the most a step line of 1 beam can take");
+  EXPECT_EQ(error_of(header + "\n" + std::string(9000, 'x') + "\n", TraceLimits{10, 100}),
+            path + ":2: longer than 8896 bytes, the most a step line of 100 beams can take");
+  std::string scan = l1;
+  ASSERT_EQ(scan.back(), '}');
+  scan.insert(scan.size() - 1,
+              R"(,"scan":{"angle_min":0,"angle_increment":1,"ranges":[1,null],"beacons":[]})");
+  EXPECT_EQ(error_of(header + "\n" + scan + "\n", TraceLimits{10, 2}), "no error");
+  EXPECT_EQ(error_of(header + "\n" + scan + "\n", TraceLimits{10, 1}),
+            path + ":2: \"ranges\" holds 2 beams, more than the config's 1");
   ScenarioSpec other = *spec;
   other.base_seed += 1;
   std::ofstream(path, std::ios::trunc) << header << "\n" << l1 << "\n";
   try {
-    match_trace(read_trace(path), other, 2);
+    match_trace(read_trace(path, TraceLimits::of(other)), other, 2);
     ADD_FAILURE() << "no error";
   } catch (const io::InputError& e) {
     EXPECT_EQ(e.line(), 1);
     EXPECT_NE(std::string(e.what()).find("is no test's of the config"), std::string::npos);
+  }
+}
+
+TEST(TraceLimits, CountTheStepsAsTheSimulationDoes) {
+  const io::Config config = io::load_config(std::string(SCOUT_SOURCE_DIR) + "/configs/example.xml");
+  const auto env = build_environment(config.scenario.environment);
+  for (const double runtime : {120.0, 0.5, 1.0 / 120.0, 1e-6, 1.0 / 7.0}) {
+    auto spec = std::make_shared<ScenarioSpec>(config.scenario);
+    spec->runtime = runtime;
+    const Simulation sim(spec, env, 1);
+    EXPECT_EQ(TraceLimits::of(*spec).steps, sim.total_steps()) << runtime;
+    EXPECT_EQ(TraceLimits::of(*spec).beams, 1u);
+    spec->lidar_beams = 180;
+    EXPECT_EQ(TraceLimits::of(*spec).beams, 180u);
   }
 }
 
