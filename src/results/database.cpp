@@ -315,6 +315,18 @@ ResultsDb::ResultsDb(std::string path, Mode mode, const RunSchema& schema)
     }
     if (mode == Mode::create) {
       if (version_ == 0) {
+        // Another program's database is never written into: only an empty one becomes Scout's.
+        Statement other(db_, path_,
+                        "SELECT name FROM sqlite_master WHERE name NOT LIKE 'sqlite_%' ORDER BY "
+                        "name LIMIT 4");
+        std::string names;
+        for (int n = 0; other.step(); ++n) names += n == 3 ? ", …" : (n ? ", " : "") + other.text(0);
+        if (!names.empty() || stamped != 0) {
+          throw DbError(path_, "not a Scout results database: it has no table 'runs' but " +
+                                   (names.empty() ? "user_version " + std::to_string(stamped)
+                                                  : "holds " + names) +
+                                   "; use another --db");
+        }
         exec("BEGIN IMMEDIATE");
         try {
           exec(kMetaDdl);

@@ -258,6 +258,48 @@ TEST(RunSchemaTest, ANewerDatabaseIsRefused) {
             "(no error)");
 }
 
+TEST(RunSchemaTest, AnotherProgramsDatabaseIsNeitherWrittenNorStamped) {
+  Scratch dir;
+  const std::string path = dir.file("other.db");
+  sql(path, "CREATE TABLE contacts (name TEXT); CREATE INDEX by_name ON contacts (name)");
+  const auto tables = [&] {
+    std::string out;
+    sqlite3* db = nullptr;
+    sqlite3_open(path.c_str(), &db);
+    sqlite3_exec(
+        db, "SELECT name FROM sqlite_master UNION ALL SELECT user_version FROM pragma_user_version",
+        [](void* o, int, char** v, char**) {
+          *static_cast<std::string*>(o) += std::string(v[0]) + ";";
+          return 0;
+        },
+        &out, nullptr);
+    sqlite3_close(db);
+    return out;
+  };
+  const std::string before = tables();
+  EXPECT_EQ(before, "contacts;by_name;0;");
+  EXPECT_EQ(error_of([&] { ResultsDb db(path, ResultsDb::Mode::create); }),
+            path +
+                ": not a Scout results database: it has no table 'runs' but holds by_name, "
+                "contacts; use another --db");
+  EXPECT_EQ(tables(), before);
+  sql(path, "CREATE TABLE a (x); CREATE TABLE b (x); CREATE TABLE c (x)");
+  EXPECT_EQ(error_of([&] { ResultsDb db(path, ResultsDb::Mode::create); }),
+            path +
+                ": not a Scout results database: it has no table 'runs' but holds a, b, by_name, "
+                "…; use another --db");
+  const std::string stamped = dir.file("stamped.db");
+  sql(stamped, "PRAGMA user_version = 12");
+  EXPECT_EQ(error_of([&] { ResultsDb db(stamped, ResultsDb::Mode::create); }),
+            stamped +
+                ": not a Scout results database: it has no table 'runs' but user_version 12; "
+                "use another --db");
+  // An empty SQLite file becomes a results database.
+  const std::string empty = dir.file("empty.db");
+  sql(empty, "CREATE TABLE t (x); DROP TABLE t");
+  EXPECT_EQ(error_of([&] { ResultsDb db(empty, ResultsDb::Mode::create); }), "(no error)");
+}
+
 TEST(RunSchemaTest, AFailedMigrationSaysWhyAndChangesNothing) {
   Scratch dir;
   const std::string path = dir.v1_copy("v1.db");
