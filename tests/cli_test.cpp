@@ -209,6 +209,16 @@ TEST(Cli, MessagesWordForWord) {
        2,
        "The following arguments were not expected: --tests 3"},
       {{"run", config, "extra"}, 2, "The following argument was not expected: extra"},
+      {{"run", source_path("configs/seed-suite.xml")},
+       2,
+       source_path("configs/seed-suite.xml") +
+           ":8: the document element must be <root>, found <suite>: a suite runs with scout "
+           "batch SUITE --db FILE"},
+      {{"run", source_path("configs/environments/seed-one.xml")},
+       2,
+       source_path("configs/environments/seed-one.xml") +
+           ":8: the document element must be <root>, found <environment>: an environment file "
+           "is named by a config's <environment file=\"…\"/>"},
       {{"validate", latin1},
        2,
        latin1 + ":2: not UTF-8 (byte 0xE9); Scout reads UTF-8 only, whatever an encoding "

@@ -172,6 +172,14 @@ const XmlProblem& reported(const std::vector<XmlProblem>& problems) {
 constexpr int kParseOptions = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING |
                               XML_PARSE_BIG_LINES | XML_PARSE_IGNORE_ENC | XML_PARSE_NOCDATA;
 
+/// What to do instead, when a document of another kind is given where `expected` is wanted.
+std::string document_hint(std::string_view expected, std::string_view found) {
+  if (expected == "root" && found == "suite") return ": a suite runs with scout batch SUITE --db FILE";
+  if (expected == "root" && found == "environment")
+    return ": an environment file is named by a config's <environment file=\"…\"/>";
+  return "";
+}
+
 }  // namespace
 
 std::string read_capped_file(const std::string& path) {
@@ -282,7 +290,7 @@ XmlDocument XmlDocument::parse(const std::string& path, std::string text,
   if (root.name() != root_name) {
     throw InputError(path, root.line(),
                      "the document element must be " + element_tag(root_name) + ", found " +
-                         element_tag(root.name()));
+                         element_tag(root.name()) + document_hint(root_name, root.name()));
   }
   const auto dtd = builtin_dtd();
   const std::unique_ptr<xmlValidCtxt, ValidCtxtFree> valid(xmlNewValidCtxt());
