@@ -609,6 +609,66 @@ bool display_available() {
 
 namespace {
 
+/// The simulated seconds a frame advances: a recording's fixed interval (after a few frames at
+/// the start for ImGui to size its panels, which advance nothing), else the wall time since the
+/// last frame (none for the first). `frames` counts the frames before this one.
+double frame_interval(const Recorder* recorder, std::uint64_t frames, int settle_frames, double now,
+                      double last) {
+  if (recorder)
+    return frames <= static_cast<std::uint64_t>(settle_frames) ? 0.0 : recorder->interval();
+  return frames == 0 ? 0.0 : now - last;
+}
+
+/// The mouse's wheel zooms the camera about the pointer and a left drag pans it, unless ImGui
+/// has the mouse.
+void mouse_camera(const ImGuiIO& io, const PixelRect& viewport, Camera& camera, double world_w,
+                  double world_h, Vec2 lower_left, Vec2 world_centre) {
+  if (io.WantCaptureMouse || viewport.width <= 0) return;
+  const WorldToPixel map(viewport, world_w, world_h, camera, lower_left);
+  if (io.MouseWheel != 0) {
+    const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
+    camera.zoom_about(std::pow(1.15, io.MouseWheel), anchor, world_centre);
+  }
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+    camera.pan.x -= io.MouseDelta.x / map.scale();
+    camera.pan.y += io.MouseDelta.y / map.scale();
+  }
+}
+
+/// Starts the world's drawing on ImGui's background list: clipped to the viewport, on the
+/// background colour. end_world() pops the clip.
+void begin_world(ImDrawList* bg, const PixelRect& viewport) {
+  const ImVec2 v0(static_cast<float>(viewport.x), static_cast<float>(viewport.y));
+  const ImVec2 v1(static_cast<float>(viewport.x + viewport.width),
+                  static_cast<float>(viewport.y + viewport.height));
+  bg->PushClipRect(v0, v1, false);
+  bg->AddRectFilled(v0, v1, to_imgui(palette::kBackground));
+}
+void end_world(ImDrawList* bg) {
+  bg->PopClipRect();
+}
+
+/// Renders the frame ImGui built into the window's framebuffer, letterbox first; returns the
+/// framebuffer's size in pixels.
+std::pair<int, int> render_frame(GLFWwindow* window) {
+  ImGui::Render();
+  int fb_w = 0, fb_h = 0;
+  glfwGetFramebufferSize(window, &fb_w, &fb_h);
+  glViewport(0, 0, fb_w, fb_h);
+  const Rgba bar = palette::kLetterbox;
+  glClearColor(bar.r / 255.0f, bar.g / 255.0f, bar.b / 255.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  return {fb_w, fb_h};
+}
+
+/// Saves the framebuffer as PNG `path` (an F12 screenshot) and says so on stdout.
+void save_screenshot(const std::string& path, int fb_w, int fb_h) {
+  write_png(path, capture_png(fb_w, fb_h));
+  std::printf("screenshot: %s\n", path.c_str());
+  std::fflush(stdout);
+}
+
 /// The viewer on a recorded trace (docs/viewer.md#replay): the same window, canvas, overlays,
 /// annotations and graph, the state read from the trace by a ReplayController.
 int run_replay(const ViewerOptions& options, Recorder* recorder) {
@@ -651,9 +711,7 @@ int run_replay(const ViewerOptions& options, Recorder* recorder) {
   while (!glfwWindowShouldClose(window.get()) && !quit) {
     glfwPollEvents();
     const double now = glfwGetTime();
-    const double frame_seconds = recorder ? (frames <= kSettleFrames ? 0.0 : recorder->interval())
-                                 : frames == 0 ? 0.0
-                                               : now - last;
+    const double frame_seconds = frame_interval(recorder, frames, kSettleFrames, now, last);
     last = now;
     ++frames;
     ImGui_ImplOpenGL3_NewFrame();
@@ -693,33 +751,19 @@ int run_replay(const ViewerOptions& options, Recorder* recorder) {
             break;
         }
       }
-      if (!io.WantCaptureMouse && viewport.width > 0) {
-        const WorldToPixel map(viewport, world_w, world_h, camera, lower_left);
-        if (io.MouseWheel != 0) {
-          const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
-          camera.zoom_about(std::pow(1.15, io.MouseWheel), anchor, world_centre);
-        }
-        if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-          camera.pan.x -= io.MouseDelta.x / map.scale();
-          camera.pan.y += io.MouseDelta.y / map.scale();
-        }
-      }
+      mouse_camera(io, viewport, camera, world_w, world_h, lower_left, world_centre);
     }
     keys.keys.clear();
     replay.frame(frame_seconds);
     if (recorder && replay.position() > end) replay.seek(end);
 
     ImDrawList* bg = ImGui::GetBackgroundDrawList();
-    const ImVec2 v0(static_cast<float>(viewport.x), static_cast<float>(viewport.y));
-    const ImVec2 v1(static_cast<float>(viewport.x + viewport.width),
-                    static_cast<float>(viewport.y + viewport.height));
-    bg->PushClipRect(v0, v1, false);
-    bg->AddRectFilled(v0, v1, to_imgui(palette::kBackground));
+    begin_world(bg, viewport);
     const WorldToPixel map(viewport, world_w, world_h, camera, lower_left);
     ImGuiCanvas canvas(bg, map, static_cast<int>(io.DisplaySize.x),
                        static_cast<int>(io.DisplaySize.y), map_textures);
     draw_replay(replay, *env, *spec, overlays, cache, canvas);
-    bg->PopClipRect();
+    end_world(bg);
     const PixelRect robot = robot_box(replay.pose(), replay.belief(), spec->robot, map);
     std::vector<PixelRect> panels;
     if (overlays.on(Overlay::debug)) {
@@ -734,20 +778,11 @@ int run_replay(const ViewerOptions& options, Recorder* recorder) {
                                options.first_test, replay.time()};
     draw_annotations(title_info, replay_drawn(overlays), map, viewport, robot, std::move(panels));
 
-    ImGui::Render();
-    int fb_w = 0, fb_h = 0;
-    glfwGetFramebufferSize(window.get(), &fb_w, &fb_h);
-    glViewport(0, 0, fb_w, fb_h);
-    const Rgba bar = palette::kLetterbox;
-    glClearColor(bar.r / 255.0f, bar.g / 255.0f, bar.b / 255.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    const auto [fb_w, fb_h] = render_frame(window.get());
     if (screenshot) {
-      const std::string path = "scout-replay-step" + std::to_string(replay.position()) + "-" +
-                               std::to_string(screenshots++) + ".png";
-      write_png(path, capture_png(fb_w, fb_h));
-      std::printf("screenshot: %s\n", path.c_str());
-      std::fflush(stdout);
+      save_screenshot("scout-replay-step" + std::to_string(replay.position()) + "-" +
+                          std::to_string(screenshots++) + ".png",
+                      fb_w, fb_h);
     }
     bool finished = false;
     if (recorder) {
@@ -776,10 +811,6 @@ int run_replay(const ViewerOptions& options, Recorder* recorder) {
   }
   return 0;
 }
-
-}  // namespace
-
-namespace {
 
 /// The viewer on a live run (docs/viewer.md).
 int run_live(const ViewerOptions& options, Recorder* recorder) {
@@ -828,11 +859,8 @@ int run_live(const ViewerOptions& options, Recorder* recorder) {
   while (!glfwWindowShouldClose(window.get()) && !session.quit_requested()) {
     glfwPollEvents();
     const double now = glfwGetTime();
-    // A recording's frames are a fixed simulated interval apart, never the wall clock's, after
-    // a few frames at the start for ImGui to size its panels.
-    const double frame_seconds = recorder ? (frames <= kSettleFrames ? 0.0 : recorder->interval())
-                                 : frames == 0 ? 0.0
-                                               : now - last;
+    // A recording's frames are a fixed simulated interval apart, never the wall clock's.
+    const double frame_seconds = frame_interval(recorder, frames, kSettleFrames, now, last);
     last = now;
     ++frames;
 
@@ -847,17 +875,8 @@ int run_live(const ViewerOptions& options, Recorder* recorder) {
       for (int k : keys.keys) session.press(k);
     }
     keys.keys.clear();
-    if (!batch && !io.WantCaptureMouse && viewport.width > 0) {
-      const WorldToPixel map(viewport, world_w, world_h, session.camera(), lower_left);
-      if (io.MouseWheel != 0) {
-        const Vec2 anchor = map.to_world({io.MousePos.x, io.MousePos.y});
-        session.camera().zoom_about(std::pow(1.15, io.MouseWheel), anchor, world_centre);
-      }
-      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-        session.camera().pan.x -= io.MouseDelta.x / map.scale();
-        session.camera().pan.y += io.MouseDelta.y / map.scale();
-      }
-    }
+    if (!batch)
+      mouse_camera(io, viewport, session.camera(), world_w, world_h, lower_left, world_centre);
     if (!batch) context_menu(session);
 
     controller.frame(frame_seconds);
@@ -877,16 +896,12 @@ int run_live(const ViewerOptions& options, Recorder* recorder) {
     }
 
     ImDrawList* bg = ImGui::GetBackgroundDrawList();
-    const ImVec2 v0(static_cast<float>(viewport.x), static_cast<float>(viewport.y));
-    const ImVec2 v1(static_cast<float>(viewport.x + viewport.width),
-                    static_cast<float>(viewport.y + viewport.height));
-    bg->PushClipRect(v0, v1, false);
-    bg->AddRectFilled(v0, v1, to_imgui(palette::kBackground));
+    begin_world(bg, viewport);
     const WorldToPixel map(viewport, world_w, world_h, session.camera(), lower_left);
     ImGuiCanvas canvas(bg, map, static_cast<int>(io.DisplaySize.x),
                        static_cast<int>(io.DisplaySize.y), map_textures);
     draw_world(controller, session.overlays(), cache, canvas);
-    bg->PopClipRect();
+    end_world(bg);
     const PixelRect robot =
         robot_box(controller.sim().pose(), controller.sim().behaviour().belief(), spec->robot, map);
     std::vector<PixelRect> panels;
@@ -902,14 +917,7 @@ int run_live(const ViewerOptions& options, Recorder* recorder) {
                                controller.test_index(), controller.sim().metrics().sim_time};
     draw_annotations(title_info, session.overlays(), map, viewport, robot, std::move(panels));
 
-    ImGui::Render();
-    int fb_w = 0, fb_h = 0;
-    glfwGetFramebufferSize(window.get(), &fb_w, &fb_h);
-    glViewport(0, 0, fb_w, fb_h);
-    const Rgba bar = palette::kLetterbox;
-    glClearColor(bar.r / 255.0f, bar.g / 255.0f, bar.b / 255.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    const auto [fb_w, fb_h] = render_frame(window.get());
 
     const Simulation& shown = controller.sim();
     // ImGui sizes a new window during its first frames: a run to a time renders a few frames
@@ -922,12 +930,10 @@ int run_live(const ViewerOptions& options, Recorder* recorder) {
       at_reached = frames > kSettleFrames && done;
     }
     if (session.take_screenshot_request()) {
-      const std::string path = "scout-test" + std::to_string(controller.test_index()) + "-step" +
-                               std::to_string(shown.metrics().steps) + "-" +
-                               std::to_string(screenshots++) + ".png";
-      write_png(path, capture_png(fb_w, fb_h));
-      std::printf("screenshot: %s\n", path.c_str());
-      std::fflush(stdout);
+      save_screenshot("scout-test" + std::to_string(controller.test_index()) + "-step" +
+                          std::to_string(shown.metrics().steps) + "-" +
+                          std::to_string(screenshots++) + ".png",
+                      fb_w, fb_h);
     }
     if (session.take_map_export_request()) {
       // The run's maps as `run --map-out` writes them (docs/formats.md), in the working folder.
