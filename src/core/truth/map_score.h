@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "core/geometry/vec2.h"
 #include "core/world/environment.h"
@@ -19,6 +20,16 @@ struct MapView {
   int rows = 0;
   std::span<const double> p;  ///< columns × rows values in [0, 1].
 };
+
+/// Per cell of the lattice of `columns` × `rows` square cells of side `cell` from `origin`,
+/// row-major from the lowest row: 1 when its interior overlaps the interior of an obstacle of
+/// `env` (walls and a map world's obstacle pixels included), else 0. Exact. Per obstacle, the
+/// cells its boundary touches are decided by an exact polygon overlap test and all others, wholly
+/// inside or wholly outside it, by the parity of the boundary's crossings of their row's centre
+/// line: O(Σ over obstacles of (rows of its box × its edges + the cells its edges touch × its
+/// vertices)), not cells × vertices.
+std::vector<char> truly_occupied(const Environment& env, Vec2 origin, double cell, int columns,
+                                 int rows);
 
 /// How a map's occupied claims compare with the truth (docs/truth.md), over the map's cells whose
 /// interior overlaps the environment's extent.

@@ -2,9 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
+
+#include "core/geometry/polygon.h"
+#include "core/random/rng.h"
 
 namespace scout {
 
@@ -13,6 +18,75 @@ namespace {
 Environment one_square_world() {
   // A 4 × 3 world with the obstacle [1, 2] × [1, 2] on the lattice lines of a unit map.
   return Environment(4, 3, {Polygon({{1, 1}, {2, 1}, {2, 2}, {1, 2}}, false)});
+}
+
+/// truly_occupied by brute force: every cell against every obstacle with the exact polygon
+/// overlap test.
+std::vector<char> occupied_by_brute_force(const Environment& env, Vec2 origin, double cell,
+                                          int columns, int rows) {
+  std::vector<char> out(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows), 0);
+  for (int j = 0; j < rows; ++j) {
+    for (int i = 0; i < columns; ++i) {
+      const Aabb box{{origin.x + i * cell, origin.y + j * cell},
+                     {origin.x + (i + 1) * cell, origin.y + (j + 1) * cell}};
+      const std::array<Vec2, 4> square{
+          {box.min, {box.max.x, box.min.y}, box.max, {box.min.x, box.max.y}}};
+      for (const Polygon& o : env.obstacles()) {
+        if (convex_overlaps(square, box, o.vertices, o.bounds)) {
+          out[static_cast<std::size_t>(j) * static_cast<std::size_t>(columns) +
+              static_cast<std::size_t>(i)] = 1;
+          break;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+TEST(TrulyOccupied, EqualsTheBruteForceOnConcavePolygonsAndAlignedLattices) {
+  Rng rng(20261222, Stream::strategy);
+  std::size_t occupied_cells = 0, cells = 0;
+  for (int world = 0; world < 40; ++world) {
+    // Star-shaped (mostly concave) obstacles in separate slots of a 20 × 20 world; every other
+    // world snaps the vertices to a 0.25 lattice, so vertices, edges along cell lines and
+    // vertices on row centre lines all occur for the lattices below.
+    const bool snapped = world % 2 == 1;
+    std::vector<Polygon> obstacles;
+    for (int slot = 0; slot < 4; ++slot) {
+      const Vec2 centre{5.0 + 10.0 * (slot % 2), 5.0 + 10.0 * (slot / 2)};
+      const int n = 3 + static_cast<int>(rng.uniform(0, 9));
+      std::vector<Vec2> vs;
+      for (int k = 0; k < n; ++k) {
+        const double angle = 2 * kPi * (k + rng.uniform(0.05, 0.95)) / n;
+        const double r = rng.uniform(0.5, 4.0);
+        Vec2 p{centre.x + r * std::cos(angle), centre.y + r * std::sin(angle)};
+        if (snapped) p = {std::round(p.x * 4) / 4, std::round(p.y * 4) / 4};
+        vs.push_back(p);
+      }
+      if (std::abs(signed_area(vs)) < 1e-6) continue;
+      obstacles.emplace_back(vs, false);
+    }
+    const Environment env(20, 20, obstacles);
+    for (const double cell : {0.25, 0.1, 0.37, 1.0}) {
+      const Vec2 origin = snapped ? Vec2{-0.5, -0.25}
+                                  : Vec2{rng.uniform(-1.0, 0.0), rng.uniform(-1.0, 0.0)};
+      const int columns = static_cast<int>(std::ceil(21.0 / cell));
+      const int rows = static_cast<int>(std::ceil(21.0 / cell)) - 3;
+      const std::vector<char> got = truly_occupied(env, origin, cell, columns, rows);
+      const std::vector<char> want = occupied_by_brute_force(env, origin, cell, columns, rows);
+      ASSERT_EQ(got.size(), want.size());
+      for (std::size_t k = 0; k < got.size(); ++k) {
+        ASSERT_EQ(got[k], want[k]) << "world " << world << ", cell " << cell << ", column "
+                                   << k % static_cast<std::size_t>(columns) << ", row "
+                                   << k / static_cast<std::size_t>(columns);
+        occupied_cells += got[k] != 0;
+      }
+      cells += got.size();
+    }
+  }
+  // Both kinds of cell occur in quantity (the walls alone are a few per cent).
+  EXPECT_GT(occupied_cells, cells / 10);
+  EXPECT_LT(occupied_cells, cells / 2);
 }
 
 TEST(MapScore, AlignedObstacleTouchingCellsAreFree) {
