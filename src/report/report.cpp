@@ -114,6 +114,40 @@ std::string leads_table(const std::vector<stats::PairStats>& group, const stats:
   return md;
 }
 
+/// A category of how a test ended, as a table's column head.
+std::string outcome_label(const std::string& category) {
+  return category == "end" ? "ran to the end" : category;
+}
+
+/// How the tests ended (the `exit` outcome: complete, stuck, ran to the end): per strategy the
+/// count and the fraction of the tests, with its 95 % Wilson interval. Empty when the input has
+/// no such column (a database before version 3).
+std::string exits_table(const std::vector<stats::PairStats>& group) {
+  if (group.empty() || group.front().field("exit") == nullptr) return "";
+  const std::vector<std::string>& categories = group.front().field("exit")->categories;
+  std::string md = "| strategy | n |";
+  std::string rule = "|---|---:|";
+  for (const std::string& c : categories) {
+    md += " " + outcome_label(c) + " (fraction, 95 % CI) |";
+    rule += "---:|";
+  }
+  md += "\n" + rule + "\n";
+  for (const stats::PairStats& s : group) {
+    const stats::FieldStats* f = s.field("exit");
+    md += "| " + cell(s.strategy) + " | " + std::to_string(s.n) + " |";
+    for (std::size_t c = 0; c < categories.size(); ++c) {
+      if (f == nullptr || c >= f->counts.size()) {
+        md += " — |";
+        continue;
+      }
+      md += " " + std::to_string(f->counts[c]) + " · " + fixed(f->fracs[c], 3) + " (" +
+            fixed(f->frac_cis[c].low, 3) + "–" + fixed(f->frac_cis[c].high, 3) + ") |";
+    }
+    md += "\n";
+  }
+  return md;
+}
+
 /// Whether the input holds the ground truth (a database of version 2 or later).
 bool has_truth(const stats::Runs& runs) {
   return runs.column("coverage") && runs.column("t90");
@@ -349,6 +383,7 @@ std::string variant_sections(const stats::Runs& runs, Sink& sink,
   for (std::size_t i = 0; i < environments.size(); ++i) {
     const std::vector<stats::PairStats> group = of_environment(per_env, environments[i]);
     md += h + " Environment " + cell(environments[i]) + "\n\n" + stats_table(group) + "\n";
+    if (const std::string t = exits_table(group); !t.empty()) md += t + "\n";
     if (truth) md += truth_table(group) + "\n";
     md += leads_table(group, runs) + "\n";
     if (truth) md += survival_tables(group, runs);
@@ -365,6 +400,7 @@ std::string variant_sections(const stats::Runs& runs, Sink& sink,
   md += h +
         " All environments combined\n\nEvery test of a strategy pooled (thesis Table 5.4).\n\n" +
         stats_table(combined) + "\n";
+  if (const std::string t = exits_table(combined); !t.empty()) md += t + "\n";
   if (truth) md += truth_table(combined) + "\n";
   md += leads_table(combined, runs) + "\n";
   if (truth) md += survival_tables(combined, runs);
@@ -710,6 +746,13 @@ std::vector<std::string> write_report(const ReportInput& input, const std::strin
       std::string(stats::kTestRequirements) +
       ". The numbers are also in [stats.csv](stats.csv) and "
       "[stats-combined.csv](stats-combined.csv); `docs/statistics.md` defines them.\n\n";
+  if (runs.column("exit")) {
+    md +=
+        "How the tests ended: complete (the strategy found nothing left to explore and ended "
+        "the test), stuck (the stuck detector ended it: the early exits above) or ran to the "
+        "end of the runtime; each as the number of tests · their fraction (95 % Wilson "
+        "interval).\n\n";
+  }
   if (has_truth(runs)) {
     md +=
         "The ground truth (`docs/truth.md`) measures each run against the true world: coverage, "

@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "report/runs_db.h"
 #include "report/stats_csv.h"
+#include "results/database.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 // The report's figures reach fontconfig through PLplot's cairo drivers, which keeps its
@@ -142,6 +144,80 @@ TEST_F(ReportTruth, KaplanMeierT90RowLogRankAndRanks) {
   EXPECT_FALSE(t90->median_high.has_value());
   EXPECT_NEAR(t90->frac, 0.7, 1e-15);
   EXPECT_FALSE(back[1].field("t90")->median.has_value());
+}
+
+// How the tests ended, from a results database written here: x has 3 complete, 1 stuck and 1 that
+// ran to the end; y 0, 2 and 2. The counts come back per pair, pooled, in the CSV and the report.
+TEST_F(ReportTruth, CompleteStuckAndRanToTheEndAreCountedApart) {
+  std::vector<RunRecord> records;
+  const auto add = [&](const char* strategy, std::int64_t test, const char* how) {
+    RunRecord r = run(strategy, test, std::nullopt, 120.0, 0.5);
+    r.suite = std::string("s");
+    r.runtime = 120.0;
+    r.early_exit = std::string(how) == "stuck";
+    r.complete = std::string(how) == "complete";
+    r.sim_time = r.exit_time = std::string(how) == "end" ? 120.0 : 40.0 + static_cast<double>(test);
+    records.push_back(r);
+  };
+  add("x", 0, "complete");
+  add("x", 1, "stuck");
+  add("x", 2, "complete");
+  add("x", 3, "end");
+  add("x", 4, "complete");
+  add("y", 0, "stuck");
+  add("y", 1, "end");
+  add("y", 2, "end");
+  add("y", 3, "stuck");
+  std::filesystem::create_directories(dir_);
+  const std::string db = (dir_ / "exits.db").string();
+  {
+    results::ResultsDb out(db, results::ResultsDb::Mode::create);
+    out.insert(records);
+  }
+  ReportInput input;
+  input.source = "exits.db";
+  input.runs = read_runs(db);
+  const std::vector<stats::PairStats> pairs = stats::summarise(input.runs);
+  ASSERT_EQ(pairs.size(), 2u);
+  const stats::FieldStats* x = pairs[0].field("exit");
+  const stats::FieldStats* y = pairs[1].field("exit");
+  ASSERT_NE(x, nullptr);
+  ASSERT_NE(y, nullptr);
+  EXPECT_EQ(x->categories, (std::vector<std::string>{"complete", "stuck", "end"}));
+  EXPECT_EQ(x->counts, (std::vector<int>{3, 1, 1}));
+  EXPECT_EQ(y->counts, (std::vector<int>{0, 2, 2}));
+  EXPECT_EQ(x->fracs, (std::vector<double>{0.6, 0.2, 0.2}));
+  EXPECT_EQ(pairs[0].early_exits, 1);  // the thesis's e_frac counts the stuck tests alone
+  EXPECT_DOUBLE_EQ(pairs[1].e_frac, 0.5);
+  // Wilson, 3 of 5: (0.6 + z²/10) / (1 + z²/5) ∓ z √(0.048 + z²/100) / (1 + z²/5), z = 1.96.
+  const double z = 1.959963984540054;
+  const double centre = (0.6 + z * z / 10) / (1 + z * z / 5);
+  const double half = z * std::sqrt(0.048 + z * z / 100) / (1 + z * z / 5);
+  EXPECT_NEAR(x->frac_cis[0].low, centre - half, 1e-12);
+  EXPECT_NEAR(x->frac_cis[0].high, centre + half, 1e-12);
+  const std::vector<stats::PairStats> pooled = stats::summarise_combined(input.runs);
+  EXPECT_EQ(pooled[0].field("exit")->counts, (std::vector<int>{3, 1, 1}));
+
+  write_report(input, (dir_ / "out").string());
+  const std::string md = read(dir_ / "out" / "report.md");
+  EXPECT_NE(md.find("| strategy | n | complete (fraction, 95 % CI) | stuck (fraction, 95 % CI) | "
+                    "ran to the end (fraction, 95 % CI) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| x | 5 | 3 · 0.600 ("), std::string::npos) << md;
+  EXPECT_NE(md.find(") | 1 · 0.200 ("), std::string::npos) << md;
+  EXPECT_NE(md.find("| y | 4 | 0 · 0.000 (0.000–"), std::string::npos) << md;
+  const std::string csv = read(dir_ / "out" / "stats.csv");
+  EXPECT_NE(csv.find(",exit_complete_n,exit_complete_frac,exit_stuck_n,exit_stuck_frac,"
+                     "exit_end_n,exit_end_frac\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find(",3,0.6,1,0.2,1,0.2\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0,0,2,0.5,2,0.5\n"), std::string::npos) << csv;
+  const std::vector<stats::PairStats> back = parse_stats_csv(csv, "stats.csv");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].field("exit")->counts, (std::vector<int>{3, 1, 1}));
+  EXPECT_EQ(back[1].field("exit")->fracs, (std::vector<double>{0.0, 0.5, 0.5}));
 }
 
 }  // namespace

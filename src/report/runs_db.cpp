@@ -23,6 +23,8 @@ stats::Summary summary_of(Summary s) {
       return stats::Summary::censored_time;
     case Summary::survival:
       return stats::Summary::survival;
+    case Summary::outcome:
+      return stats::Summary::outcome;
     case Summary::none:
       break;
   }
@@ -37,6 +39,17 @@ std::optional<double> number_of(const FieldValue& v) {
   return std::nullopt;
 }
 
+/// An outcome field's value as the index of its category; none for a value outside them.
+std::optional<double> category_of(const RunField& f, const FieldValue& v) {
+  const std::vector<std::string> names = outcome_categories(f);
+  const std::string* text = std::get_if<std::string>(&v);
+  if (text == nullptr && !std::holds_alternative<std::monostate>(v)) return std::nullopt;
+  const std::string& name = text != nullptr ? *text : f.null_category;
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (name.empty() || it == names.end()) return std::nullopt;
+  return static_cast<double>(it - names.begin());
+}
+
 }  // namespace
 
 stats::Runs stats_input(const std::vector<RunRecord>& records, const RunSchema& schema) {
@@ -45,7 +58,8 @@ stats::Runs stats_input(const std::vector<RunRecord>& records, const RunSchema& 
   for (const RunField& f : schema) {
     if (f.summary == Summary::none) continue;
     fields.push_back(&f);
-    runs.columns.push_back({f.name, f.key, summary_of(f.summary), std::nullopt});
+    runs.columns.push_back({f.name, f.key, summary_of(f.summary), std::nullopt, {}});
+    if (f.summary == Summary::outcome) runs.columns.back().categories = outcome_categories(f);
   }
   // The censoring times of the survival columns, as unsummarised columns after the others.
   const std::size_t summarised = fields.size();
@@ -69,7 +83,9 @@ stats::Runs stats_input(const std::vector<RunRecord>& records, const RunSchema& 
       // A field older rows lack is unknown there, left out of the statistics.
       const bool unknown =
           std::find(r.unknown.begin(), r.unknown.end(), f->name) != r.unknown.end();
-      row.values.push_back(unknown ? std::nullopt : number_of(f->get(r)));
+      row.values.push_back(unknown                          ? std::nullopt
+                           : f->summary == Summary::outcome ? category_of(*f, f->get(r))
+                                                            : number_of(f->get(r)));
     }
     runs.rows.push_back(std::move(row));
   }
@@ -90,6 +106,18 @@ stats::Runs read_runs(const std::string& path, const RunSchema& schema) {
   fields.push_back("variant");
   const std::vector<RunRecord> records = db.rows(fields);
   if (records.empty()) throw io::InputError(path, 0, "the runs table has no rows");
+  for (const RunField& f : own) {
+    if (f.summary != Summary::outcome) continue;
+    for (const RunRecord& r : records) {
+      const bool unknown =
+          std::find(r.unknown.begin(), r.unknown.end(), f.name) != r.unknown.end();
+      if (unknown || category_of(f, f.get(r))) continue;
+      throw io::InputError(path, 0,
+                           "runs row (" + r.environment + ", " + r.strategy + ", test " +
+                               std::to_string(r.test) + "): " + f.name + " is not one of " +
+                               "its values");
+    }
+  }
   stats::Runs runs = stats_input(records, own);
   for (std::size_t i = 0; i < runs.columns.size(); ++i) {
     const std::optional<std::size_t> censor = runs.columns[i].censored_at;

@@ -87,6 +87,14 @@ std::vector<std::string> columns_of(const RunField& f) {
       return {f.key + "_mean", f.key + "_frac"};
     case Summary::survival:
       return {f.key + "_median", f.key + "_low", f.key + "_high", f.key + "_frac"};
+    case Summary::outcome: {
+      std::vector<std::string> out;
+      for (const std::string& c : outcome_categories(f)) {
+        out.push_back(f.key + "_" + c + "_n");
+        out.push_back(f.key + "_" + c + "_frac");
+      }
+      return out;
+    }
     case Summary::none:
       break;
   }
@@ -149,6 +157,12 @@ std::string format_stats_csv(const std::vector<stats::PairStats>& stats, const R
           append(optional_number(v.median_high));
           append(number(v.frac));
           break;
+        case Summary::outcome:
+          for (std::size_t c = 0; c < outcome_categories(*f).size(); ++c) {
+            append(std::to_string(c < v.counts.size() ? v.counts[c] : 0));
+            append(number(c < v.fracs.size() ? v.fracs[c] : 0.0));
+          }
+          break;
         case Summary::none:
           break;
       }
@@ -178,17 +192,25 @@ std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     if (!seen_header) {
       const std::string old_prefix = "environment,strategy,n";
+      // A table of version 3 may also predate the outcome columns (they came later in it).
       for (int version = schema_version(schema); version >= 1 && !seen_header; --version) {
-        RunSchema upto;
-        for (const RunField& f : schema) {
-          if (f.since <= version) upto.push_back(f);
+        for (const bool outcomes : {true, false}) {
+          RunSchema upto;
+          for (const RunField& f : schema) {
+            if (f.since <= version && (outcomes || f.summary != Summary::outcome)) {
+              upto.push_back(f);
+            }
+          }
+          const std::string want = stats_header(upto);
+          const std::string old = old_prefix + want.substr(want.find(",n") + 2);
+          if (line != want && line != old) continue;
+          has_variant = line == want;
+          std::erase_if(fields, [&](const RunField* f) {
+            return f->since > version || (!outcomes && f->summary == Summary::outcome);
+          });
+          seen_header = true;
+          break;
         }
-        const std::string want = stats_header(upto);
-        const std::string old = old_prefix + want.substr(want.find(",n") + 2);
-        if (line != want && line != old) continue;
-        has_variant = line == want;
-        std::erase_if(fields, [&](const RunField* f) { return f->since > version; });
-        seen_header = true;
       }
       if (!seen_header) {
         throw io::InputError(path, n, "expected the header \"" + header + "\"");
@@ -284,6 +306,28 @@ std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std
           }
           v.frac = fraction(3);
           v.count = static_cast<int>(std::lround(v.frac * s.n));
+          break;
+        }
+        case Summary::outcome: {
+          v.summary = stats::Summary::outcome;
+          v.categories = outcome_categories(*field_of);
+          for (std::size_t c = 0; c < v.categories.size(); ++c) {
+            const std::string& count = f[i + 2 * c];
+            int k = 0;
+            const char* end = count.data() + count.size();
+            const auto r = std::from_chars(count.data(), end, k);
+            if (count.empty() || r.ec != std::errc() || r.ptr != end || k < 0) {
+              throw io::InputError(path, n,
+                                   names[2 * c] + " must be a count ≥ 0, not \"" + count + "\"");
+            }
+            v.counts.push_back(k);
+            v.count += k;
+            v.fracs.push_back(fraction(2 * c + 1));
+          }
+          if (v.count > s.n) {
+            throw io::InputError(path, n,
+                                 "the " + field_of->key + " counts add up to more than n");
+          }
           break;
         }
         case Summary::none:

@@ -50,7 +50,28 @@ TEST(StatsCsv, TheHeaderOfTheThesisTables) {
             "environment,variant,strategy,n,c_mean,c_var,a_mean,a_var,e_mean,e_frac,"
             "coverage_mean,coverage_var,t50_median,t50_low,t50_high,t50_frac,t90_median,t90_low,"
             "t90_high,t90_frac,t99_median,t99_low,t99_high,t99_frac,ate_mean,ate_var,ates_mean,"
-            "ates_var,f1_mean,f1_var,of1_mean,of1_var,ff1_mean,ff1_var");
+            "ates_var,f1_mean,f1_var,of1_mean,of1_var,ff1_mean,ff1_var,exit_complete_n,"
+            "exit_complete_frac,exit_stuck_n,exit_stuck_frac,exit_end_n,exit_end_frac");
+}
+
+// A table of version 3 written before the exit outcome's columns still reads; its rows have no
+// exit field. Counts that are not counts, or add up to more than n, are refused.
+TEST(StatsCsv, TheExitOutcomeColumns) {
+  const std::string all = stats_header();
+  const std::string older = all.substr(0, all.find(",exit_complete_n"));
+  const std::string row =
+      "e,,x,4,0.5,0,0.5,0,30,0.25,0.5,0,,,,0,,,,0,,,,0,0.1,0,0.1,0,0.5,0,,0,,0";
+  const std::vector<stats::PairStats> old = parse_stats_csv(older + "\n" + row + "\n", "old.csv");
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].field("exit"), nullptr);
+  const std::vector<stats::PairStats> now =
+      parse_stats_csv(all + "\n" + row + ",2,0.5,1,0.25,1,0.25\n", "new.csv");
+  ASSERT_NE(now[0].field("exit"), nullptr);
+  EXPECT_EQ(now[0].field("exit")->counts, (std::vector<int>{2, 1, 1}));
+  EXPECT_THROW(parse_stats_csv(all + "\n" + row + ",2,0.5,2,0.5,1,0.25\n", "more.csv"),
+               io::InputError);
+  EXPECT_THROW(parse_stats_csv(all + "\n" + row + ",1.5,0.5,1,0.25,1,0.25\n", "half.csv"),
+               io::InputError);
 }
 
 TEST(StatsCsv, ASummarisedFieldGetsItsColumns) {

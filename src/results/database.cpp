@@ -202,6 +202,16 @@ std::string schema_markdown(const RunSchema& schema) {
         summary = "Kaplan–Meier (`" + f.key + "_median`, `" + f.key + "_low`, `" + f.key +
                   "_high`, `" + f.key + "_frac`)";
         break;
+      case Summary::outcome: {
+        std::string columns;
+        for (const std::string& c : outcome_categories(f)) {
+          const std::string stem = f.key + "_" + c;
+          columns += std::string(columns.empty() ? "" : ", ") + "`" + stem + "_n`, `" + stem +
+                     "_frac`";
+        }
+        summary = "tests per outcome (" + columns + ")";
+        break;
+      }
       case Summary::none:
         break;
     }

@@ -39,9 +39,32 @@ FieldStats survival_stats(const Runs& runs, std::size_t index, const std::vector
   return f;
 }
 
+/// The counts of an outcome column's categories.
+FieldStats outcome_stats(const Column& column, std::size_t index, const std::vector<RunRow>& rows) {
+  FieldStats f;
+  f.key = column.key;
+  f.summary = Summary::outcome;
+  f.categories = column.categories;
+  f.counts.assign(column.categories.size(), 0);
+  for (const RunRow& r : rows) {
+    const std::optional<double>& v = r.values.at(index);
+    if (!v) continue;
+    const double k = *v;
+    SCOUT_CHECK(k >= 0.0 && k < static_cast<double>(f.counts.size()) && k == std::floor(k));
+    ++f.counts[static_cast<std::size_t>(k)];
+    ++f.count;
+  }
+  for (const int c : f.counts) {
+    f.fracs.push_back(f.count > 0 ? static_cast<double>(c) / f.count : 0.0);
+    f.frac_cis.push_back(f.count > 0 ? wilson_interval(c, f.count) : Interval{0.0, 1.0});
+  }
+  return f;
+}
+
 FieldStats field_stats(const Runs& runs, std::size_t index, const std::vector<RunRow>& rows) {
   const Column& column = runs.columns[index];
   if (column.summary == Summary::survival) return survival_stats(runs, index, rows);
+  if (column.summary == Summary::outcome) return outcome_stats(column, index, rows);
   FieldStats f;
   f.key = column.key;
   f.summary = column.summary;

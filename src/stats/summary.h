@@ -19,6 +19,9 @@ enum class Summary {
   survival,       ///< A time to an event, missing when not reached and then right-censored at
                   ///< the row's value of column `censored_at`: the Kaplan–Meier median with
                   ///< its 95 % CI (KEY_median, KEY_low, KEY_high) and fraction reached (KEY_frac).
+  outcome,        ///< How a test ended: the value is the index of one of the column's
+                  ///< `categories`; per category CAT the count KEY_CAT_n and the fraction of the
+                  ///< tests with a value KEY_CAT_frac.
 };
 
 /// One column of the statistics' input.
@@ -28,6 +31,8 @@ struct Column {
   Summary summary = Summary::none;
   /// Summary::survival: the column holding each row's censoring time (e.g. sim_time).
   std::optional<std::size_t> censored_at;
+  /// Summary::outcome: the names of the categories a value indexes.
+  std::vector<std::string> categories = {};
 };
 
 /// One test's outcome as the statistics need it: values[i] belongs to column i of its Runs
@@ -70,6 +75,12 @@ struct FieldStats {
   std::optional<double> median;
   std::optional<double> median_low;
   std::optional<double> median_high;
+  /// Summary::outcome: the category names, the tests in each and their fraction of `count` (the
+  /// tests with a value), each with its 95 % Wilson interval.
+  std::vector<std::string> categories;
+  std::vector<int> counts;
+  std::vector<double> fracs;
+  std::vector<Interval> frac_cis;
 };
 
 /// The statistics of one (environment, strategy) pair

@@ -55,6 +55,8 @@ RunField passage_time(const char* name, std::optional<double> RunMetrics::*m, co
       .present_iff = "",
       .present_doc = "",
       .censored_at = "sim_time",
+      .categories = {},
+      .null_category = "",
       .doc = doc,
       .get = [m](const RunRecord& r) { return r.*m ? FieldValue(*(r.*m)) : FieldValue(); },
       .set =
@@ -82,6 +84,8 @@ RunField optional_score(const char* name, std::optional<double> RunMetrics::*m, 
       .present_iff = "",
       .present_doc = "",
       .censored_at = "",
+      .categories = {},
+      .null_category = "",
       .doc = doc,
       .get = [m](const RunRecord& r) { return r.*m ? FieldValue(*(r.*m)) : FieldValue(); },
       .set =
@@ -113,6 +117,8 @@ RunSchema make_schema() {
       .present_iff = "early_exit",
       .present_doc = "an early exit",
       .censored_at = "",
+      .categories = {},
+      .null_category = "",
       .doc = "when the robot was declared stuck; NULL unless early_exit",
       .get =
           [](const RunRecord& r) { return r.early_exit ? FieldValue(r.exit_time) : FieldValue(); },
@@ -123,14 +129,14 @@ RunSchema make_schema() {
   };
 
   // Why the test ended before its runtime: "stuck" (early_exit), "complete" (the strategy had
-  // nothing left to explore), NULL when it ran its whole runtime.
+  // nothing left to explore), NULL when it ran its whole runtime ("end" in the statistics).
   const RunField exit_reason{
       .name = "exit_reason",
       .type = text,
       .unit = "",
       .nullable = true,
-      .summary = Summary::none,
-      .key = "",
+      .summary = Summary::outcome,
+      .key = "exit",
       .json = true,
       .since = 3,
       .min = std::nullopt,
@@ -138,6 +144,8 @@ RunSchema make_schema() {
       .present_iff = "",
       .present_doc = "",
       .censored_at = "",
+      .categories = {"complete", "stuck"},
+      .null_category = "end",
       .doc =
           "why the test ended early: stuck or complete (no frontier left); NULL when it ran "
           "its whole runtime",
@@ -149,7 +157,11 @@ RunSchema make_schema() {
           },
       .set =
           [](RunRecord& r, const FieldValue& v) {
-            if (const std::string* x = std::get_if<std::string>(&v)) r.complete = *x == "complete";
+            // The reason alone tells both flags (a reader may fetch it without early_exit).
+            if (const std::string* x = std::get_if<std::string>(&v)) {
+              r.complete = *x == "complete";
+              r.early_exit = *x == "stuck";
+            }
           },
   };
 
@@ -248,6 +260,12 @@ const RunField* find_field(const RunSchema& schema, std::string_view name) {
     if (f.name == name) return &f;
   }
   return nullptr;
+}
+
+std::vector<std::string> outcome_categories(const RunField& field) {
+  std::vector<std::string> out = field.categories;
+  if (!field.null_category.empty()) out.push_back(field.null_category);
+  return out;
 }
 
 RunRecord record_of(const RunMetrics& metrics) {

@@ -82,6 +82,9 @@ enum class Summary {
   survival,       ///< A time to an event, right-censored at the field `censored_at` when NULL:
                   ///< Kaplan–Meier median and CI, KEY_median, KEY_low, KEY_high, and the
                   ///< fraction reached, KEY_frac.
+  outcome,        ///< A text field naming how a test ended, one of `categories` (NULL counts as
+                  ///< `null_category`): per category CAT the number of tests KEY_CAT_n and
+                  ///< their fraction KEY_CAT_frac.
 };
 
 /// One value of a field: nothing (NULL), or a value of the field's type.
@@ -103,6 +106,8 @@ struct RunField {
   std::string present_iff;  ///< A boolean field: this one is non-NULL exactly when that is true.
   std::string present_doc;  ///< What that boolean means, for messages ("an early exit").
   std::string censored_at;  ///< Summary::survival: the field holding when a NULL was censored.
+  std::vector<std::string> categories;  ///< Summary::outcome: the field's values, in order.
+  std::string null_category;            ///< Summary::outcome: what NULL counts as.
   std::string doc;          ///< One line for docs/evaluation.md.
   std::function<FieldValue(const RunRecord&)> get;
   std::function<void(RunRecord&, const FieldValue&)> set;  ///< Ignores NULL.
@@ -122,6 +127,10 @@ RunSchema schema_up_to(const RunSchema& schema, int version);
 
 /// The field called `name`, or nullptr.
 const RunField* find_field(const RunSchema& schema, std::string_view name);
+
+/// A Summary::outcome field's categories in the statistics: its values, then its null_category
+/// when it has one.
+std::vector<std::string> outcome_categories(const RunField& field);
 
 /// A record of a finished test's metrics (identity and wall time left empty).
 RunRecord record_of(const RunMetrics& metrics);
