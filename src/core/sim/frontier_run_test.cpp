@@ -49,6 +49,36 @@ TEST(FrontierRun, AHiddenHalfIsExploredThenTheTestEnds) {
   EXPECT_EQ(b.pose().position, a.pose().position);
 }
 
+// The right half is seen through a gap of 1 unit in the dividing wall, narrower than the robot
+// (2 × 1.5): frontiers are left that no path reaches. The robot looks round a whole turn on the
+// spot (4 s at 90°/s) for the map to open a way, and then ends the test complete; it did not
+// stop at the first plan that found nothing reachable.
+TEST(FrontierRun, UnreachableFrontiersEndTheTestAfterAWholeTurnOnTheSpot) {
+  auto spec = box_with_lidar();
+  spec->environment.obstacles = {{{{8, 0}, {9, 0}, {9, 4.5}, {8, 4.5}}, false},
+                                 {{{8, 5.5}, {9, 5.5}, {9, 10}, {8, 10}}, false}};
+  const auto env = build_environment(spec->environment);
+  Simulation a(spec, env, 5);
+  double last_move = 0.0;     // when the robot last drove
+  double turned_after = 0.0;  // radians turned on the spot since then
+  while (!a.finished()) {
+    a.step();
+    const CommandKind k = a.last().command.kind;
+    if (k == CommandKind::forward || k == CommandKind::backward) {
+      last_move = a.last().time;
+      turned_after = 0.0;
+    } else if (k == CommandKind::left || k == CommandKind::right) {
+      turned_after += a.last().command.amount;
+    }
+  }
+  const RunMetrics& m = a.metrics();
+  EXPECT_TRUE(m.complete);
+  EXPECT_FALSE(m.early_exit);
+  EXPECT_LT(m.coverage, 0.95);  // the right half is not all seen through the gap
+  EXPECT_GE(turned_after, 2 * kPi - 1e-9);
+  EXPECT_GE(m.sim_time - last_move, 4.0 - 1e-9);
+}
+
 TEST(FrontierRun, ExitReasonOfEachEnding) {
   const RunField* reason = find_field(run_schema(), "exit_reason");
   ASSERT_NE(reason, nullptr);

@@ -74,7 +74,7 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   // A frontier is approached from any cell within `radius` of one of its cells: one along a
   // wall lies in the inflated band, and the robot sees it from the band's edge. Each cell lists
   // the frontiers it approaches (a linked list per cell: head, then next).
-  const std::vector<std::uint8_t> blocked = inflate(m, params_.inflation);
+  const std::vector<double> clear = clearance(m, params_.inflation);
   const double radius = approach_radius(m.cell);
   const int reach = static_cast<int>(std::floor(radius / m.cell));
   std::vector<std::ptrdiff_t> head(m.cells.size(), -1);
@@ -107,7 +107,7 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   std::vector<std::uint8_t> seen(frontiers.size(), 0);
   double best_cost = std::numeric_limits<double>::infinity();
   std::ptrdiff_t best_cell = -1;
-  planner_.search(m, blocked, static_cast<std::size_t>(start), [&](std::size_t k, double d) {
+  planner_.search(m, clear, static_cast<std::size_t>(start), [&](std::size_t k, double d) {
     if (params_.potential_scale * d - params_.gain_scale * largest >= best_cost) return false;
     for (std::ptrdiff_t e = head[k]; e >= 0; e = entries[static_cast<std::size_t>(e)].second) {
       const std::size_t c = entries[static_cast<std::size_t>(e)].first;
@@ -123,7 +123,8 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
     return true;
   });
   if (best_cell < 0) {
-    complete_ = std::find(m.cells.begin(), m.cells.end(), CellClass::free) != m.cells.end();
+    complete_ = frontiers.empty() &&
+                std::find(m.cells.begin(), m.cells.end(), CellClass::free) != m.cells.end();
     return true;
   }
   const auto goal_cell = static_cast<std::size_t>(best_cell);
@@ -211,8 +212,18 @@ class FrontierStrategy final : public Strategy {
       c = Command::backward(view.max_move());
       backing_ = std::max(0.0, backing_ - view.max_move());
     } else if (!explorer_.goal()) {
-      c = Command::left(view.max_turn());  // nothing to go to yet: look round
+      // Nothing to go to: look round. Frontiers none of which is reachable (a doorway the map
+      // shows narrower than the robot, say) may open as the sensor updates the map; when they
+      // have not after a whole turn on the spot, nothing reachable is left: complete.
+      if (explorer_.frontier_count() > 0) looked_round_ += view.max_turn();
+      if (looked_round_ >= 2 * kPi) {
+        complete_ = true;
+        c = Command::none();
+      } else {
+        c = Command::left(view.max_turn());
+      }
     } else {
+      looked_round_ = 0.0;
       c = follow(view, belief);
     }
     last_ = c;
@@ -288,6 +299,8 @@ class FrontierStrategy final : public Strategy {
   std::size_t waypoint_ = 0;
   bool complete_ = false;
   double backing_ = 0.0;  ///< Units still to back off after a bump.
+  /// Radians turned on the spot since the plans last had a goal while frontiers were left.
+  double looked_round_ = 0.0;
   Command last_;
 };
 

@@ -31,7 +31,8 @@ class FrontierExplorer {
   /// every cell from the position, and chooses the reachable frontier of least cost
   /// potential_scale · distance − gain_scale · size, its goal the frontier's nearest cell. A goal
   /// reached is blacklisted; so is the current goal when it has not got nearer for
-  /// progress_timeout. No reachable frontier on a map with a free cell: complete().
+  /// progress_timeout. No frontier left on a map with a free cell: complete(). Frontiers none
+  /// of which is reachable: no goal, not complete (the strategy looks round and plans again).
   void plan(const OccupancyGrid& map, Vec2 position, double time);
 
   /// Marks the cell containing `p` occupied in every later plan: an obstacle the robot bumped
@@ -48,7 +49,8 @@ class FrontierExplorer {
   double goal_distance() const { return goal_distance_; }
   /// The goals given up, oldest first.
   const std::vector<Vec2>& blacklist() const { return blacklist_; }
-  /// Whether the last plan found no frontier left to explore.
+  /// Whether the last plan found no frontier left to explore (none at all, blacklisted ones
+  /// aside).
   bool complete() const { return complete_; }
   /// The centres of the frontier cells of the last plan (clusters kept, blacklisted ones not).
   const std::vector<Vec2>& frontier_cells() const { return frontier_cells_; }

@@ -87,19 +87,24 @@ std::vector<Frontier> cluster_frontiers(const CellMap& map, const std::vector<st
   return out;
 }
 
-std::vector<std::uint8_t> inflate(const CellMap& map, double radius) {
-  std::vector<std::uint8_t> blocked(map.cells.size(), 0);
+std::vector<double> clearance(const CellMap& map, double radius) {
+  std::vector<double> out(map.cells.size(), std::numeric_limits<double>::infinity());
   const int w = map.columns, h = map.rows;
   // The offsets (di, dj) whose cell centre lies within `radius` of the square of the cell at
-  // (0, 0): the nearest point of that square is max(|d| − ½, 0) cells away on each axis.
+  // (0, 0), with that distance: the nearest point of the square is max(|d| − ½, 0) cells away
+  // on each axis.
   const double r = radius / map.cell;
   const int reach = static_cast<int>(std::ceil(r + 0.5));
-  std::vector<std::pair<int, int>> stamp;
+  struct Offset {
+    int di, dj;
+    double distance;  ///< units
+  };
+  std::vector<Offset> stamp;
   for (int dj = -reach; dj <= reach; ++dj) {
     for (int di = -reach; di <= reach; ++di) {
       const double x = std::max(std::abs(di) - 0.5, 0.0);
       const double y = std::max(std::abs(dj) - 0.5, 0.0);
-      if (x * x + y * y <= r * r) stamp.emplace_back(di, dj);
+      if (x * x + y * y <= r * r) stamp.push_back({di, dj, std::sqrt(x * x + y * y) * map.cell});
     }
   }
   for (int j = 0; j < h; ++j) {
@@ -108,20 +113,28 @@ std::vector<std::uint8_t> inflate(const CellMap& map, double radius) {
                     static_cast<std::size_t>(i)] != CellClass::occupied) {
         continue;
       }
-      for (const auto& [di, dj] : stamp) {
-        const int ni = i + di, nj = j + dj;
+      for (const Offset& o : stamp) {
+        const int ni = i + o.di, nj = j + o.dj;
         if (ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
-        blocked[static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
-                static_cast<std::size_t>(ni)] = 1;
+        double& c = out[static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
+                        static_cast<std::size_t>(ni)];
+        c = std::min(c, o.distance);
       }
     }
   }
+  return out;
+}
+
+std::vector<std::uint8_t> inflate(const CellMap& map, double radius) {
+  const std::vector<double> c = clearance(map, radius);
+  std::vector<std::uint8_t> blocked(c.size(), 0);
+  for (std::size_t k = 0; k < c.size(); ++k) blocked[k] = std::isinf(c[k]) ? 0 : 1;
   return blocked;
 }
 
-void GridPlanner::search(const CellMap& map, const std::vector<std::uint8_t>& blocked,
+void GridPlanner::search(const CellMap& map, const std::vector<double>& clearance,
                          std::size_t start, const Visit& visit) {
-  SCOUT_CHECK(blocked.size() == map.cells.size() && start < map.cells.size());
+  SCOUT_CHECK(clearance.size() == map.cells.size() && start < map.cells.size());
   const std::size_t n = map.cells.size();
   distance_.assign(n, std::numeric_limits<double>::infinity());
   parent_.assign(n, -1);
@@ -130,9 +143,8 @@ void GridPlanner::search(const CellMap& map, const std::vector<std::uint8_t>& bl
   cell_ = map.cell;
   const int w = map.columns, h = map.rows;
   const auto passable = [&](std::size_t k) {
-    return map.cells[k] == CellClass::free && blocked[k] == 0;
+    return map.cells[k] == CellClass::free && std::isinf(clearance[k]);
   };
-  const auto escapable = [&](std::size_t k) { return map.cells[k] == CellClass::free; };
   const auto later = [](const Entry& a, const Entry& b) {
     return a.distance > b.distance || (a.distance == b.distance && a.cell > b.cell);
   };
@@ -145,8 +157,12 @@ void GridPlanner::search(const CellMap& map, const std::vector<std::uint8_t>& bl
     if (settled_[e.cell] != 0) continue;
     settled_[e.cell] = 1;
     if (!visit(e.cell, e.distance * map.cell)) return;
+    // Out of the band only passable cells; in it, passable ones or free ones no nearer a wall.
     const bool escaping = !passable(e.cell);
-    const auto enter = [&](std::size_t k) { return escaping ? escapable(k) : passable(k); };
+    const double here = clearance[e.cell];
+    const auto enter = [&](std::size_t k) {
+      return passable(k) || (escaping && map.cells[k] == CellClass::free && clearance[k] >= here);
+    };
     const int i = static_cast<int>(e.cell % static_cast<std::size_t>(w));
     const int j = static_cast<int>(e.cell / static_cast<std::size_t>(w));
     for (int dj = -1; dj <= 1; ++dj) {

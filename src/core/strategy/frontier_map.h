@@ -48,15 +48,21 @@ struct Frontier {
 std::vector<Frontier> cluster_frontiers(const CellMap& map, const std::vector<std::uint8_t>& mask,
                                         std::size_t min_cells);
 
+/// Each cell's clearance: the distance in units from its centre to the nearest point of an
+/// occupied cell's square (0 for an occupied cell) when that is within `radius` (≤), else
+/// infinity. The cells of finite clearance are those the robot's centre may not occupy.
+std::vector<double> clearance(const CellMap& map, double radius);
+
 /// 1 for each cell the robot's centre may not occupy: an occupied cell, or one whose centre is
-/// within `radius` units (≤) of some point of an occupied cell's square.
+/// within `radius` units (≤) of some point of an occupied cell's square (clearance() finite).
 std::vector<std::uint8_t> inflate(const CellMap& map, double radius);
 
 /// Shortest paths over the cells (Dijkstra; 8-connected, steps of 1 and √2 cells, no diagonal
 /// past a cell the move could not enter). A cell is passable when free and not inflated. From
 /// a cell that is not passable (the start, or one reached from it) a path may also enter a free
-/// inflated cell that is not occupied: a robot whose belief is too near a wall first leaves the
-/// inflated band, and a path never re-enters the band once it has left it.
+/// inflated cell of no smaller clearance: a robot whose belief is too near a wall first leaves
+/// the inflated band without going nearer any occupied cell, and a path never re-enters the
+/// band once it has left it.
 class GridPlanner {
  public:
   /// What search() reports for each cell it settles, nearest first (distance in units); false
@@ -64,8 +70,8 @@ class GridPlanner {
   using Visit = std::function<bool(std::size_t cell, double distance)>;
 
   /// Settles cells from `start` in order of distance until every reachable cell is settled or
-  /// `visit` returns false. `blocked` is inflate()'s mask of `map`.
-  void search(const CellMap& map, const std::vector<std::uint8_t>& blocked, std::size_t start,
+  /// `visit` returns false. `clearance` is clearance()'s of `map` at the inflation radius.
+  void search(const CellMap& map, const std::vector<double>& clearance, std::size_t start,
               const Visit& visit);
   /// The distance of `cell` found by the last search, units; infinite when not settled.
   double distance(std::size_t cell) const;

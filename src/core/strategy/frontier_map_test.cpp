@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -174,15 +175,52 @@ TEST(FrontierMap, InflationMatchesBruteForce) {
   }
 }
 
+/// Each cell's distance to the nearest occupied square, directly over every pair of cells (units;
+/// infinity when none is within `radius`).
+std::vector<double> brute_clearance(const CellMap& m, double radius) {
+  std::vector<double> out(m.cells.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t k = 0; k < m.cells.size(); ++k) {
+    const Vec2 c = m.centre(k);
+    for (std::size_t o = 0; o < m.cells.size(); ++o) {
+      if (m.cells[o] != CellClass::occupied) continue;
+      const double h = 0.5 * m.cell;
+      const Vec2 lo = m.centre(o) - Vec2{h, h}, hi = m.centre(o) + Vec2{h, h};
+      const Vec2 nearest{std::clamp(c.x, lo.x, hi.x), std::clamp(c.y, lo.y, hi.y)};
+      const double d = length(c - nearest);
+      if (d <= radius + 1e-12) out[k] = std::min(out[k], d);
+    }
+  }
+  return out;
+}
+
+TEST(FrontierMap, ClearanceMatchesBruteForce) {
+  Rng rng(12, Stream::strategy);
+  for (int trial = 0; trial < 20; ++trial) {
+    const CellMap m = random_map(rng, 14, 11, 0.6, 0.06);
+    const double radius = 0.3 + 0.11 * trial;
+    const auto c = clearance(m, radius);
+    const auto expected = brute_clearance(m, radius);
+    for (std::size_t k = 0; k < m.cells.size(); ++k) {
+      if (std::isinf(expected[k])) {
+        ASSERT_TRUE(std::isinf(c[k])) << "trial " << trial << " cell " << k;
+      } else {
+        ASSERT_NEAR(c[k], expected[k], 1e-9) << "trial " << trial << " cell " << k;
+      }
+    }
+  }
+}
+
 /// Bellman–Ford over the same move rules, written from the rules (not from the planner):
 /// distances in units.
-std::vector<double> reference_distances(const CellMap& m, const std::vector<std::uint8_t>& blocked,
+std::vector<double> reference_distances(const CellMap& m, const std::vector<double>& clear,
                                         std::size_t start) {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> d(m.cells.size(), inf);
   d[start] = 0.0;
   const auto at = [&](int i, int j) { return static_cast<std::size_t>(j * m.columns + i); };
-  const auto passable = [&](std::size_t k) { return m.cells[k] == CellClass::free && !blocked[k]; };
+  const auto passable = [&](std::size_t k) {
+    return m.cells[k] == CellClass::free && std::isinf(clear[k]);
+  };
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t u = 0; u < m.cells.size(); ++u) {
@@ -191,9 +229,11 @@ std::vector<double> reference_distances(const CellMap& m, const std::vector<std:
         for (int di = -1; di <= 1; ++di) {
           const int i = col(m, u) + di, j = row(m, u) + dj;
           if ((di == 0 && dj == 0) || i < 0 || j < 0 || i >= m.columns || j >= m.rows) continue;
-          // From a passable cell only passable ones; from any other cell any free one.
+          // From a passable cell only passable ones; from any other cell a passable one or a
+          // free one no nearer to an occupied cell.
           const auto ok = [&](std::size_t k) {
-            return passable(u) ? passable(k) : m.cells[k] == CellClass::free;
+            if (passable(k)) return true;
+            return !passable(u) && m.cells[k] == CellClass::free && clear[k] >= clear[u];
           };
           if (!ok(at(i, j))) continue;
           if (di != 0 && dj != 0 && (!ok(at(i, row(m, u))) || !ok(at(col(m, u), j)))) continue;
@@ -215,12 +255,13 @@ TEST(GridPlanner, DistancesMatchBellmanFordAndPathsAvoidTheInflation) {
   int checked_paths = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const CellMap m = random_map(rng, 10 + trial % 15, 8 + trial % 11, 0.8, 0.04);
-    const auto blocked = inflate(m, trial % 3 == 0 ? 0.0 : 0.6);
+    const double radius = trial % 3 == 0 ? 0.0 : 0.6;
+    const auto clear = brute_clearance(m, radius);
     const auto start = static_cast<std::size_t>(
         std::min<double>(rng.uniform(0.0, static_cast<double>(m.cells.size())),
                          static_cast<double>(m.cells.size() - 1)));
-    planner.search(m, blocked, start, [](std::size_t, double) { return true; });
-    const auto expected = reference_distances(m, blocked, start);
+    planner.search(m, clearance(m, radius), start, [](std::size_t, double) { return true; });
+    const auto expected = reference_distances(m, clear, start);
     for (std::size_t k = 0; k < m.cells.size(); ++k) {
       if (std::isinf(expected[k])) {
         ASSERT_TRUE(std::isinf(planner.distance(k))) << "trial " << trial << " cell " << k;
@@ -233,9 +274,11 @@ TEST(GridPlanner, DistancesMatchBellmanFordAndPathsAvoidTheInflation) {
       double length_sum = 0.0;
       bool left_band = false;
       for (std::size_t s = 0; s < path.size(); ++s) {
-        const bool passable = m.cells[path[s]] == CellClass::free && blocked[path[s]] == 0;
+        const bool passable = m.cells[path[s]] == CellClass::free && std::isinf(clear[path[s]]);
         if (left_band) {
           ASSERT_TRUE(passable) << "the path re-enters an inflated cell";
+        } else if (s > 0 && !passable) {
+          ASSERT_GE(clear[path[s]], clear[path[s - 1]]) << "the path goes nearer an obstacle";
         }
         left_band = left_band || passable;
         if (s == 0) continue;
@@ -251,6 +294,42 @@ TEST(GridPlanner, DistancesMatchBellmanFordAndPathsAvoidTheInflation) {
   EXPECT_GT(checked_paths, 1000);  // the random grids are mostly connected
 }
 
+// A robot just backed off a bump: its cell lies in the band round the bumped cell, and the
+// goal is past it. The path climbs out of the band and goes round; it never goes nearer the
+// obstacle to pass it at less than the inflation radius (which it did when a path from inside
+// the band could enter any free inflated cell).
+TEST(GridPlanner, FromInsideTheBandThePathNeverGoesNearerAnObstacle) {
+  const CellMap m = map_of({
+      "...........",
+      "...........",
+      "...........",
+      "...........",
+      "....#......",
+      "...........",
+      "...........",
+      "...........",
+      "...........",
+  });
+  // Row 4 from the bottom holds the bump at column 4; the robot at column 6 of that row
+  // (clearance 1.5 cells), radius 2 cells; the goal at column 0 of the same row.
+  const double radius = 2.0;
+  const auto clear = clearance(m, radius);
+  GridPlanner planner;
+  const std::size_t start = 4 * 11 + 6, goal = 4 * 11 + 0;
+  planner.search(m, clear, start, [](std::size_t, double) { return true; });
+  ASSERT_FALSE(std::isinf(planner.distance(goal)));
+  const std::vector<std::size_t> path = planner.path_to(goal);
+  for (std::size_t s = 1; s < path.size(); ++s) {
+    const double c = clear[path[s]];
+    if (!std::isinf(c)) {
+      EXPECT_GE(c, clear[path[s - 1]]) << "step " << s << " goes nearer the bump";
+    }
+  }
+  // Before, the path went (5, 4) → (4, 3) … straight past the bump one cell from it.
+  for (std::size_t k : path) EXPECT_GE(std::abs(col(m, k) - 4) + std::abs(row(m, k) - 4), 2);
+  EXPECT_NEAR(reference_distances(m, clear, start)[goal], planner.distance(goal), 1e-9);
+}
+
 TEST(GridPlanner, HandMadeCorridorAndEarlyStop) {
   // A wall the path must go round.
   const CellMap m = map_of({
@@ -258,7 +337,7 @@ TEST(GridPlanner, HandMadeCorridorAndEarlyStop) {
       ".###.",
       ".....",
   });
-  const std::vector<std::uint8_t> none(m.cells.size(), 0);
+  const std::vector<double> none(m.cells.size(), std::numeric_limits<double>::infinity());
   GridPlanner planner;
   // From (0, 1) to (4, 1): round the wall, up one diagonal, three straight, one diagonal down
   // (no corner cutting past the wall's ends: (0,1)→(1,2) would pass (1,1), a wall cell).

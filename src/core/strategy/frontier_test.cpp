@@ -116,6 +116,22 @@ TEST(FrontierExplorer, AReachedGoalIsBlacklistedAndAnEmptyMapIsNotComplete) {
   EXPECT_FALSE(empty.goal());
 }
 
+// A frontier is left but none is reachable (a wall across the room cuts the robot off from the
+// opening, as a doorway the noisy map shows too narrow does): no goal, and not complete; only
+// the strategy decides, after looking round, that nothing reachable is left.
+TEST(FrontierExplorer, AFrontierLeftThatCannotBeReachedIsNotCompletion) {
+  OccupancyGrid map = room_with_opening();
+  for (double y = 0.25; y < 5.0; y += 0.5) wall_at(map, {5.25, y});
+  FrontierExplorer e(test_params());
+  e.plan(map, {2.0, 2.5}, 0.0);
+  EXPECT_FALSE(e.goal());
+  EXPECT_EQ(e.frontier_count(), 1u);
+  EXPECT_FALSE(e.complete());
+  // From the east half the same frontier is the goal.
+  e.plan(map, {7.6, 2.6}, 1.0);
+  EXPECT_TRUE(e.goal());
+}
+
 TEST(FrontierExplorer, CostWeighsDistanceAgainstSize) {
   // Two openings: a narrow one in the east wall (3 free cells, x = 10.25, y ∈ [1.5, 3)) near
   // the robot, and the whole west side (no west wall: 10 cells) far from it.
