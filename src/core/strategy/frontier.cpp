@@ -59,13 +59,9 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
       static_cast<std::size_t>(std::max(1.0, std::ceil(params_.min_frontier_size / m.cell - 1e-9)));
   const std::vector<Frontier> frontiers = cluster_frontiers(m, mask, min_cells);
   frontier_count_ = frontiers.size();
-  std::vector<std::ptrdiff_t> cluster_of(m.cells.size(), -1);
   double largest = 0.0;
   for (std::size_t c = 0; c < frontiers.size(); ++c) {
-    for (std::size_t k : frontiers[c].cells) {
-      cluster_of[k] = static_cast<std::ptrdiff_t>(c);
-      frontier_cells_.push_back(m.centre(k));
-    }
+    for (std::size_t k : frontiers[c].cells) frontier_cells_.push_back(m.centre(k));
     largest = std::max(largest, static_cast<double>(frontiers[c].cells.size()) * m.cell);
   }
   const std::ptrdiff_t start = m.index_of(position);
@@ -169,7 +165,7 @@ class FrontierStrategy final : public Strategy {
                    double turn_tolerance)
       : params_(params),
         replan_(replan),
-        look_ahead_(look_ahead),
+        look_ahead_widths_(look_ahead),
         turn_tolerance_(turn_tolerance),
         explorer_(params) {}
 
@@ -178,6 +174,7 @@ class FrontierStrategy final : public Strategy {
       // The inflation and the goal tolerance come from the robot's size, known only now.
       params_.inflation = 0.5 * std::hypot(view.robot.width, view.robot.height);
       params_.reached = 0.5 * view.robot.width;
+      look_ahead_ = look_ahead_widths_ * view.robot.width;
       explorer_ = FrontierExplorer(params_);
       configured_ = true;
     }
@@ -290,7 +287,8 @@ class FrontierStrategy final : public Strategy {
 
   FrontierParams params_;
   double replan_;          ///< seconds
-  double look_ahead_;      ///< units
+  double look_ahead_widths_;  ///< robot widths
+  double look_ahead_ = 0.0;   ///< units (the widths times the robot's width)
   double turn_tolerance_;  ///< radians
   FrontierExplorer explorer_;
   bool configured_ = false;
@@ -320,7 +318,8 @@ StrategyInfo frontier_info() {
       {"progressTimeout", 30.0, 0.1, 1e6,
        "seconds a goal may go without getting nearer before it is blacklisted"},
       {"replan", 1.0, 0.0, 1e6, "seconds between plans (at least this often; 0: every step)"},
-      {"lookAhead", 1.0, 0.01, 100.0, "distance along the path to the waypoint steered at, units"},
+      {"lookAhead", 0.5, 0.005, 50.0,
+       "distance along the path to the waypoint steered at, robot widths"},
       {"turnTolerance", 20.0, 1.0, 180.0,
        "turn on the spot while the waypoint is further off the heading, degrees"},
   };
