@@ -2,9 +2,11 @@
 // frontier detection, clustering, inflation and the shortest-path search, on a map of 600 × 600
 // cells of 0.05 units (a 30 × 30 world). Run: build/bin/scout_frontier_bench
 //   BM_FrontierPlan/0   the map all seen but a 1-cell-wide unknown strip at its far edge, rooms of
-//                       5 × 5 units with doorways: the search settles every free cell (worst case)
-//   BM_FrontierPlan/1   the same map seen only within 8 units of the robot: a frontier nearby,
-//                       the search stops early (the usual case)
+//                       5 × 5 units with doorways: 360,000 cells, every pass over them at full
+//                       size (the search itself stops early: a doorway in the outer wall at
+//                       x = 0 borders the unknown next to the robot)
+//   BM_FrontierPlan/1   the same map seen only within 8 units of the robot (a stored rectangle
+//                       of about 256 × 256 cells): the usual case
 // Counters: cells/s (map cells per second of planning).
 #include <benchmark/benchmark.h>
 
