@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The thesis strategies in the two bundled real maps, each in its own frame with its own
+<!-- The thesis strategies and frontier in the two bundled real maps, each in its own frame with its own
      start pose: scout batch configs/maps/suite.xml DB (docs/evaluation.md). The robot and
      behaviour come from office.xml. -->
 <suite name="maps">
@@ -15,5 +15,6 @@
     <strategy>random-avoidance</strategy>
     <strategy>direct-quadrants</strategy>
     <strategy>implied-quadrants</strategy>
+    <strategy>frontier</strategy>
   </strategies>
 </suite>
