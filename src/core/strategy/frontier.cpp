@@ -254,7 +254,7 @@ class FrontierStrategy final : public Strategy {
 
   std::string status() const override {
     char line[160];
-    if (complete_) return "complete: no frontier left";
+    if (complete_) return "complete: no frontier left that it can reach";
     if (const auto& g = explorer_.goal()) {
       std::snprintf(line, sizeof line, "goal (%.1f, %.1f) at %.1f; frontiers %zu; blacklisted %zu",
                     g->x, g->y, explorer_.goal_distance(), explorer_.frontier_count(),
