@@ -59,13 +59,9 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
       static_cast<std::size_t>(std::max(1.0, std::ceil(params_.min_frontier_size / m.cell - 1e-9)));
   const std::vector<Frontier> frontiers = cluster_frontiers(m, mask, min_cells);
   frontier_count_ = frontiers.size();
-  std::vector<std::ptrdiff_t> cluster_of(m.cells.size(), -1);
   double largest = 0.0;
   for (std::size_t c = 0; c < frontiers.size(); ++c) {
-    for (std::size_t k : frontiers[c].cells) {
-      cluster_of[k] = static_cast<std::ptrdiff_t>(c);
-      frontier_cells_.push_back(m.centre(k));
-    }
+    for (std::size_t k : frontiers[c].cells) frontier_cells_.push_back(m.centre(k));
     largest = std::max(largest, static_cast<double>(frontiers[c].cells.size()) * m.cell);
   }
   const std::ptrdiff_t start = m.index_of(position);
@@ -74,7 +70,7 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   // A frontier is approached from any cell within `radius` of one of its cells: one along a
   // wall lies in the inflated band, and the robot sees it from the band's edge. Each cell lists
   // the frontiers it approaches (a linked list per cell: head, then next).
-  const std::vector<std::uint8_t> blocked = inflate(m, params_.inflation);
+  const std::vector<double> clear = clearance(m, params_.inflation);
   const double radius = approach_radius(m.cell);
   const int reach = static_cast<int>(std::floor(radius / m.cell));
   std::vector<std::ptrdiff_t> head(m.cells.size(), -1);
@@ -107,7 +103,7 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   std::vector<std::uint8_t> seen(frontiers.size(), 0);
   double best_cost = std::numeric_limits<double>::infinity();
   std::ptrdiff_t best_cell = -1;
-  planner_.search(m, blocked, static_cast<std::size_t>(start), [&](std::size_t k, double d) {
+  planner_.search(m, clear, static_cast<std::size_t>(start), [&](std::size_t k, double d) {
     if (params_.potential_scale * d - params_.gain_scale * largest >= best_cost) return false;
     for (std::ptrdiff_t e = head[k]; e >= 0; e = entries[static_cast<std::size_t>(e)].second) {
       const std::size_t c = entries[static_cast<std::size_t>(e)].first;
@@ -123,7 +119,8 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
     return true;
   });
   if (best_cell < 0) {
-    complete_ = std::find(m.cells.begin(), m.cells.end(), CellClass::free) != m.cells.end();
+    complete_ = frontiers.empty() &&
+                std::find(m.cells.begin(), m.cells.end(), CellClass::free) != m.cells.end();
     return true;
   }
   const auto goal_cell = static_cast<std::size_t>(best_cell);
@@ -168,7 +165,7 @@ class FrontierStrategy final : public Strategy {
                    double turn_tolerance)
       : params_(params),
         replan_(replan),
-        look_ahead_(look_ahead),
+        look_ahead_widths_(look_ahead),
         turn_tolerance_(turn_tolerance),
         explorer_(params) {}
 
@@ -177,6 +174,7 @@ class FrontierStrategy final : public Strategy {
       // The inflation and the goal tolerance come from the robot's size, known only now.
       params_.inflation = 0.5 * std::hypot(view.robot.width, view.robot.height);
       params_.reached = 0.5 * view.robot.width;
+      look_ahead_ = look_ahead_widths_ * view.robot.width;
       explorer_ = FrontierExplorer(params_);
       configured_ = true;
     }
@@ -211,8 +209,18 @@ class FrontierStrategy final : public Strategy {
       c = Command::backward(view.max_move());
       backing_ = std::max(0.0, backing_ - view.max_move());
     } else if (!explorer_.goal()) {
-      c = Command::left(view.max_turn());  // nothing to go to yet: look round
+      // Nothing to go to: look round. Frontiers none of which is reachable (a doorway the map
+      // shows narrower than the robot, say) may open as the sensor updates the map; when they
+      // have not after a whole turn on the spot, nothing reachable is left: complete.
+      if (explorer_.frontier_count() > 0) looked_round_ += view.max_turn();
+      if (looked_round_ >= 2 * kPi) {
+        complete_ = true;
+        c = Command::none();
+      } else {
+        c = Command::left(view.max_turn());
+      }
     } else {
+      looked_round_ = 0.0;
       c = follow(view, belief);
     }
     last_ = c;
@@ -246,7 +254,7 @@ class FrontierStrategy final : public Strategy {
 
   std::string status() const override {
     char line[160];
-    if (complete_) return "complete: no frontier left";
+    if (complete_) return "complete: no frontier left that it can reach";
     if (const auto& g = explorer_.goal()) {
       std::snprintf(line, sizeof line, "goal (%.1f, %.1f) at %.1f; frontiers %zu; blacklisted %zu",
                     g->x, g->y, explorer_.goal_distance(), explorer_.frontier_count(),
@@ -279,7 +287,8 @@ class FrontierStrategy final : public Strategy {
 
   FrontierParams params_;
   double replan_;          ///< seconds
-  double look_ahead_;      ///< units
+  double look_ahead_widths_;  ///< robot widths
+  double look_ahead_ = 0.0;   ///< units (the widths times the robot's width)
   double turn_tolerance_;  ///< radians
   FrontierExplorer explorer_;
   bool configured_ = false;
@@ -288,6 +297,8 @@ class FrontierStrategy final : public Strategy {
   std::size_t waypoint_ = 0;
   bool complete_ = false;
   double backing_ = 0.0;  ///< Units still to back off after a bump.
+  /// Radians turned on the spot since the plans last had a goal while frontiers were left.
+  double looked_round_ = 0.0;
   Command last_;
 };
 
@@ -307,7 +318,8 @@ StrategyInfo frontier_info() {
       {"progressTimeout", 30.0, 0.1, 1e6,
        "seconds a goal may go without getting nearer before it is blacklisted"},
       {"replan", 1.0, 0.0, 1e6, "seconds between plans (at least this often; 0: every step)"},
-      {"lookAhead", 1.0, 0.01, 100.0, "distance along the path to the waypoint steered at, units"},
+      {"lookAhead", 0.5, 0.005, 50.0,
+       "distance along the path to the waypoint steered at, robot widths"},
       {"turnTolerance", 20.0, 1.0, 180.0,
        "turn on the spot while the waypoint is further off the heading, degrees"},
   };
