@@ -131,6 +131,8 @@ std::uint32_t GridModel::new_block(int ti, int tj) {
   blk.p.fill(0.0);
   blk.owner.fill(kNoOwner);
   blk.logged.fill(0);
+  blk.row_floor.fill(0.0);
+  blk.floor = 0.0;
   if (b >= tiles_.size()) tiles_.emplace_back();
   TileInfo& info = tiles_[b];
   tile_refs_ -= info.ids.size();
@@ -165,6 +167,7 @@ void GridModel::set_cell(std::uint32_t c, double v, std::uint32_t owner) {
     ++nonzero_;
     ++info.nonzero;
   }
+  if (v < p) lower_floors(blk, c % kTileCells, v);
   p = v;
   blk.owner[c % kTileCells] = owner;
 }
@@ -289,43 +292,68 @@ void GridModel::refresh_extent() {
 
 void GridModel::raise_box(std::uint32_t id, const double* masses, bool logged) {
   // Separable evaluation: the mass of cell (i, j) is Px(i)·Py(j) (eq. 3.11), one product each.
-  // Each row is walked in runs of consecutive cells within one tile; the counters take the
-  // run's changes at its end.
+  // The box is walked tile by tile, each tile row by row in runs of consecutive cells; the
+  // counters take a tile's changes at its end. A tile (a row) is skipped when its floor is at
+  // least the largest product there: every mass there is at most that product (rounding is
+  // monotone), so no cell of it would rise. After a tile is walked its floors are recomputed.
   const Box& b = boxes_[id];
   const int nx = b.i1 - b.i0 + 1;
   const double* fx = masses;
   const double* fy = fx + nx;
+  const int ta = b.i0 >> 3, tb = b.i1 >> 3;
+  tile_max_.resize(static_cast<std::size_t>(tb - ta + 1));
+  for (int ti = ta; ti <= tb; ++ti) {
+    double m = 0.0;
+    for (int i = std::max(b.i0, ti * kTile); i <= std::min(b.i1, ti * kTile + kTile - 1); ++i) {
+      m = std::max(m, fx[i - b.i0]);
+    }
+    tile_max_[static_cast<std::size_t>(ti - ta)] = m;
+  }
   FixedSum gain;
   std::size_t fresh = 0;
-  for (int j = b.j0; j <= b.j1; ++j) {
-    const double py = fy[j - b.j0];
-    if (py == 0.0) continue;
-    const int tj = j >> 3, row = (j & 7) * kTile;
-    for (int i = b.i0; i <= b.i1;) {
-      const int ti = i >> 3, run_end = std::min(b.i1, ti * kTile + kTile - 1);
+  for (int tj = b.j0 >> 3; tj <= b.j1 >> 3; ++tj) {
+    const int j_lo = std::max(b.j0, tj * kTile), j_hi = std::min(b.j1, tj * kTile + kTile - 1);
+    double my = 0.0;
+    for (int j = j_lo; j <= j_hi; ++j) my = std::max(my, fy[j - b.j0]);
+    for (int ti = ta; ti <= tb; ++ti) {
+      const double mx = tile_max_[static_cast<std::size_t>(ti - ta)];
       const auto k = static_cast<std::uint32_t>(block_at(ti, tj));
       Block& blk = block(k);
+      if (!(mx * my > blk.floor)) continue;
       TileInfo& info = tiles_[k];
       if (logged && info.saved_epoch != log_epoch_) {
         info.saved_epoch = log_epoch_;
         info.saved_nonzero = info.nonzero;
         tile_log_.push_back(k);
       }
+      const int i_lo = std::max(b.i0, ti * kTile), i_hi = std::min(b.i1, ti * kTile + kTile - 1);
       std::uint32_t fresh_here = 0;
-      for (; i <= run_end; ++i) {
-        const double v = fx[i - b.i0] * py;
-        const auto local = static_cast<std::size_t>(row + (i & 7));
-        double& p = blk.p[local];
-        if (!(v > p)) continue;
-        if (logged && blk.logged[local] != log_epoch_) {
-          blk.logged[local] = log_epoch_;
-          log_.push_back({k * kTileCells + static_cast<std::uint32_t>(local), blk.owner[local], p});
+      for (int j = j_lo; j <= j_hi; ++j) {
+        const double py = fy[j - b.j0];
+        const int r = j & 7, row = r * kTile;
+        if (!(mx * py > blk.row_floor[static_cast<std::size_t>(r)])) continue;
+        for (int i = i_lo; i <= i_hi; ++i) {
+          const double v = fx[i - b.i0] * py;
+          const auto local = static_cast<std::size_t>(row + (i & 7));
+          double& p = blk.p[local];
+          if (!(v > p)) continue;
+          if (logged && blk.logged[local] != log_epoch_) {
+            blk.logged[local] = log_epoch_;
+            log_.push_back(
+                {k * kTileCells + static_cast<std::uint32_t>(local), blk.owner[local], p});
+          }
+          gain.add(fixed(v) - fixed(p));  // v > p ≥ 0 and fixed is monotone; fixed(0) = 0
+          fresh_here += p == 0.0;
+          p = v;
+          blk.owner[local] = id;
         }
-        gain.add(fixed(v) - fixed(p));  // v > p ≥ 0 and fixed is monotone; fixed(0) = 0
-        fresh_here += p == 0.0;
-        p = v;
-        blk.owner[local] = id;
+        double low = blk.p[static_cast<std::size_t>(row)];
+        for (int c = 1; c < kTile; ++c) low = std::min(low, blk.p[static_cast<std::size_t>(row + c)]);
+        blk.row_floor[static_cast<std::size_t>(r)] = low;
       }
+      double low = blk.row_floor[0];
+      for (int r = 1; r < kTile; ++r) low = std::min(low, blk.row_floor[static_cast<std::size_t>(r)]);
+      blk.floor = low;
       info.nonzero += fresh_here;
       fresh += fresh_here;
     }
@@ -504,6 +532,7 @@ void GridModel::rewind() {
   for (const Undo& e : log_) {
     Block& blk = block(e.cell / kTileCells);
     blk.p[e.cell % kTileCells] = e.p;
+    lower_floors(blk, e.cell % kTileCells, e.p);
     blk.owner[e.cell % kTileCells] = e.owner;
   }
   for (const std::uint32_t k : tile_log_) tiles_[k].nonzero = tiles_[k].saved_nonzero;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -163,6 +164,11 @@ class GridModel {
     std::array<double, kTileCells> p;
     std::array<std::uint32_t, kTileCells> owner;   ///< A point whose mass is p (kNoOwner if 0).
     std::array<std::uint32_t, kTileCells> logged;  ///< log_epoch_ once the cell is in the log.
+    /// Lower bounds of p: per row of the tile, and over the whole tile (≤ every row's). Raising
+    /// keeps them valid; every decrease lowers them. raise_box skips a tile or a row whose bound
+    /// is at least the point's largest mass there (docs/model.md, grid model).
+    std::array<double, kTile> row_floor;
+    double floor;
   };
   /// Per block: the points whose box meets the tile (ascending ids), its non-zero cells, and
   /// the cells update_points must recompute.
@@ -237,6 +243,7 @@ class GridModel {
   std::vector<double> memo_masses_;
   std::uint32_t epoch_ = 0;
   std::vector<Box> new_boxes_;
+  std::vector<double> tile_max_;  ///< raise_box scratch: per tile column, the largest x mass.
 
   double edge(int i) const { return static_cast<double>(i) * g_; }
   int cell_of(double x) const;
@@ -265,6 +272,11 @@ class GridModel {
   double p_at(std::uint32_t c) const { return block(c / kTileCells).p[c % kTileCells]; }
 
   void set_cell(std::uint32_t c, double v, std::uint32_t owner);
+  /// Keeps block b's floors below v, a new value of its cell `local`.
+  void lower_floors(Block& blk, std::size_t local, double v) {
+    blk.row_floor[local / kTile] = std::min(blk.row_floor[local / kTile], v);
+    blk.floor = std::min(blk.floor, v);
+  }
   void ensure_directory(const Box& need);
   void index_add(std::uint32_t id);
   void index_remove(std::uint32_t id);
