@@ -83,21 +83,25 @@ void Behaviour::update(std::uint64_t step, const Command& command, const Motion&
     }
     return;
   }
+  // The scan's points share this record's variance: they are mapped in one call, in beam order.
+  scan_means_.clear();
+  scan_readings_.clear();
   for (const Beam& b : beams) {
-    const ScanReading reading{b.range.value_or(0.0), b.bearing};
     const Vec2 dir = direction(wrap_two_pi(now.heading + b.bearing));
     if (b.range) {
-      const Vec2 p = now.position + reading.range * dir;
-      if (grid_.can_map(p, now.var_x, now.var_y)) {
-        const std::size_t id = grid_.map_point(p, now.var_x, now.var_y);
-        SCOUT_CHECK(id == first_point_.back());
-        readings_.push_back(reading);
-        point_steps_.push_back(step);
-        ++first_point_.back();
-      }
+      scan_means_.push_back(now.position + *b.range * dir);
+      scan_readings_.push_back({*b.range, b.bearing});
     }
     if (builds_occupancy_) occupancy_.insert(now.position, dir, b.range ? &*b.range : nullptr);
   }
+  grid_.map_points(scan_means_, now.var_x, now.var_y, scan_mapped_);
+  for (std::size_t k = 0; k < scan_means_.size(); ++k) {
+    if (scan_mapped_[k] == 0) continue;
+    readings_.push_back(scan_readings_[k]);
+    point_steps_.push_back(step);
+    ++first_point_.back();
+  }
+  SCOUT_CHECK(first_point_.back() == grid_.points().size());
 }
 
 Pose Behaviour::belief() const {

@@ -82,6 +82,10 @@ class Behaviour {
   std::vector<ScanReading> readings_;
   std::vector<std::uint64_t> point_steps_;  ///< Per point id, its step.
   std::vector<PointUpdate> updates_;        ///< Scratch for smoothing.
+  // Scratch for a scan: its points, their readings and which were mapped.
+  std::vector<Vec2> scan_means_;
+  std::vector<ScanReading> scan_readings_;
+  std::vector<std::uint8_t> scan_mapped_;
 
   /// The point of a scan reading from record r's belief.
   static Vec2 scan_point(const BeliefRecord& r, const ScanReading& s) {

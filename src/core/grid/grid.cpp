@@ -76,15 +76,26 @@ CellIndex GridModel::cell_containing(Vec2 p) const {
 }
 
 void GridModel::axis_range(double mean, double var, int& lo, int& hi) const {
-  if (var == 0.0) {
+  axis_range_3s(mean, var == 0.0 ? 0.0 : 3.0 * std::sqrt(var), lo, hi);
+}
+
+void GridModel::axis_range_3s(double mean, double three_sigma, int& lo, int& hi) const {
+  if (three_sigma == 0.0) {
     lo = hi = cell_of(mean);
     return;
   }
   // Cell [a, b) meets [μ − 3σ, μ + 3σ] iff a ≤ μ + 3σ and b > μ − 3σ; the reach is capped at
   // kMaxBoxReach cells, so a point of huge variance cannot claim millions of cells.
-  const double r = std::min(3.0 * std::sqrt(var), kMaxBoxReach * g_);
+  const double r = std::min(three_sigma, kMaxBoxReach * g_);
   lo = cell_of(mean - r);
   hi = cell_of(mean + r);
+}
+
+GridModel::Box GridModel::box_of(Vec2 mean, double three_sigma_x, double three_sigma_y) const {
+  Box b;
+  axis_range_3s(mean.x, three_sigma_x, b.i0, b.i1);
+  axis_range_3s(mean.y, three_sigma_y, b.j0, b.j1);
+  return b;
 }
 
 GridModel::Box GridModel::box_of(const MappedPoint& p) const {
@@ -396,9 +407,32 @@ void GridModel::recompute_marked() {
 std::size_t GridModel::map_point(Vec2 mean, double var_x, double var_y) {
   SCOUT_CHECK(std::isfinite(mean.x) && std::isfinite(mean.y));
   SCOUT_CHECK(var_x >= 0.0 && var_y >= 0.0 && std::isfinite(var_x) && std::isfinite(var_y));
-  SCOUT_CHECK(points_.size() < kNoOwner);
   const MappedPoint point{mean, var_x, var_y};
-  const Box b = box_of(point);
+  return map_boxed(point, box_of(point));
+}
+
+std::size_t GridModel::map_points(std::span<const Vec2> means, double var_x, double var_y,
+                                  std::vector<std::uint8_t>& mapped) {
+  SCOUT_CHECK(var_x >= 0.0 && var_y >= 0.0 && std::isfinite(var_x) && std::isfinite(var_y));
+  mapped.assign(means.size(), 0);
+  const double sx = var_x == 0.0 ? 0.0 : 3.0 * std::sqrt(var_x);
+  const double sy = var_y == 0.0 ? 0.0 : 3.0 * std::sqrt(var_y);
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < means.size(); ++k) {
+    const Vec2 mean = means[k];
+    SCOUT_CHECK(std::isfinite(mean.x) && std::isfinite(mean.y));
+    const Box b = box_of(mean, sx, sy);  // at the current g: a split may have halved it
+    if (!fits(b)) continue;
+    map_boxed({mean, var_x, var_y}, b);
+    mapped[k] = 1;
+    ++count;
+  }
+  return count;
+}
+
+std::size_t GridModel::map_boxed(const MappedPoint& point, const Box& b) {
+  SCOUT_CHECK(points_.size() < kNoOwner);
+  const Vec2 mean = point.mean;
   ensure_directory(b);
   if (points_.size() - checkpoint_ >= kRecentMax) set_checkpoint();  // bound the replay state
   const auto id = static_cast<std::uint32_t>(points_.size());
@@ -442,7 +476,10 @@ std::size_t GridModel::bytes() const {
 }
 
 bool GridModel::can_map(Vec2 mean, double var_x, double var_y) const {
-  const Box b = box_of({mean, var_x, var_y});
+  return fits(box_of({mean, var_x, var_y}));
+}
+
+bool GridModel::fits(const Box& b) const {
   const int a0 = b.i0 >> 3, a1 = b.i1 >> 3, c0 = b.j0 >> 3, c1 = b.j1 >> 3;
   std::size_t fresh = 0;
   for (int tj = c0; tj <= c1; ++tj) {

@@ -80,6 +80,13 @@ class GridModel {
   /// Whether map_point(mean, var_x, var_y) would keep the grid within kMaxBytes (and its
   /// directory within its cell limit). Same preconditions as map_point.
   bool can_map(Vec2 mean, double var_x, double var_y) const;
+  /// A scan's points, which share one pose and so one variance: for each mean in order, what
+  /// `if (can_map(mean, var_x, var_y)) map_point(mean, var_x, var_y)` does, with each box
+  /// computed once (and √var once per call). mapped[k] says whether means[k] was mapped (its id
+  /// is then the next in order); returns how many were. The same grid as the one-point calls,
+  /// splits included.
+  std::size_t map_points(std::span<const Vec2> means, double var_x, double var_y,
+                         std::vector<std::uint8_t>& mapped);
   /// The storage the grid accounts for now, bytes (what kMaxBytes bounds).
   std::size_t bytes() const;
 
@@ -249,6 +256,11 @@ class GridModel {
   int cell_of(double x) const;
   void axis_range(double mean, double var, int& lo, int& hi) const;
   Box box_of(const MappedPoint& p) const;
+  /// box_of with 3σ per axis given (3·√var, or 0 for var = 0).
+  Box box_of(Vec2 mean, double three_sigma_x, double three_sigma_y) const;
+  void axis_range_3s(double mean, double three_sigma, int& lo, int& hi) const;
+  bool fits(const Box& b) const;
+  std::size_t map_boxed(const MappedPoint& point, const Box& b);
   void masses_of(std::uint32_t id, double* out) const;
   std::size_t mass_count(std::uint32_t id) const {
     const Box& b = boxes_[id];

@@ -525,6 +525,51 @@ std::pair<double, double> random_variance(Rng& rng) {
   return {rng.uniform(0.01, 0.5), rng.uniform(0.01, 0.5)};
 }
 
+TEST(Grid, MapPointsEqualsOnePointAtATime) {
+  // Scans of random size share a random variance; one grid takes each scan in one map_points
+  // call, the other point by point through can_map and map_point. After every scan the two hold
+  // the same bits and ids, and the per-cell reference agrees. Splits must happen inside scans
+  // (not only at a scan's last point) for the test to mean something: they are counted.
+  for (const std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    Rng rng(seed, Stream::sensor);
+    GridModel batched(2.0, 0.125, 0.5), single(2.0, 0.125, 0.5);
+    std::vector<Vec2> means;
+    std::vector<std::uint8_t> mapped;
+    int splits_inside = 0;
+    for (int scan = 0; scan < 60; ++scan) {
+      const auto [vx, vy] = random_variance(rng);
+      const Vec2 centre{rng.uniform(-6, 6), rng.uniform(-6, 6)};
+      means.clear();
+      const int n = 1 + static_cast<int>(rng.uniform(0, 40));
+      for (int k = 0; k < n; ++k) {
+        means.push_back({centre.x + rng.uniform(-1.5, 1.5), centre.y + rng.uniform(-1.5, 1.5)});
+      }
+      const double g_before = single.cell_size();
+      std::size_t expected = 0;
+      for (int k = 0; k < n; ++k) {
+        const Vec2 m = means[static_cast<std::size_t>(k)];
+        ASSERT_TRUE(single.can_map(m, vx, vy));
+        single.map_point(m, vx, vy);
+        ++expected;
+        if (single.cell_size() != g_before && k + 1 < n) ++splits_inside;
+      }
+      ASSERT_EQ(batched.map_points(means, vx, vy, mapped), expected);
+      ASSERT_EQ(mapped, std::vector<std::uint8_t>(means.size(), 1));
+      expect_identical(batched, single);
+      ASSERT_EQ(batched.points().size(), single.points().size());
+      for (std::size_t id = 0; id < single.points().size(); ++id) {
+        ASSERT_EQ(batched.points()[id].mean, single.points()[id].mean);
+        ASSERT_EQ(batched.points()[id].var_x, single.points()[id].var_x);
+      }
+      if (scan % 20 == 19) {
+        GridModelProbe::expect_consistent(batched);
+        expect_matches(batched, reference(batched.points(), batched.cell_size()));
+      }
+    }
+    EXPECT_GT(splits_inside, 0) << "seed " << seed;
+  }
+}
+
 TEST(Grid, InvariantUnderRandomSequencesOfMapsGrowthRescalesAndUpdates) {
   // After every few operations the grid must equal the per-cell reference of its current points
   // at its current cell size (see expect_matches), and a fresh GridModel built from the same
@@ -905,6 +950,31 @@ TEST(GridMemory, StorageStaysWithinItsCapAndLaterPointsAreRefused) {
   EXPECT_LT(mapped, 600);
   // A point that needs no new block still fits.
   EXPECT_TRUE(grid.can_map({0.0, 0.0}, 0.01, 0.01));
+
+  // map_points refuses the same points: the lattice (200 points past the first refusal) in
+  // scans of 37. Every lattice box needs the same 17 × 17 fresh tiles, so after the first
+  // refusal every later lattice point is refused too.
+  GridModel batched(0.5, 0.5, 1.0);
+  std::vector<Vec2> means;
+  std::vector<std::uint8_t> flags;
+  std::size_t lattice_mapped = 0, refusals = 0;
+  for (int k = 0; k < mapped + 200;) {
+    means.clear();
+    for (int n = 0; n < 37; ++n, ++k) means.push_back({100.0 * (k % 100), 100.0 * (k / 100)});
+    const std::size_t count = batched.map_points(means, 1e4, 1e4, flags);
+    for (const std::uint8_t f : flags) {
+      lattice_mapped += f;
+      refusals += f == 0;
+    }
+    EXPECT_EQ(count, static_cast<std::size_t>(std::count(flags.begin(), flags.end(), 1)));
+    ASSERT_LE(batched.bytes(), GridModel::kMaxBytes);
+  }
+  EXPECT_EQ(lattice_mapped, static_cast<std::size_t>(mapped));
+  EXPECT_GT(refusals, 0u);
+  ASSERT_EQ(batched.points().size(), grid.points().size());
+  for (std::size_t id = 0; id < batched.points().size(); ++id) {
+    ASSERT_EQ(batched.points()[id].mean, grid.points()[id].mean);
+  }
 }
 
 }  // namespace
