@@ -14,12 +14,14 @@
 //   BM_LidarRun       the 120 s run with a 180-beam 360° 10 Hz lidar (maxRange 3.5), the
 //                     occupancy map on and every range mapped in the thesis grid: x_realtime
 //   BM_LidarPart/K    that run's work replayed apart: 0 casting (the lidar's sense), 1 the
-//                     occupancy map's inserts, 2 the thesis grid's map_point of every range;
-//                     x_realtime of that part alone (the rest is the run minus the three)
+//                     occupancy map's inserts, 2 the thesis grid's map_point of every range,
+//                     3 the same through map_points, one call a scan (what the run does);
+//                     x_realtime of that part alone (the rest is the run minus 0, 1 and 3)
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -398,6 +400,20 @@ void BM_LidarPart(benchmark::State& state) {
         }
       }
       benchmark::DoNotOptimize(g.known_cells());
+    } else if (part == 3) {
+      GridModel g(spec->grid);
+      std::vector<Vec2> means;
+      std::vector<std::uint8_t> mapped;
+      for (const RecordedScan& r : scans) {
+        means.clear();
+        for (const Beam& b : r.beams) {
+          if (!b.range) continue;
+          means.push_back(r.belief.position +
+                          *b.range * direction(wrap_two_pi(r.belief.heading + b.bearing)));
+        }
+        g.map_points(means, r.var_x, r.var_y, mapped);
+      }
+      benchmark::DoNotOptimize(g.completeness());
     } else {
       GridModel g(spec->grid);
       for (const RecordedScan& r : scans) {
@@ -412,10 +428,13 @@ void BM_LidarPart(benchmark::State& state) {
     }
     simulated += seconds;
   }
-  state.SetLabel(part == 0 ? "casting" : part == 1 ? "occupancy" : "thesis grid");
+  state.SetLabel(part == 0   ? "casting"
+                 : part == 1 ? "occupancy"
+                 : part == 2 ? "thesis grid, map_point per range"
+                             : "thesis grid, map_points per scan (what the run does)");
   state.counters["x_realtime"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_LidarPart)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LidarPart)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace scout
