@@ -525,6 +525,38 @@ std::pair<double, double> random_variance(Rng& rng) {
   return {rng.uniform(0.01, 0.5), rng.uniform(0.01, 0.5)};
 }
 
+TEST(Grid, RaisingAfterAnUpdateLoweredCellsOfFullTiles) {
+  // A dense cluster fills whole tiles (their lower bounds rise), an update moves the cluster
+  // away (the cells fall back), then a wide point over the old place must raise those cells
+  // again. Both ways of updating: replay (points since the last update) and recompute (older
+  // points). Each grid is checked against a fresh build and the per-cell reference.
+  for (const bool replay : {true, false}) {
+    GridModel grid(0.25, 0.25, 1.0);
+    Rng rng(7, Stream::sensor);
+    if (!replay) {
+      grid.map_point({20.0, 20.0}, 0.01, 0.01);
+      grid.update_points(std::vector<PointUpdate>{{0, {20.0, 20.0}, 0.01, 0.01}});
+    }
+    const std::size_t first = grid.points().size();
+    for (int k = 0; k < 300; ++k) {
+      grid.map_point({rng.uniform(0, 4), rng.uniform(0, 4)}, 0.02, 0.02);
+    }
+    if (!replay) grid.update_points(std::vector<PointUpdate>{{0, {20.5, 20.0}, 0.01, 0.01}});
+    std::vector<PointUpdate> moves;
+    for (std::size_t id = first; id < grid.points().size(); ++id) {
+      const MappedPoint& p = grid.points()[id];
+      moves.push_back({id, {p.mean.x + 10.0, p.mean.y}, p.var_x, p.var_y});
+    }
+    if (!replay) moves.push_back({0, {20.0, 20.5}, 0.01, 0.01});
+    grid.update_points(moves);
+    grid.map_point({2.0, 2.0}, 1.0, 1.0);  // masses of about 0.005 over the emptied cells
+    EXPECT_GT(grid.value(8, 8), 0.0);
+    GridModelProbe::expect_consistent(grid);
+    expect_identical(grid, fresh_copy(grid));
+    expect_matches(grid, reference(grid.points(), grid.cell_size()));
+  }
+}
+
 TEST(Grid, MapPointsEqualsOnePointAtATime) {
   // Scans of random size share a random variance; one grid takes each scan in one map_points
   // call, the other point by point through can_map and map_point. After every scan the two hold
