@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -79,6 +80,13 @@ class GridModel {
   /// Whether map_point(mean, var_x, var_y) would keep the grid within kMaxBytes (and its
   /// directory within its cell limit). Same preconditions as map_point.
   bool can_map(Vec2 mean, double var_x, double var_y) const;
+  /// A scan's points, which share one pose and so one variance: for each mean in order, what
+  /// `if (can_map(mean, var_x, var_y)) map_point(mean, var_x, var_y)` does, with each box
+  /// computed once (and √var once per call). mapped[k] says whether means[k] was mapped (its id
+  /// is then the next in order); returns how many were. The same grid as the one-point calls,
+  /// splits included.
+  std::size_t map_points(std::span<const Vec2> means, double var_x, double var_y,
+                         std::vector<std::uint8_t>& mapped);
   /// The storage the grid accounts for now, bytes (what kMaxBytes bounds).
   std::size_t bytes() const;
 
@@ -163,6 +171,11 @@ class GridModel {
     std::array<double, kTileCells> p;
     std::array<std::uint32_t, kTileCells> owner;   ///< A point whose mass is p (kNoOwner if 0).
     std::array<std::uint32_t, kTileCells> logged;  ///< log_epoch_ once the cell is in the log.
+    /// Lower bounds of p: per row of the tile, and over the whole tile (≤ every row's). Raising
+    /// keeps them valid; every decrease lowers them. raise_box skips a tile or a row whose bound
+    /// is at least the point's largest mass there (docs/model.md, grid model).
+    std::array<double, kTile> row_floor;
+    double floor;
   };
   /// Per block: the points whose box meets the tile (ascending ids), its non-zero cells, and
   /// the cells update_points must recompute.
@@ -237,11 +250,17 @@ class GridModel {
   std::vector<double> memo_masses_;
   std::uint32_t epoch_ = 0;
   std::vector<Box> new_boxes_;
+  std::vector<double> tile_max_;  ///< raise_box scratch: per tile column, the largest x mass.
 
   double edge(int i) const { return static_cast<double>(i) * g_; }
   int cell_of(double x) const;
   void axis_range(double mean, double var, int& lo, int& hi) const;
   Box box_of(const MappedPoint& p) const;
+  /// box_of with 3σ per axis given (3·√var, or 0 for var = 0).
+  Box box_of(Vec2 mean, double three_sigma_x, double three_sigma_y) const;
+  void axis_range_3s(double mean, double three_sigma, int& lo, int& hi) const;
+  bool fits(const Box& b) const;
+  std::size_t map_boxed(const MappedPoint& point, const Box& b);
   void masses_of(std::uint32_t id, double* out) const;
   std::size_t mass_count(std::uint32_t id) const {
     const Box& b = boxes_[id];
@@ -265,6 +284,11 @@ class GridModel {
   double p_at(std::uint32_t c) const { return block(c / kTileCells).p[c % kTileCells]; }
 
   void set_cell(std::uint32_t c, double v, std::uint32_t owner);
+  /// Keeps block b's floors below v, a new value of its cell `local`.
+  void lower_floors(Block& blk, std::size_t local, double v) {
+    blk.row_floor[local / kTile] = std::min(blk.row_floor[local / kTile], v);
+    blk.floor = std::min(blk.floor, v);
+  }
   void ensure_directory(const Box& need);
   void index_add(std::uint32_t id);
   void index_remove(std::uint32_t id);
