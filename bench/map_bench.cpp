@@ -10,7 +10,11 @@
 //   BM_MapRun         a 120 s random-walk run with two beacons: x_realtime
 //   BM_ScanCast/W/F   180-beam 360° scans (maxRange 3.5) from random free origins in world W
 //                     (0: the 600 × 600 map, 1: configs/cluttered.xml, 2: configs/example.xml),
-//                     F = 0: N single Environment::cast calls, F = 1: Environment::cast_fan
+//                     F = 0: N single Environment::cast calls, F = 1: Environment::cast_fan,
+//                     both with the directions' sin/cos; F = 2: cast_fan of directions computed
+//                     beforehand (16 headings), F = 3: the directions alone
+//   BM_PixelFan/F     the map's pixels alone for those scans: F = 0 PixelCaster per ray, F = 1
+//                     PixelFan (the fan over the map's boundary, not used by cast_fan)
 //   BM_LidarRun       the 120 s run with a 180-beam 360° 10 Hz lidar (maxRange 3.5), the
 //                     occupancy map on and every range mapped in the thesis grid: x_realtime
 //   BM_LidarPart/K    that run's work replayed apart: 0 casting (the lidar's sense), 1 the
@@ -25,6 +29,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -269,7 +274,7 @@ std::shared_ptr<const Environment> polygon_environment(int k) {
 
 void BM_ScanCast(benchmark::State& state) {
   const int world = static_cast<int>(state.range(0));
-  const bool fan = state.range(1) == 1;
+  const int design = static_cast<int>(state.range(1));
   const auto env = world == 0 ? map_environment() : polygon_environment(world - 1);
   const ObstacleBitmap* m = env->map();
   Rng rng(3, Stream::motion);
@@ -285,36 +290,119 @@ void BM_ScanCast(benchmark::State& state) {
   }
   constexpr int kBeams = 180;
   const double max_range = 3.5;
+  const auto scan = [&](double heading, Vec2* dirs) {
+    for (int b = 0; b < kBeams; ++b) {
+      dirs[b] = direction(wrap_two_pi(heading - kPi + b * (2 * kPi / kBeams)));
+    }
+  };
   std::vector<Vec2> dirs(kBeams);
+  // For F = 2: the scans of 16 headings, computed once.
+  std::vector<Vec2> ready(16 * kBeams);
+  for (int h = 0; h < 16; ++h) scan(h * (kPi / 180.0), ready.data() + h * kBeams);
   std::vector<std::optional<RayHit>> hits(kBeams);
   std::size_t k = 0;
   double sum = 0;
   for (auto _ : state) {
     const Vec2 o = origins[k & 255];
-    const double heading = static_cast<double>(k % 360) * (kPi / 180.0);
-    for (int b = 0; b < kBeams; ++b) {
-      dirs[static_cast<std::size_t>(b)] =
-          direction(wrap_two_pi(heading - kPi + b * (2 * kPi / kBeams)));
-    }
-    if (fan) {
-      env->cast_fan(o, dirs, max_range, hits);
+    if (design == 2) {
+      const std::span<const Vec2> d(ready.data() + (k & 15) * kBeams, kBeams);
+      env->cast_fan(o, d, max_range, hits);
     } else {
-      for (int b = 0; b < kBeams; ++b)
-        hits[static_cast<std::size_t>(b)] =
-            env->cast(o, dirs[static_cast<std::size_t>(b)], max_range);
+      scan(static_cast<double>(k % 360) * (kPi / 180.0), dirs.data());
+      if (design == 1) {
+        env->cast_fan(o, dirs, max_range, hits);
+      } else if (design == 0) {
+        for (int b = 0; b < kBeams; ++b)
+          hits[static_cast<std::size_t>(b)] =
+              env->cast(o, dirs[static_cast<std::size_t>(b)], max_range);
+      } else {
+        sum += dirs[k % kBeams].x;
+      }
     }
-    for (const auto& h : hits) sum += h ? h->distance : 0.0;
+    if (design != 3) {
+      for (const auto& h : hits) sum += h ? h->distance : 0.0;
+    }
     ++k;
   }
   benchmark::DoNotOptimize(sum);
+  static const char* const kDesigns[] = {", single casts (directions included)",
+                                         ", cast_fan (directions included)",
+                                         ", cast_fan (directions ready)", ", directions alone"};
   state.SetLabel(std::string(world == 0   ? "600x600 map"
                              : world == 1 ? "cluttered"
                                           : "example") +
-                 (fan ? ", cast_fan" : ", single casts") + " (directions included)");
+                 kDesigns[design]);
   state.counters["rays/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * kBeams,
                                                 benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_ScanCast)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScanCast)->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3}})->Unit(benchmark::kMicrosecond);
+
+/// The map's pixels alone, 180-beam scans (maxRange 3.5, directions computed beforehand) from
+/// the scans' origins: F = 0 PixelCaster::cast per ray, F = 1 PixelFan::cast of the fan.
+void BM_PixelFan(benchmark::State& state) {
+  const bool fan = state.range(0) == 1;
+  const ObstacleBitmap& m = *loaded_map();
+  const PixelCaster caster(m);
+  const PixelFan pixel_fan(m);
+  Rng rng(3, Stream::motion);
+  std::vector<Vec2> origins;
+  while (origins.size() < 256) {
+    const Vec2 p{m.origin.x + rng.uniform(0, m.width()), m.origin.y + rng.uniform(0, m.height())};
+    if (m.at(static_cast<int>((p.x - m.origin.x) / m.resolution),
+             static_cast<int>((p.y - m.origin.y) / m.resolution))) {
+      continue;
+    }
+    origins.push_back(p);
+  }
+  constexpr int kBeams = 180;
+  const double max_range = 3.5;
+  std::vector<std::vector<Vec2>> scans(16);
+  for (int h = 0; h < 16; ++h) {
+    for (int b = 0; b < kBeams; ++b) {
+      scans[h].push_back(direction(wrap_two_pi(h * (kPi / 180.0) - kPi + b * (2 * kPi / kBeams))));
+    }
+  }
+  FanRays rays;
+  std::vector<double> t(kBeams);
+  std::size_t k = 0;
+  double sum = 0;
+  for (auto _ : state) {
+    const Vec2 o = origins[k & 255];
+    const std::vector<Vec2>& dirs = scans[k & 15];
+    if (fan) {
+      rays.dir = dirs;
+      rays.inv.resize(kBeams);
+      rays.stop.resize(kBeams);
+      rays.alone.resize(kBeams);
+      for (int b = 0; b < kBeams; ++b) {
+        rays.inv[b] = {1.0 / dirs[b].x, 1.0 / dirs[b].y};
+        rays.stop[b] = max_range;
+        // A ray along an axis is cast alone, as cast_fan would.
+        rays.alone[b] = dirs[b].x == 0.0 || dirs[b].y == 0.0;
+      }
+      rays.bucket();
+      pixel_fan.cast(o, rays, max_range, t);
+      for (int b = 0; b < kBeams; ++b) {
+        if (rays.alone[b] != 0) {
+          t[b] = caster.cast(o, dirs[b], rays.inv[b], max_range)
+                     .value_or(std::numeric_limits<double>::infinity());
+        }
+      }
+    } else {
+      for (int b = 0; b < kBeams; ++b) {
+        t[b] = caster.cast(o, dirs[b], {1.0 / dirs[b].x, 1.0 / dirs[b].y}, max_range)
+                   .value_or(std::numeric_limits<double>::infinity());
+      }
+    }
+    for (double v : t) sum += std::isfinite(v) ? v : 0.0;
+    ++k;
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetLabel(fan ? "600x600 map pixels, PixelFan" : "600x600 map pixels, PixelCaster per ray");
+  state.counters["rays/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * kBeams,
+                                                benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PixelFan)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 
 /// The map run with the lidar of docs/sensors.md's benchmark: 180 beams, 360°, 10 Hz, 3.5.
 std::shared_ptr<const ScenarioSpec> lidar_scenario() {

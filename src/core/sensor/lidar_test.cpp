@@ -1,7 +1,7 @@
 // The scanning lidar (docs/sensors.md): its LaserScan angles and schedule by hand, its ranges
 // against a brute-force cast over every edge of the world (polygons, walls and a map's pixel
-// squares, in long double), its noise against a replayed sensor stream, and the coherent fan
-// against single casts bit for bit.
+// squares, in long double) with the ranges coming from the coherent fan, its noise against a
+// replayed sensor stream, and the coherent fan against single casts bit for bit.
 
 #include "core/sensor/lidar.h"
 
@@ -125,6 +125,7 @@ void expect_exact_scans(const Environment& env, const std::vector<Edge>& edges,
   Rng sensor(7, Stream::sensor);
   std::vector<Beam> out;
   int hits = 0, beacons = 0;
+  std::size_t alone = 0;  // rays the fan cast on their own
   for (int scan = 0; scan < 40; ++scan) {
     auto state = lidar.start();
     Pose pose{{env.lower_left().x + rng.uniform(0.01, 0.99) * env.width(),
@@ -141,6 +142,7 @@ void expect_exact_scans(const Environment& env, const std::vector<Edge>& edges,
     out.clear();
     lidar.sense(env, pose, 0.1, *state, sensor, out);
     ASSERT_EQ(out.size(), static_cast<std::size_t>(beams));
+    alone += Environment::fan_alone_count();
     for (int k = 0; k < beams; ++k) {
       const Beam& b = out[static_cast<std::size_t>(k)];
       EXPECT_TRUE(same_bits(b.bearing, lidar.bearing(k)));
@@ -159,6 +161,10 @@ void expect_exact_scans(const Environment& env, const std::vector<Edge>& edges,
     }
   }
   EXPECT_GT(hits, 40 * beams / 4);
+  // In a polygon world the ranges checked are the coherent fan's, not single casts'.
+  if (env.map() == nullptr) {
+    EXPECT_LT(alone, static_cast<std::size_t>(40 * beams / 20));
+  }
   if (std::find(beacon.begin(), beacon.end(), true) != beacon.end()) {
     EXPECT_GT(beacons, 0);
   }

@@ -74,6 +74,10 @@ Environment::Environment(Vec2 lower_left, double width, double height,
       }
     }
   }
+  if (map_ == nullptr) {
+    edge_fan_ = EdgeFan(std::span<const Polygon>(obstacles_).first(configured_obstacles()),
+                        Aabb{lower_left_, upper_right_});
+  }
   build_bins();
 }
 
@@ -122,15 +126,111 @@ std::optional<RayHit> Environment::cast(Vec2 origin, Vec2 dir, double max_distan
   return cast_inside(origin, dir, max_distance);
 }
 
+namespace {
+/// A fan casts its rays together from this many on.
+constexpr std::size_t kMinFan = 8;
+/// Above this many index tiles per ray within the fan's reach, single casts are cheaper.
+constexpr double kTilesPerRay = 8.0;
+
+/// Below this gap a polygon hit is not trusted to be the walk's (see cast_fan).
+double near(double t) {
+  return 1e-9 * (1.0 + std::abs(t));
+}
+
+/// One thread's scratch for its fans.
+struct FanScratch {
+  FanRays rays;
+  std::vector<std::uint8_t> valid;
+  std::vector<double> map_t;
+  std::vector<double> limit;
+  std::vector<RayHit> best;
+  std::vector<double> second;
+  std::size_t alone = 0;
+};
+
+FanScratch& fan_scratch() {
+  thread_local FanScratch s;
+  return s;
+}
+}  // namespace
+
+std::size_t Environment::fan_alone_count() {
+  return fan_scratch().alone;
+}
+
 void Environment::cast_fan(Vec2 origin, std::span<const Vec2> dirs, double max_distance,
                            std::span<std::optional<RayHit>> hits) const {
   SCOUT_CHECK(hits.size() >= dirs.size());
+  const std::size_t n = dirs.size();
+  FanScratch& s = fan_scratch();
+  s.alone = 0;
   if (!inside(origin)) {
-    std::fill(hits.begin(), hits.begin() + static_cast<std::ptrdiff_t>(dirs.size()), std::nullopt);
+    std::fill(hits.begin(), hits.begin() + static_cast<std::ptrdiff_t>(n), std::nullopt);
     return;
   }
-  for (std::size_t k = 0; k < dirs.size(); ++k)
-    hits[k] = cast_inside(origin, dirs[k], max_distance);
+  // No ray goes farther than width + height inside the extent. A map's pixels are cast ray by
+  // ray (PixelCaster): PixelFan, the fan over the map's boundary, measured slower
+  // (bench/results/cast.txt).
+  const double reach = std::min(max_distance, width_ + height_);
+  if (map_caster_ || n < kMinFan || !(reach >= 0.0) ||
+      edge_fan_.tiles_within(reach) > kTilesPerRay * static_cast<double>(n)) {
+    for (std::size_t k = 0; k < n; ++k) hits[k] = cast_inside(origin, dirs[k], max_distance);
+    s.alone = n;
+    return;
+  }
+  thread_local std::vector<Exit> exits;
+  exits.resize(n);
+  FanRays& rays = s.rays;
+  rays.dir.assign(dirs.begin(), dirs.end());
+  rays.inv.resize(n);
+  rays.stop.resize(n);
+  rays.alone.resize(n);
+  s.valid.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 d = dirs[k];
+    s.valid[k] = unit(d);
+    if (s.valid[k] == 0) {
+      rays.alone[k] = 1;
+      rays.stop[k] = 0.0;
+      continue;
+    }
+    const Exit& x = exits[k] = exit_of(origin, d, max_distance);
+    rays.inv[k] = x.inv;
+    rays.stop[k] = x.t_stop;
+    // Along an axis (the pixel walk grazes both sides of a pixel edge line), or so close to one
+    // that 1/d overflows: alone.
+    rays.alone[k] = d.x == 0.0 || d.y == 0.0 || !std::isfinite(x.inv.x) || !std::isfinite(x.inv.y);
+  }
+  rays.bucket();
+  const auto alone = [&](std::size_t k) {
+    ++s.alone;
+    return cast_inside(origin, dirs[k], max_distance);
+  };
+  // Polygons: the fan's nearest edge is the walk's when no other edge and not the stop lie
+  // within near() of it (the walk accepts a hit by tn ≤ best·|denom|, which rounds, and prefers
+  // a beacon or the first found on an exact tie); otherwise the ray is cast alone.
+  s.limit.resize(n);
+  for (std::size_t k = 0; k < n; ++k) s.limit[k] = rays.stop[k] + 2.0 * near(rays.stop[k]);
+  edge_fan_.cast(origin, rays, s.limit, reach, s.best, s.second);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (s.valid[k] == 0) {
+      hits[k] = std::nullopt;
+      continue;
+    }
+    if (rays.alone[k] != 0) {
+      hits[k] = alone(k);
+      continue;
+    }
+    const RayHit& b = s.best[k];
+    if (!(b.distance < s.limit[k])) {
+      hits[k] = wall_hit(exits[k], max_distance);
+    } else if (s.second[k] - b.distance > near(b.distance) &&
+               rays.stop[k] - b.distance > near(b.distance)) {
+      hits[k] = b;
+    } else {
+      hits[k] = alone(k);
+    }
+  }
 }
 
 bool Environment::inside(Vec2 p) const {
@@ -138,53 +238,71 @@ bool Environment::inside(Vec2 p) const {
          p.y <= upper_right_.y;
 }
 
-std::optional<RayHit> Environment::cast_inside(Vec2 origin, Vec2 dir, double max_distance) const {
-  const Vec2 lo = lower_left_;
+bool Environment::unit(Vec2 dir) {
   // A unit direction has |x|, |y| ≤ 1 and x² + y² ≈ 1; this also rejects NaN, ±∞ and zero.
-  if (!(std::abs(dir.x) <= 1.0 && std::abs(dir.y) <= 1.0 && dir.x * dir.x + dir.y * dir.y > 0.5)) {
-    return std::nullopt;
-  }
+  return std::abs(dir.x) <= 1.0 && std::abs(dir.y) <= 1.0 && dir.x * dir.x + dir.y * dir.y > 0.5;
+}
+
+Environment::Exit Environment::exit_of(Vec2 origin, Vec2 dir, double max_distance) const {
+  const Vec2 lo = lower_left_;
   // The exit from the rectangle: t = (border − origin)/dir on each moving axis, the nearer wins.
   // Selected arithmetically (no branch on the direction's signs, which a rotating or random beam
   // makes unpredictable); an axis the ray does not move along never exits.
   const double inf = std::numeric_limits<double>::infinity();
-  const Vec2 inv{1.0 / dir.x, 1.0 / dir.y};
-  const bool right = dir.x > 0.0, up = dir.y > 0.0;
+  Exit x;
+  x.inv = {1.0 / dir.x, 1.0 / dir.y};
+  x.right = dir.x > 0.0;
+  x.up = dir.y > 0.0;
   // lo + extent·1 is hi and lo + extent·0 is lo, exactly.
-  const double tx =
-      dir.x != 0.0 ? (lo.x + width_ * static_cast<double>(right) - origin.x) * inv.x : inf;
-  const double ty =
-      dir.y != 0.0 ? (lo.y + height_ * static_cast<double>(up) - origin.y) * inv.y : inf;
-  const double t_wall = std::min(tx, ty);
+  x.tx = dir.x != 0.0 ? (lo.x + width_ * static_cast<double>(x.right) - origin.x) * x.inv.x : inf;
+  x.ty = dir.y != 0.0 ? (lo.y + height_ * static_cast<double>(x.up) - origin.y) * x.inv.y : inf;
+  x.t_wall = std::min(x.tx, x.ty);
+  x.t_stop = std::min(x.t_wall, max_distance);
+  return x;
+}
+
+std::optional<RayHit> Environment::cast_inside(Vec2 origin, Vec2 dir, double max_distance) const {
+  if (!unit(dir)) return std::nullopt;
+  const Exit x = exit_of(origin, dir, max_distance);
   // The grid's box is the extent, so the origin is inside it.
-  const double t_stop = std::min(t_wall, max_distance);
-  if (map_caster_) {
+  std::optional<double> map_t;
+  if (map_caster_) map_t = map_caster_->cast(origin, dir, x.inv, x.t_stop);
+  return after_map(origin, dir, x, max_distance, map_t);
+}
+
+std::optional<RayHit> Environment::after_map(Vec2 origin, Vec2 dir, const Exit& x,
+                                             double max_distance,
+                                             std::optional<double> map_t) const {
+  const Vec2 inv = x.inv;
+  if (map_t) {
     // The map's pixels first (a walk over the bitmap is faster than its outline in the edge
     // grid, bench/map_bench.cpp), then the polygons only up to the map's hit: a polygon hit at
     // the same distance wins (it may be a beacon). The margin keeps a polygon edge exactly at
     // that distance inside the walk's bound whatever the rounding of its test.
-    const std::optional<double> t = map_caster_->cast(origin, dir, inv, t_stop);
-    if (t) {
-      const double bound = *t + 1e-9 * (1.0 + *t);
-      const RayHit map_hit{*t, kMapObstacle, false};
-      if (grown_bounds_.size() == configured_obstacles() && dir.x != 0.0 && dir.y != 0.0 &&
-          std::none_of(grown_bounds_.begin(), grown_bounds_.end(),
-                       [&](const Aabb& b) { return may_touch(b, origin, inv, bound); })) {
-        return map_hit;
-      }
-      const std::optional<RayHit> hit = edges_.walk(origin, dir, inv, 0.0, bound);
-      if (hit && hit->distance <= *t) return hit;
+    const double t = *map_t;
+    const double bound = t + 1e-9 * (1.0 + t);
+    const RayHit map_hit{t, kMapObstacle, false};
+    if (grown_bounds_.size() == configured_obstacles() && dir.x != 0.0 && dir.y != 0.0 &&
+        std::none_of(grown_bounds_.begin(), grown_bounds_.end(),
+                     [&](const Aabb& b) { return may_touch(b, origin, inv, bound); })) {
       return map_hit;
     }
+    const std::optional<RayHit> hit = edges_.walk(origin, dir, inv, 0.0, bound);
+    if (hit && hit->distance <= t) return hit;
+    return map_hit;
   }
-  const std::optional<RayHit> hit = edges_.walk(origin, dir, inv, 0.0, t_stop);
+  const std::optional<RayHit> hit = edges_.walk(origin, dir, inv, 0.0, x.t_stop);
   if (hit) return hit;
-  if (t_wall > max_distance) return std::nullopt;
+  return wall_hit(x, max_distance);
+}
+
+std::optional<RayHit> Environment::wall_hit(const Exit& x, double max_distance) const {
+  if (x.t_wall > max_distance) return std::nullopt;
   // Walls are stored last: bottom, top, left, right.
   const std::size_t walls = obstacles_.size() - 4;
-  const std::size_t wall =
-      walls + (tx <= ty ? 2 + static_cast<std::size_t>(right) : static_cast<std::size_t>(up));
-  return RayHit{t_wall, static_cast<std::uint32_t>(wall), false};
+  const std::size_t wall = walls + (x.tx <= x.ty ? 2 + static_cast<std::size_t>(x.right)
+                                                 : static_cast<std::size_t>(x.up));
+  return RayHit{x.t_wall, static_cast<std::uint32_t>(wall), false};
 }
 
 bool Environment::collides(std::span<const Vec2> footprint) const {

@@ -9,6 +9,7 @@
 #include "core/geometry/polygon.h"
 #include "core/world/edge_grid.h"
 #include "core/world/obstacle_bitmap.h"
+#include "core/world/scan_fan.h"
 
 namespace scout {
 
@@ -56,9 +57,16 @@ class Environment {
                              double max_distance = std::numeric_limits<double>::infinity()) const;
 
   /// cast() of every ray of a fan from one origin (a lidar scan): hits[k] = cast(origin, dirs[k],
-  /// max_distance) bit for bit, the origin checked once. `hits` holds at least dirs.size().
+  /// max_distance) bit for bit. `hits` holds at least dirs.size(). In a polygon world the rays
+  /// share the work (docs/sensors.md#casting): the edges near the origin are read once, nearest
+  /// tiles first, and each is crossed only with the rays whose angles it spans (EdgeFan); a ray
+  /// along an axis, or whose nearest edge lies within 10⁻⁹ of another edge's hit or of its stop,
+  /// is cast alone. A map world's rays, a fan of fewer than 8 rays, and one whose reach covers
+  /// more than 8 index tiles per ray are N single casts.
   void cast_fan(Vec2 origin, std::span<const Vec2> dirs, double max_distance,
                 std::span<std::optional<RayHit>> hits) const;
+  /// How many rays of the calling thread's last cast_fan were cast alone (for the tests).
+  static std::size_t fan_alone_count();
 
   /// True when a convex footprint leaves the extent or its interior overlaps an obstacle's
   /// interior (docs/overview.md#robot-and-noise; touching is not a collision). Only obstacles whose
@@ -82,6 +90,8 @@ class Environment {
   /// a ray none of them meets before the map's hit skips the edge grid.
   std::vector<Aabb> grown_bounds_;
   EdgeGrid edges_;
+  /// The fan over the configured polygons, in a polygon world.
+  EdgeFan edge_fan_;
   // Bins over the extent, each listing (CSR) the configured obstacles whose bounding box
   // touches it.
   int bins_x_ = 1;
@@ -94,8 +104,25 @@ class Environment {
   void build_bins();
   /// Whether p lies in the closed extent (false for NaN).
   bool inside(Vec2 p) const;
+  /// Where a ray leaves the extent: t = (border − origin)/dir on each moving axis.
+  struct Exit {
+    Vec2 inv;       ///< (1/dir.x, 1/dir.y).
+    double tx;      ///< Through the left or right border (∞ when dir.x = 0).
+    double ty;      ///< Through the bottom or top border.
+    double t_wall;  ///< min(tx, ty).
+    double t_stop;  ///< min(t_wall, max_distance).
+    bool right;
+    bool up;
+  };
+  static bool unit(Vec2 dir);
+  Exit exit_of(Vec2 origin, Vec2 dir, double max_distance) const;
   /// cast() for an origin known to lie in the extent.
   std::optional<RayHit> cast_inside(Vec2 origin, Vec2 dir, double max_distance) const;
+  /// cast_inside's rest once the map's hit (nullopt in a polygon world) is known.
+  std::optional<RayHit> after_map(Vec2 origin, Vec2 dir, const Exit& x, double max_distance,
+                                  std::optional<double> map_t) const;
+  /// The wall hit, when the polygons have none: nullopt beyond max_distance.
+  std::optional<RayHit> wall_hit(const Exit& x, double max_distance) const;
 };
 
 /// The four wall polygons around [0, width] × [0, height], each kWallThickness thick.
