@@ -194,13 +194,13 @@ class SeenSegments {
 /// PixelCaster::cast (and so pixel_ray) returns, bit for bit. The map's boundary
 /// (pixel_outline) is cut into tiles of 8 × 8 pixels, each tile's pieces stored together; a fan
 /// reads the tiles near its origin nearest first, skips a tile that no ray still open reaches,
-/// and
-/// crosses each only with the rays whose angles it spans. A ray meets a boundary segment where
+/// and crosses each piece only with the rays whose angles it spans. A ray meets a piece where
 /// pixel_ray's walk would cross it: the walk steps through the pixels in the order of its
-/// crossing times (edge − origin)·inv_dir, so the pixel it is in when it crosses the segment's
+/// crossing times (edge − origin)·inv_dir, so the pixel it is in when it crosses the piece's
 /// edge line is found from those same times, counted, not from a geometric intersection, and a
 /// crossing at a pixel corner (equal times) is the walk's diagonal step. The first such crossing
-/// is the walk's hit.
+/// is the walk's hit. Measured slower than PixelCaster per ray (bench/results/cast.txt), so
+/// Environment::cast_fan does not use it.
 class PixelFan {
  public:
   /// `bitmap` must outlive it.
@@ -210,8 +210,7 @@ class PixelFan {
   /// stop[k]) when that has a value, else +∞. The rays must have no zero and no subnormal
   /// component and stop[k] ≤ reach; `origin` must lie in the bitmap's extent.
   void cast(Vec2 origin, const FanRays& rays, double reach, std::vector<double>& t) const;
-  /// How many tiles a fan of reach r reads at most (above a few per ray, single casts are
-  /// cheaper).
+  /// How many tiles a fan of reach r reads at most.
   double tiles_within(double r) const;
 
  private:
@@ -229,7 +228,7 @@ class PixelFan {
   double inv_resolution_;
   int tiles_x_ = 0;
   int tiles_y_ = 0;
-  /// Per tile of kTile × kTile pixels (row-major), its pieces: tile_start_[c] … [c + 1].
+  /// Per tile of 8 × 8 pixels (row-major), its pieces: tile_start_[c] … [c + 1].
   std::vector<std::uint32_t> tile_start_;
   std::vector<Side> sides_;
 };
