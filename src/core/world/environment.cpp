@@ -170,8 +170,37 @@ void Environment::cast_fan(Vec2 origin, std::span<const Vec2> dirs, double max_d
   }
   // No ray goes farther than width + height inside the extent. A map's pixels are cast ray by
   // ray (PixelCaster): PixelFan, the fan over the map's boundary, measured slower
-  // (bench/results/cast.txt).
+  // (bench/results/cast.txt); only the polygons' distance is shared.
   const double reach = std::min(max_distance, width_ + height_);
+  if (map_caster_ && reach >= 0.0) {
+    // What the scan shares in a map world: whether any configured polygon lies within reach
+    // (with a margin far above the rounding of any hit time). When none does, no ray can meet
+    // one before its stop, so each ray is the map's hit or the border's, as cast() finds.
+    const double margin = 1e-6 * (1.0 + reach + std::abs(origin.x) + std::abs(origin.y));
+    const bool polygons_near = std::any_of(
+        obstacles_.begin(),
+        obstacles_.begin() + static_cast<std::ptrdiff_t>(configured_obstacles()),
+        [&](const Polygon& p) {
+          const double dx = std::max({p.bounds.min.x - origin.x, 0.0, origin.x - p.bounds.max.x});
+          const double dy = std::max({p.bounds.min.y - origin.y, 0.0, origin.y - p.bounds.max.y});
+          return std::sqrt(dx * dx + dy * dy) <= reach + margin;
+        });
+    if (!polygons_near) {
+      for (std::size_t k = 0; k < n; ++k) {
+        const Vec2 d = dirs[k];
+        if (!unit(d)) {
+          hits[k] = std::nullopt;
+          continue;
+        }
+        const Exit x = exit_of(origin, d, max_distance);
+        const std::optional<double> t = map_caster_->cast(origin, d, x.inv, x.t_stop);
+        hits[k] =
+            t ? std::optional<RayHit>(RayHit{*t, kMapObstacle, false}) : wall_hit(x, max_distance);
+      }
+      s.alone = n;
+      return;
+    }
+  }
   if (map_caster_ || n < kMinFan || !(reach >= 0.0) ||
       edge_fan_.tiles_within(reach) > kTilesPerRay * static_cast<double>(n)) {
     for (std::size_t k = 0; k < n; ++k) hits[k] = cast_inside(origin, dirs[k], max_distance);
