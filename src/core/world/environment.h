@@ -61,8 +61,9 @@ class Environment {
   /// share the work (docs/sensors.md#casting): the edges near the origin are read once, nearest
   /// tiles first, and each is crossed only with the rays whose angles it spans (EdgeFan); a ray
   /// along an axis, or whose nearest edge lies within 10⁻⁹ of another edge's hit or of its stop,
-  /// is cast alone. A map world's rays, a fan of fewer than 8 rays, and one whose reach covers
-  /// more than 8 index tiles per ray are N single casts.
+  /// is cast alone. A map world's rays are single pixel walks, the configured polygons'
+  /// distance from the origin checked once for the fan; a fan of fewer than 8 rays, and one
+  /// whose reach covers more than 8 index tiles per ray, are N single casts.
   void cast_fan(Vec2 origin, std::span<const Vec2> dirs, double max_distance,
                 std::span<std::optional<RayHit>> hits) const;
   /// How many rays of the calling thread's last cast_fan were cast alone (for the tests).
