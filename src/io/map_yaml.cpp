@@ -220,7 +220,8 @@ GreyImage decode_pgm(const std::string& b, const std::string& file, long line) {
   }
   ++at;  // the single white space character before the pixels
   if (*w < 1 || *h < 1) fail("the PGM has no pixels");
-  if (*w * *h > kMaxMapPixels) {
+  // Each side at most the cap first (both are at least 1), so the product cannot overflow.
+  if (*w > kMaxMapPixels || *h > kMaxMapPixels || *w * *h > kMaxMapPixels) {
     fail("the image has " + std::to_string(*w) + " × " + std::to_string(*h) +
          " pixels; at most 2^24 (16,777,216) are allowed");
   }

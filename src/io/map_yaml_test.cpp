@@ -164,6 +164,11 @@ TEST_F(MapYamlTest, BadImagesAreRefusedNamingTheYamlAndKey) {
   // 4097 × 4097 > 2^24: refused from the header, before any pixel is read.
   write("map.pgm", "P5\n4097 4097\n255\n");
   EXPECT_NE(refusal(y).find("4097 × 4097 pixels; at most 2^24"), std::string::npos);
+  // Sides whose product overflows 64 bits (found by fuzzing): refused, not multiplied.
+  write("map.pgm", "P5\n9999999999 9999999999\n255\n");
+  EXPECT_NE(refusal(y).find("9999999999 × 9999999999 pixels; at most 2^24"), std::string::npos);
+  write("map.pgm", "P5\n1 9999999999\n255\n");
+  EXPECT_NE(refusal(y).find("1 × 9999999999 pixels; at most 2^24"), std::string::npos);
   png("big.png", 4097 * 4097 / 4096 + 1, 4096, 1, std::vector<unsigned char>(4097 * 4097 + 4096));
   EXPECT_NE(refusal(yaml("big.png")).find("pixels; at most 2^24"), std::string::npos);
   yaml("map.pgm");
