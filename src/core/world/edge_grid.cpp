@@ -238,27 +238,10 @@ std::optional<RayHit> EdgeGrid::walk(Vec2 origin, Vec2 dir, Vec2 inv_dir, double
     } else {
       for (std::uint32_t k = cell_start_[c], end = cell_start_[c + 1]; k < end; ++k) {
         const StoredEdge& edge = edges_[k];
-        // Solve origin + t·dir = a + u·e: t = (a − o)×e / dir×e, u = (a − o)×dir / dir×e. The
-        // numerators are normalised to a positive denominator, the bounds 0 ≤ u ≤ 1 and
-        // 0 ≤ t ≤ best tested on them without branching on the sign, and t divided out only
-        // for a candidate that can win.
-        const Vec2 ao = edge.a - origin;
-        const double denom = cross(dir, edge.e);
-        const double sign = std::copysign(1.0, denom);
-        const double ad = std::abs(denom);
-        const double un = cross(ao, dir) * sign;
-        const double tn = cross(ao, edge.e) * sign;
-        double t;
-        if ((un >= 0.0) & (un <= ad) & (tn >= 0.0) & (tn <= best * ad) & (ad > 0.0)) {
-          t = tn / ad;
-        } else if (denom == 0.0 && un == 0.0) {
-          // Collinear: the nearest point of the edge at or ahead of the origin.
-          const double ta = dot(ao, dir), tb = dot(ao + edge.e, dir);
-          if (std::max(ta, tb) < 0.0) continue;
-          t = std::max(0.0, std::min(ta, tb));
-        } else {
-          continue;
-        }
+        // Solve origin + t·dir = a + u·e (edge_hit), a candidate only when it can win.
+        const std::optional<double> hit = edge_hit(edge.a - origin, dir, edge.e, best);
+        if (!hit) continue;
+        const double t = *hit;
         if (t > best) continue;
         if (!found || t < best || (edge.beacon && !best_beacon)) {
           best = t;

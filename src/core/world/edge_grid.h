@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -22,6 +24,27 @@ struct Segment {
   Vec2 a;
   Vec2 b;
 };
+
+/// Where the ray o + t·dir meets the segment o + ao + u·e (u in [0, 1]), ao the segment's first
+/// end point less the origin, at t in [0, bound]: t = (ao × e) / (dir × e), with the bounds
+/// tested on numerators normalised to a positive denominator and t divided out only for a hit
+/// that can count. A collinear segment gives its nearest point at or ahead of the origin (bound
+/// not applied). nullopt otherwise. Every cast computes a hit time with this, so two casts of
+/// one ray give the same double.
+inline std::optional<double> edge_hit(Vec2 ao, Vec2 dir, Vec2 e, double bound) {
+  const double denom = cross(dir, e);
+  const double sign = std::copysign(1.0, denom);
+  const double ad = std::abs(denom);
+  const double un = cross(ao, dir) * sign;
+  const double tn = cross(ao, e) * sign;
+  if ((un >= 0.0) & (un <= ad) & (tn >= 0.0) & (tn <= bound * ad) & (ad > 0.0)) return tn / ad;
+  if (denom == 0.0 && un == 0.0) {
+    const double ta = dot(ao, dir), tb = dot(ao + e, dir);
+    if (std::max(ta, tb) < 0.0) return std::nullopt;
+    return std::max(0.0, std::min(ta, tb));
+  }
+  return std::nullopt;
+}
 
 /// A uniform grid over all obstacle edges for exact ray casts. Each cell stores copies of the
 /// edges that touch it (contiguously, so one cell is one cache-friendly scan) and, for each of

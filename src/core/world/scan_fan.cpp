@@ -309,23 +309,11 @@ void EdgeFan::cast(Vec2 o, const FanRays& rays, std::span<const double> limit, d
       const Vec2 ao = edge.a - o;
       rays.towards(ao, ao + edge.e, [&](std::uint32_t k) {
         const Vec2 dir = rays.dir[k];
-        // EdgeGrid::walk's intersection, term for term.
-        const double denom = cross(dir, edge.e);
-        const double sign = std::copysign(1.0, denom);
-        const double ad = std::abs(denom);
-        const double un = cross(ao, dir) * sign;
-        const double tn = cross(ao, edge.e) * sign;
-        double t;
-        if ((un >= 0.0) & (un <= ad) & (tn >= 0.0) & (ad > 0.0)) {
-          if (!(tn <= second[k] * ad)) return;  // cannot come first or second
-          t = tn / ad;
-        } else if (denom == 0.0 && un == 0.0) {
-          const double ta = dot(ao, dir), tb = dot(ao + edge.e, dir);
-          if (std::max(ta, tb) < 0.0) return;
-          t = std::max(0.0, std::min(ta, tb));
-        } else {
-          return;
-        }
+        // The single cast's own hit time (edge_hit); nothing at or beyond the second nearest
+        // can come first or second.
+        const std::optional<double> hit = edge_hit(ao, dir, edge.e, second[k]);
+        if (!hit) return;
+        const double t = *hit;
         // Nothing at or beyond the second nearest (never beyond the limit) changes either.
         if (!(t < second[k])) return;
         if (t < best[k].distance) {
