@@ -18,8 +18,9 @@ namespace {
 TEST(FrontierSuite, FrontierLeadsEveryThesisStrategyInEverySeedWorld) {
   testing::TempDir dir;
   const std::string db_path = dir.file("frontier.db");
-  const testing::Outcome r = testing::run_scout(
-      {"batch", testing::source_path("configs/frontier-suite.xml"), "--db", db_path, "--jobs", "2"});
+  const testing::Outcome r =
+      testing::run_scout({"batch", testing::source_path("configs/frontier-suite.xml"), "--db",
+                          db_path, "--jobs", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   // coverage[environment][strategy]: the tests' final coverage, read straight from the database.
@@ -27,9 +28,9 @@ TEST(FrontierSuite, FrontierLeadsEveryThesisStrategyInEverySeedWorld) {
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open_v2(db_path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
   sqlite3_stmt* s = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT environment, strategy, coverage FROM runs", -1, &s,
-                               nullptr),
-            SQLITE_OK);
+  ASSERT_EQ(
+      sqlite3_prepare_v2(db, "SELECT environment, strategy, coverage FROM runs", -1, &s, nullptr),
+      SQLITE_OK);
   while (sqlite3_step(s) == SQLITE_ROW) {
     const std::string env = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
     const std::string strategy = reinterpret_cast<const char*>(sqlite3_column_text(s, 1));

@@ -174,7 +174,8 @@ constexpr int kParseOptions = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NO
 
 /// What to do instead, when a document of another kind is given where `expected` is wanted.
 std::string document_hint(std::string_view expected, std::string_view found) {
-  if (expected == "root" && found == "suite") return ": a suite runs with scout batch SUITE --db FILE";
+  if (expected == "root" && found == "suite")
+    return ": a suite runs with scout batch SUITE --db FILE";
   if (expected == "root" && found == "environment")
     return ": an environment file is named by a config's <environment file=\"…\"/>";
   return "";

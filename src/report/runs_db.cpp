@@ -109,8 +109,7 @@ stats::Runs read_runs(const std::string& path, const RunSchema& schema) {
   for (const RunField& f : own) {
     if (f.summary != Summary::outcome) continue;
     for (const RunRecord& r : records) {
-      const bool unknown =
-          std::find(r.unknown.begin(), r.unknown.end(), f.name) != r.unknown.end();
+      const bool unknown = std::find(r.unknown.begin(), r.unknown.end(), f.name) != r.unknown.end();
       if (unknown || category_of(f, f.get(r))) continue;
       throw io::InputError(path, 0,
                            "runs row (" + r.environment + ", " + r.strategy + ", test " +

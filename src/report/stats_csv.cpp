@@ -325,8 +325,7 @@ std::vector<stats::PairStats> parse_stats_csv(const std::string& text, const std
             v.fracs.push_back(fraction(2 * c + 1));
           }
           if (v.count > s.n) {
-            throw io::InputError(path, n,
-                                 "the " + field_of->key + " counts add up to more than n");
+            throw io::InputError(path, n, "the " + field_of->key + " counts add up to more than n");
           }
           break;
         }

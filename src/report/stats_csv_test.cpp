@@ -59,8 +59,7 @@ TEST(StatsCsv, TheHeaderOfTheThesisTables) {
 TEST(StatsCsv, TheExitOutcomeColumns) {
   const std::string all = stats_header();
   const std::string older = all.substr(0, all.find(",exit_complete_n"));
-  const std::string row =
-      "e,,x,4,0.5,0,0.5,0,30,0.25,0.5,0,,,,0,,,,0,,,,0,0.1,0,0.1,0,0.5,0,,0,,0";
+  const std::string row = "e,,x,4,0.5,0,0.5,0,30,0.25,0.5,0,,,,0,,,,0,,,,0,0.1,0,0.1,0,0.5,0,,0,,0";
   const std::vector<stats::PairStats> old = parse_stats_csv(older + "\n" + row + "\n", "old.csv");
   ASSERT_EQ(old.size(), 1u);
   EXPECT_EQ(old[0].field("exit"), nullptr);

@@ -206,8 +206,8 @@ std::string schema_markdown(const RunSchema& schema) {
         std::string columns;
         for (const std::string& c : outcome_categories(f)) {
           const std::string stem = f.key + "_" + c;
-          columns += std::string(columns.empty() ? "" : ", ") + "`" + stem + "_n`, `" + stem +
-                     "_frac`";
+          columns +=
+              std::string(columns.empty() ? "" : ", ") + "`" + stem + "_n`, `" + stem + "_frac`";
         }
         summary = "tests per outcome (" + columns + ")";
         break;
@@ -330,7 +330,8 @@ ResultsDb::ResultsDb(std::string path, Mode mode, const RunSchema& schema)
                         "SELECT name FROM sqlite_master WHERE name NOT LIKE 'sqlite_%' ORDER BY "
                         "name LIMIT 4");
         std::string names;
-        for (int n = 0; other.step(); ++n) names += n == 3 ? ", …" : (n ? ", " : "") + other.text(0);
+        for (int n = 0; other.step(); ++n)
+          names += n == 3 ? ", …" : (n ? ", " : "") + other.text(0);
         if (!names.empty() || stamped != 0) {
           throw DbError(path_, "not a Scout results database: it has no table 'runs' but " +
                                    (names.empty() ? "user_version " + std::to_string(stamped)

@@ -167,8 +167,8 @@ bool read_line(std::istream& in, std::vector<char>& buffer, std::string& out, bo
 TraceLimits TraceLimits::of(const ScenarioSpec& spec) {
   TraceLimits l;
   // As the simulation counts its steps (docs/overview.md#the-step-loop).
-  l.steps = static_cast<std::uint64_t>(std::clamp(std::round(spec.runtime * spec.step_rate), 1.0,
-                                                  0x1p53));
+  l.steps = static_cast<std::uint64_t>(
+      std::clamp(std::round(spec.runtime * spec.step_rate), 1.0, 0x1p53));
   l.beams = spec.lidar_beams ? static_cast<std::size_t>(*spec.lidar_beams) : 1;
   return l;
 }

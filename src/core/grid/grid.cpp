@@ -359,11 +359,13 @@ void GridModel::raise_box(std::uint32_t id, const double* masses, bool logged) {
           blk.owner[local] = id;
         }
         double low = blk.p[static_cast<std::size_t>(row)];
-        for (int c = 1; c < kTile; ++c) low = std::min(low, blk.p[static_cast<std::size_t>(row + c)]);
+        for (int c = 1; c < kTile; ++c)
+          low = std::min(low, blk.p[static_cast<std::size_t>(row + c)]);
         blk.row_floor[static_cast<std::size_t>(r)] = low;
       }
       double low = blk.row_floor[0];
-      for (int r = 1; r < kTile; ++r) low = std::min(low, blk.row_floor[static_cast<std::size_t>(r)]);
+      for (int r = 1; r < kTile; ++r)
+        low = std::min(low, blk.row_floor[static_cast<std::size_t>(r)]);
       blk.floor = low;
       info.nonzero += fresh_here;
       fresh += fresh_here;

@@ -108,7 +108,7 @@ struct RunField {
   std::string censored_at;  ///< Summary::survival: the field holding when a NULL was censored.
   std::vector<std::string> categories;  ///< Summary::outcome: the field's values, in order.
   std::string null_category;            ///< Summary::outcome: what NULL counts as.
-  std::string doc;          ///< One line for docs/evaluation.md.
+  std::string doc;                      ///< One line for docs/evaluation.md.
   std::function<FieldValue(const RunRecord&)> get;
   std::function<void(RunRecord&, const FieldValue&)> set;  ///< Ignores NULL.
 };

@@ -286,10 +286,10 @@ class FrontierStrategy final : public Strategy {
   }
 
   FrontierParams params_;
-  double replan_;          ///< seconds
+  double replan_;             ///< seconds
   double look_ahead_widths_;  ///< robot widths
   double look_ahead_ = 0.0;   ///< units (the widths times the robot's width)
-  double turn_tolerance_;  ///< radians
+  double turn_tolerance_;     ///< radians
   FrontierExplorer explorer_;
   bool configured_ = false;
   bool planned_ = false;

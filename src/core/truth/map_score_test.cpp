@@ -68,8 +68,8 @@ TEST(TrulyOccupied, EqualsTheBruteForceOnConcavePolygonsAndAlignedLattices) {
     }
     const Environment env(20, 20, obstacles);
     for (const double cell : {0.25, 0.1, 0.37, 1.0}) {
-      const Vec2 origin = snapped ? Vec2{-0.5, -0.25}
-                                  : Vec2{rng.uniform(-1.0, 0.0), rng.uniform(-1.0, 0.0)};
+      const Vec2 origin =
+          snapped ? Vec2{-0.5, -0.25} : Vec2{rng.uniform(-1.0, 0.0), rng.uniform(-1.0, 0.0)};
       const int columns = static_cast<int>(std::ceil(21.0 / cell));
       const int rows = static_cast<int>(std::ceil(21.0 / cell)) - 3;
       const std::vector<char> got = truly_occupied(env, origin, cell, columns, rows);
