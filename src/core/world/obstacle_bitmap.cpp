@@ -191,6 +191,12 @@ PixelCaster::PixelCaster(const ObstacleBitmap& bitmap)
       2.0 * u *
       (40.0 * (largest + 1.0) * inv_resolution_ +
        2.0 * (static_cast<double>(columns_) + 4.0) * (static_cast<double>(rows_) + 4.0) + 16.0);
+  // The fixed-point loop truncates its start and its slope once each, below a unit, and sums
+  // the slope at most (columns or rows) + 8 times: each sum drifts below a unit more.
+  const double units =
+      std::ceil(std::ldexp(near_edge_, 32)) + static_cast<double>(std::max(columns_, rows_)) + 12.0;
+  fixed_ok_ = units < std::ldexp(1.0, 30);
+  near_fixed_ = fixed_ok_ ? static_cast<std::uint32_t>(units) : 0;
 }
 
 std::optional<double> PixelCaster::cast(Vec2 o, Vec2 d, Vec2 inv, double t_stop) const {
@@ -204,7 +210,8 @@ std::optional<double> PixelCaster::cast(Vec2 o, Vec2 d, Vec2 inv, double t_stop)
   // Column by column along the major axis u (row by row when the ray is steeper than 45°), the
   // other axis v: with |dv/du| ≤ 1 the ray is in one or two pixels of each column, the rows it
   // is in when it enters and leaves. v is summed in pixels (plus 2, so truncation is floor down
-  // to row −1, the frame). Where it leaves a column more than near_edge_ from a row edge, the
+  // to row −1, the frame). Where it leaves a column farther from a row edge than the sum can
+  // drift (near_fixed_ units: near_edge_ and the fixed point's truncations), the
   // pixel walk leaves it in the same row (its exact times order the crossings as the line
   // does), so both pixels are its pixels, and whole columns pass with no comparison of times.
   // At the first column with an obstacle or the frame in it, near a pixel corner, or near
@@ -239,11 +246,19 @@ std::optional<double> PixelCaster::cast(Vec2 o, Vec2 d, Vec2 inv, double t_stop)
   // row edge) the pixel walk decides from the start.
   const int first_dv = static_cast<int>(v) - 2 - v0;
   if (first_dv != 0 && first_dv != sv) columns_left = 0;
+  if (!fixed_ok_) columns_left = 0;
+  // v in fixed point (v ≥ 1 while the loop runs: below, row −1 is the frame): the summed
+  // position's integer part is the row (shifted by 2), its fraction within near_fixed_ units of
+  // 0 or 1 is near a row edge.
+  constexpr double kUnit = 4294967296.0;  // 2³²
+  std::int64_t v_fixed = static_cast<std::int64_t>(v * kUnit);
+  const auto slope_fixed = static_cast<std::int64_t>(slope * kUnit);
+  const std::uint32_t near_band = 2 * near_fixed_;
   for (; columns_left > 0; --columns_left) {
-    const int out_shifted = static_cast<int>(v);
-    const double frac = v - static_cast<double>(out_shifted);
+    const int out_shifted = static_cast<int>(v_fixed >> 32);
     const std::uint8_t* out = cell + (out_shifted - 2 - row) * per_v;
-    const bool near = std::abs(frac - 0.5) > 0.5 - near_edge_;
+    const bool near =
+        static_cast<std::uint32_t>(static_cast<std::uint32_t>(v_fixed) + near_fixed_) < near_band;
     if ((*cell | *out) != 0 || near) {
       if (near) break;
       // The obstacle or the frame is in this column, which the ray enters at its first pixel
@@ -257,7 +272,7 @@ std::optional<double> PixelCaster::cast(Vec2 o, Vec2 d, Vec2 inv, double t_stop)
     row = out_shifted - 2;
     cell = out + step_u;
     k += su;
-    v += slope;
+    v_fixed += slope_fixed;
   }
   const int i = x_major ? k : row, b = x_major ? row : k;
   return walk(o, d, inv, t_stop, i, b, entry_time(o, inv, x_major, k, su, u0));

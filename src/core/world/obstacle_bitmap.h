@@ -58,10 +58,11 @@ std::optional<double> pixel_ray(const ObstacleBitmap& bitmap, Vec2 origin, Vec2 
                                 double t_stop);
 
 /// pixel_ray, column by column: a ray at most 45° from the x axis (else row by row) is in one
-/// or two pixels of each column it crosses, found from its y summed column by column, so open
-/// space costs two lookups per column and no comparison of crossing times; where the ray leaves
-/// a column close to a pixel corner (closer than the sum can drift, bounded from the map's size
-/// and coordinates), and in the column of the hit, it walks pixel by pixel as pixel_ray does. It
+/// or two pixels of each column it crosses, found from its y summed column by column (in fixed
+/// point, 2⁻³² pixel a unit), so open space costs two lookups per column and no comparison of
+/// crossing times; where the ray leaves a column close to a pixel corner (closer than the sum
+/// can drift, bounded from the map's size and coordinates), and in the column of the hit, it
+/// walks pixel by pixel as pixel_ray does. It
 /// returns the number pixel_ray returns. `bitmap` must outlive it.
 class PixelCaster {
  public:
@@ -80,8 +81,14 @@ class PixelCaster {
   int rows_;
   std::ptrdiff_t stride_;  ///< columns + 2.
   double inv_resolution_;  ///< 1/r, as pixel_ray computes it.
-  /// How close to a pixel edge, in pixels, a summed position must not come.
+  /// How close to a pixel edge, in pixels, the line's position at a column's exit may be
+  /// without the walk deciding there: the summed position's drift bound.
   double near_edge_;
+  /// The loop's position is fixed point, 2⁻³² pixel a unit: near_edge_ in units plus the fixed
+  /// point's own truncations; `fixed_ok_` false when that is not below half a pixel (the walk
+  /// then decides every column).
+  std::uint32_t near_fixed_ = 0;
+  bool fixed_ok_ = false;
   /// The pixels in a frame of kOutside one pixel wide, row-major from the bottom row.
   std::vector<std::uint8_t> cells_;
 
