@@ -292,10 +292,14 @@ void BM_ScanCast(benchmark::State& state) {
   }
   constexpr int kBeams = 180;
   const double max_range = 3.5;
+  // The directions as the lidar computes them (Lidar::directions).
+  LidarParams params;
+  params.beams = kBeams;
+  params.fov = 2 * kPi;
+  params.max_range = max_range;
+  const Lidar lidar(params);
   const auto scan = [&](double heading, Vec2* dirs) {
-    for (int b = 0; b < kBeams; ++b) {
-      dirs[b] = direction(wrap_two_pi(heading - kPi + b * (2 * kPi / kBeams)));
-    }
+    lidar.directions(heading, std::span<Vec2>(dirs, kBeams));
   };
   std::vector<Vec2> dirs(kBeams);
   // For F = 2: the scans of 16 headings, computed once.

@@ -265,6 +265,9 @@ TEST(Trace, LidarScansMatchTheSpecAndTheGeometry) {
 
 // A golden hash of a lidar run on a map world (configs/maps/office-lidar.xml, 20 s, test 0):
 // pins the scan schedule, the fan's ranges, their noise and the mapping of every range.
+// Changed on 2026-12-22 on purpose: the beams' directions became each bearing's unit vector
+// turned by the heading's (Lidar::directions), which moved the ranges by at most 7·10⁻¹⁴ and
+// left every pose of the 20 s the same.
 TEST(Trace, GoldenHashOfALidarConfig) {
   const io::Config config = io::load_config(testing::source_path("configs/maps/office-lidar.xml"));
   auto spec = std::make_shared<ScenarioSpec>(config.scenario);
@@ -276,7 +279,7 @@ TEST(Trace, GoldenHashOfALidarConfig) {
     const std::string line = without_coverage(io::trace_line(sim.step()) + "\n");
     hash = fnv1a64(line.substr(0, line.size() - 1), hash);
   }
-  EXPECT_EQ(hash, 0xc41b6bc58a0e8c86ULL) << "0x" << std::hex << hash;
+  EXPECT_EQ(hash, 0x2bbc2d9344cf739dULL) << "0x" << std::hex << hash;
 }
 
 }  // namespace

@@ -30,7 +30,8 @@ Behaviour::Behaviour(const RobotParams& robot, const Pose& start, const GridPara
 
 void Behaviour::update(std::uint64_t step, const Command& command, const Motion& motion,
                        const LidarReading& lidar, double beam_phase, const Pose& truth) {
-  const Beam beam{truth.position, lidar.angle, beam_phase, lidar.range, lidar.beacon};
+  const Beam beam{truth.position, lidar.angle, beam_phase,     lidar.range,
+                  lidar.beacon,   lidar.reach, lidar.direction};
   update(step, command, motion, std::span<const Beam>(&beam, 1), truth);
 }
 

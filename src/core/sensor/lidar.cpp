@@ -28,9 +28,20 @@ Lidar::Lidar(const LidarParams& params) : params_(params) {
   geometry_.angle_min = -0.5 * params.fov;
   geometry_.angle_increment = params.fov / static_cast<double>(params.beams);
   bearings_.resize(static_cast<std::size_t>(params.beams));
-  for (int k = 0; k < params.beams; ++k) {
-    bearings_[static_cast<std::size_t>(k)] =
+  bearing_directions_.resize(bearings_.size());
+  for (std::size_t k = 0; k < bearings_.size(); ++k) {
+    bearings_[k] =
         wrap_two_pi(geometry_.angle_min + static_cast<double>(k) * geometry_.angle_increment);
+    bearing_directions_[k] = direction(bearings_[k]);
+  }
+}
+
+void Lidar::directions(double heading, std::span<Vec2> out) const {
+  SCOUT_CHECK(out.size() == bearing_directions_.size());
+  const Vec2 h = direction(heading);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const Vec2 u = bearing_directions_[k];
+    out[k] = {u.x * h.x - u.y * h.y, u.y * h.x + u.x * h.y};
   }
 }
 
@@ -50,12 +61,13 @@ void Lidar::sense(const Environment& env, const Pose& truth, double dt, SensorSt
   const std::size_t n = bearings_.size();
   const std::size_t first = out.size();
   out.resize(first + n);
+  directions(truth.heading, s.directions);
   for (std::size_t k = 0; k < n; ++k) {
     Beam& b = out[first + k];
     b.origin = truth.position;
     b.bearing = bearings_[k];
     b.angle = wrap_two_pi(truth.heading + bearings_[k]);
-    s.directions[k] = direction(b.angle);
+    b.direction = s.directions[k];
   }
   env.cast_fan(truth.position, s.directions, params_.max_range, s.hits);
   const double sigma = std::sqrt(params_.range_noise);

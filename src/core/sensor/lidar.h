@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "core/geometry/vec2.h"
@@ -51,11 +52,16 @@ class Lidar final : public Sensor {
   ScanGeometry geometry() const { return geometry_; }
   /// Beam k's angle relative to the heading, radians in [0, 2π) (Beam::bearing).
   double bearing(int k) const { return bearings_[static_cast<std::size_t>(k)]; }
+  /// The beams' directions at `heading`: each bearing's unit vector turned by the heading's, so
+  /// one sine and cosine a scan instead of one a beam; within a few units in the last place of
+  /// direction(wrap_two_pi(heading + bearing(k))). `out` holds one per beam.
+  void directions(double heading, std::span<Vec2> out) const;
 
  private:
   LidarParams params_;
   ScanGeometry geometry_;
   std::vector<double> bearings_;
+  std::vector<Vec2> bearing_directions_;  ///< direction(bearings_[k]).
 };
 
 /// Whether a lidar owes scan number `scans` (0-based) on step number `steps` (1-based) of `dt`

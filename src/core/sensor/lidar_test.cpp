@@ -46,6 +46,29 @@ TEST(Lidar, AnglesAreLaserScansWithoutADuplicateAt360) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(radians_to_degrees(fan.bearing(k)), fan_want[k], 1e-12);
 }
 
+TEST(Lidar, DirectionsAreTheAnglesUnitVectorsWithinAFewUnitsInTheLastPlace) {
+  // Against cos and sin of the beam's angle, in long double from the angle's own double. They
+  // differ by rounding only: the angle's sum and wrap (half a unit in the last place of 2π,
+  // 4.4·10⁻¹⁶, each), the bearing's sine and cosine, the turn's products and sums; 2·10⁻¹⁵ in
+  // all, about 18 units of 2⁻⁵³. The next beam's direction is 0.035 away.
+  const Lidar lidar(params(180, 360));
+  std::vector<Vec2> dirs(180);
+  Rng rng(11, Stream::motion);
+  double worst = 0.0;
+  for (int h = 0; h < 500; ++h) {
+    const double heading = h < 4 ? h * (kPi / 2) : rng.uniform(0, 2 * kPi);
+    lidar.directions(heading, dirs);
+    for (int k = 0; k < 180; ++k) {
+      const long double a = wrap_two_pi(heading + lidar.bearing(k));
+      const Vec2 d = dirs[static_cast<std::size_t>(k)];
+      worst = std::max({worst, static_cast<double>(std::abs(d.x - std::cos(a))),
+                        static_cast<double>(std::abs(d.y - std::sin(a)))});
+    }
+  }
+  EXPECT_LE(worst, 2e-15);
+  EXPECT_GT(worst, 0.0);  // not the same numbers as direction(angle): turned, not recomputed
+}
+
 /// The steps (1-based) on which a lidar of `rate` scans in the first `steps` steps of `hz`.
 std::vector<int> scan_steps(double rate, double hz, int steps) {
   const Environment env(10, 10, {});
@@ -147,7 +170,11 @@ void expect_exact_scans(const Environment& env, const std::vector<Edge>& edges,
       const Beam& b = out[static_cast<std::size_t>(k)];
       EXPECT_TRUE(same_bits(b.bearing, lidar.bearing(k)));
       EXPECT_TRUE(same_bits(b.angle, wrap_two_pi(pose.heading + lidar.bearing(k))));
-      const Vec2 d = direction(b.angle);
+      // The brute force casts along the direction the lidar cast along, which is its angle's
+      // within rounding (the direction test below).
+      const Vec2 d = b.direction;
+      EXPECT_NEAR(d.x, std::cos(b.angle), 2e-15);
+      EXPECT_NEAR(d.y, std::sin(b.angle), 2e-15);
       const auto want = brute_cast(edges, beacon, pose.position, d, max_range);
       ASSERT_EQ(b.range.has_value(), want.has_value()) << scan << " beam " << k;
       if (!want) continue;

@@ -9,7 +9,8 @@ LidarReading measure(const Environment& env, const DetectorParams& params, Vec2 
                      double absolute_angle, Rng& sensor) {
   LidarReading r;
   r.angle = absolute_angle;
-  const auto hit = env.cast(origin, direction(absolute_angle), params.max_range);
+  r.direction = direction(absolute_angle);
+  const auto hit = env.cast(origin, r.direction, params.max_range);
   if (!hit) {
     r.reach = params.max_range;
     return r;
@@ -40,11 +41,11 @@ void RotatingBeam::sense(const Environment& env, const Pose& truth, double dt, S
   phase = wrap_two_pi(phase + params_.lidar_rate * dt);
   const LidarReading r =
       measure(env, params_, truth.position, wrap_two_pi(truth.heading + phase), random);
-  out.push_back({truth.position, r.angle, phase, r.range, r.beacon, r.reach});
+  out.push_back({truth.position, r.angle, phase, r.range, r.beacon, r.reach, r.direction});
 }
 
 LidarReading reading_of(const Beam& beam) {
-  return {beam.angle, beam.range, beam.beacon, beam.reach};
+  return {beam.angle, beam.range, beam.beacon, beam.reach, beam.direction};
 }
 
 }  // namespace scout

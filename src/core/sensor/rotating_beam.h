@@ -28,6 +28,7 @@ struct LidarReading {
   bool beacon = false;          ///< The nearest hit belongs to a beacon.
   /// The exact distance to the hit, or max_range when nothing was in range (Beam::reach).
   double reach = 0.0;
+  Vec2 direction;  ///< The direction cast along: direction(angle).
 };
 
 /// Measures along `absolute_angle` from `origin`. Walls guarantee a hit for an origin inside the

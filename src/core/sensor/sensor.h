@@ -21,6 +21,9 @@ struct Beam {
   /// How far the beam truly went: the exact distance to its hit, or its maximum range when it
   /// hit nothing (the segment the ground truth observes, docs/truth.md).
   double reach = 0.0;
+  /// The unit vector the beam was cast along, as its sensor computed it: (cos, sin) of `angle`
+  /// within a few units in the last place (docs/sensors.md); the truth observes along it.
+  Vec2 direction;
 };
 
 /// The mutable part of a sensor in one run (e.g. the single beam's phase φ), kept in the run's

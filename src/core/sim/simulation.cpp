@@ -153,7 +153,7 @@ const StepRecord& Simulation::step(std::optional<Command> command) {
   r.pose = pose_;
   for (const Beam& b : beams_) {
     // An unlimited beam always hits (the walls): its reach is finite.
-    if (std::isfinite(b.reach)) truth_.observe(b.origin, b.origin + b.reach * direction(b.angle));
+    if (std::isfinite(b.reach)) truth_.observe(b.origin, b.origin + b.reach * b.direction);
   }
   r.coverage = truth_.coverage();
 
