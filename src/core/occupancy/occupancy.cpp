@@ -160,9 +160,15 @@ void OccupancyGrid::beam(Vec2 origin, Vec2 end, bool hit) {
                        lo_y > anchor_.y + lattice_rows_ * cell_;
   if (outside) return;
   cover(ia, ja, ib, jb);
+  const Lattice whole{anchor_, cell_, lattice_columns_, lattice_rows_};
   int hit_i = -1, hit_j = -1;
   if (hit) {
     cell_of(end, hit_i, hit_j);
+    // An end exactly on a cell edge that the beam reaches going down that axis: the hit is the
+    // cell below the edge, the one the beam enters at its end (where what it hit lies), as for
+    // end + ε·dir; going up, the half-open cell is already that one.
+    if (end.x < origin.x && whole.edge_x(hit_i) == end.x) --hit_i;
+    if (end.y < origin.y && whole.edge_y(hit_j) == end.y) --hit_j;
     if (stored(hit_i, hit_j)) {
       update(at(hit_i, hit_j), log_odds::kHit);
     } else {
@@ -170,7 +176,6 @@ void OccupancyGrid::beam(Vec2 origin, Vec2 end, bool hit) {
     }
   }
   // Every cell the segment meets lies in its box grown by one cell, which is stored now.
-  const Lattice whole{anchor_, cell_, lattice_columns_, lattice_rows_};
   const std::size_t stride = static_cast<std::size_t>(columns_);
   for_each_interior_run(
       whole, origin, end,

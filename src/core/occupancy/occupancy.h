@@ -39,8 +39,9 @@ struct OccupancyParams {
 /// A log-odds occupancy grid (docs/sensors.md): square cells of side `cell` on a lattice anchored
 /// at limit_min, cell (i, j) the open square (edge_x(i), edge_x(i + 1)) × (edge_y(j), edge_y(j +
 /// 1)). A beam from o to e gives every cell whose interior the closed segment [o, e] meets a miss,
-/// except the cell containing e (half-open: [edge, edge + cell)), which gets a hit; each cell is
-/// updated at most once per beam. An update adds its log-odds and clamps to [kMin, kMax];
+/// except the cell it enters at e, which gets a hit: the one containing e + ε·(e − o) for a
+/// small ε > 0 (on an axis the beam does not move along, the half-open [edge, edge + cell));
+/// each cell is updated at most once per beam. An update adds its log-odds and clamps to [kMin, kMax];
 /// a cell never updated is unknown. Storage is a rectangle of cells that grows (doubling) to hold
 /// every beam's cells, clipped to the limit; parts of beams beyond the limit are ignored.
 class OccupancyGrid {

@@ -87,6 +87,35 @@ TEST(Occupancy, ABeamMissesItsCellsAndHitsItsEndOnlyAndTheRestStaysUnknown) {
   EXPECT_EQ(g.known_cells(), 6u);
 }
 
+TEST(Occupancy, AHitOnACellEdgeGoesToTheCellTheBeamEnters) {
+  // An obstacle face on the lattice line x = 2 (cells of 0.5): a beam from the right ends on it
+  // going −x; the hit is cell [1.5, 2) beyond the face, and [2, 2.5), which the beam crossed,
+  // is a miss (the half-open cell of the end would have put the hit on the free side).
+  OccupancyParams p = unit_params(0.5, 10);
+  OccupancyGrid g(p);
+  g.insert_hit({3.25, 1.25}, {2.0, 1.25});
+  EXPECT_EQ(g.log_odds(3, 2), log_odds::kHit);
+  EXPECT_EQ(g.log_odds(4, 2), log_odds::kMiss);
+  EXPECT_EQ(g.log_odds(5, 2), log_odds::kMiss);
+  EXPECT_EQ(g.log_odds(6, 2), log_odds::kMiss);
+  EXPECT_EQ(g.known_cells(), 4u);
+  // Going +x onto the face x = 2 from the left: the cell beyond is [2, 2.5), the half-open one.
+  OccupancyGrid up(p);
+  up.insert_hit({0.75, 1.25}, {2.0, 1.25});
+  EXPECT_EQ(up.log_odds(4, 2), log_odds::kHit);
+  for (int i = 1; i <= 3; ++i) EXPECT_EQ(up.log_odds(i, 2), log_odds::kMiss) << i;
+  EXPECT_EQ(up.known_cells(), 4u);
+  // Going down both axes onto the lattice point (2, 1): the cell below and left of it.
+  OccupancyGrid corner(p);
+  corner.insert_hit({3.0, 2.0}, {2.0, 1.0});
+  EXPECT_EQ(corner.log_odds(3, 1), log_odds::kHit);
+  EXPECT_EQ(corner.log_odds(4, 2), log_odds::kMiss);
+  EXPECT_EQ(corner.log_odds(5, 3), log_odds::kMiss);
+  EXPECT_FALSE(corner.known(4, 3));  // the segment meets only the corners of these squares
+  EXPECT_FALSE(corner.known(5, 2));
+  EXPECT_EQ(corner.known_cells(), 3u);
+}
+
 TEST(Occupancy, AFreeRangeClearsWithoutAHit) {
   OccupancyParams p = unit_params();
   p.free_range = 3.0;
@@ -191,8 +220,10 @@ TEST(Occupancy, EachBeamsCellsEqualABruteForceSegmentSquareTest) {
     }
     OccupancyGrid g(unit_params(cell, 10));
     g.insert_hit(a, b);
-    const int hit_i = static_cast<int>(std::floor(b.x / cell)),
-              hit_j = static_cast<int>(std::floor(b.y / cell));
+    // The cell the beam enters at its end: on an edge reached going down an axis, the one below.
+    const double ex = b.x / cell, ey = b.y / cell;  // exact: dyadic over a power of two
+    const int hit_i = static_cast<int>(std::floor(ex)) - (ex == std::floor(ex) && a.x > b.x),
+              hit_j = static_cast<int>(std::floor(ey)) - (ey == std::floor(ey) && a.y > b.y);
     std::size_t want_known = 0;
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i < n; ++i) {
