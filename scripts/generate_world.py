@@ -17,9 +17,11 @@ any strategy was run in a generated world, and are never adjusted after seeing a
 - extent: a square of side 50 to 70 units, the seed worlds' range (seed-one and seed-two 50,
   seed-three 70);
 - rooms: walls 1 unit thick (as seed-two's), doorways 4 to 5 units clear (seed-two's are 4 to
-  5), rooms 8 to 20 units a side between wall centres (seed-two's rooms are about 15), a
-  doorway at least 1 unit from the wall's ends; one of the two top-level splits in two (on
-  average) is a corridor 4 to 6 units clear with a doorway every 15 units of its walls;
+  5), rooms at least 8 units a side between wall centres and split further, half the time
+  when no side is over 20 and always otherwise, when a wall fits clear of the doorways of the
+  walls it meets (seed-two's rooms are about 15; committed rooms have sides of 8 to 28.5), a
+  doorway at least 1 unit from the wall's ends; a split of the top two levels is, with
+  probability 1/2, a corridor 4 to 6 units clear with a doorway every 15 units of its walls;
 - clutter: one obstacle per 100 square units (25 in a 50 x 50 box), each a convex polygon of 4
   to 8 vertices inside a circle of radius 1 to 3.5 units (seed-one's obstacles are 1 x 10 to
   10 x 10), stretched by up to 2:1 and rotated; circles at least 2.5 units apart and from the
@@ -48,9 +50,9 @@ SIDE = (50, 70)               # the box's side, units (inclusive range of intege
 WALL = 1.0                    # wall thickness
 DOOR = (4.0, 5.0)             # doorway's clear width
 DOOR_END = 1.0                # doorway to the wall's end, beyond the perpendicular wall's surface
-ROOM = (8.0, 20.0)            # room side between wall centres: smallest, largest always split
+ROOM = (8.0, 20.0)            # room side between wall centres: smallest; above the largest, split
 CORRIDOR = (4.0, 6.0)         # corridor's clear width
-CORRIDOR_CHANCE = 0.5         # a top-level split is a corridor
+CORRIDOR_CHANCE = 0.5         # a split of the top two levels is a corridor
 CORRIDOR_DOOR_EVERY = 15.0    # a corridor wall has a doorway per this many units
 OBSTACLE_AREA = 100.0         # square units of box per clutter obstacle
 OBSTACLE_RADIUS = (1.0, 3.5)  # clutter obstacle's circle
