@@ -1,7 +1,9 @@
 #include "core/occupancy/occupancy.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <utility>
 
 #include "core/check.h"
 #include "core/truth/segment_cells.h"
@@ -16,6 +18,11 @@ int clamped_floor(double v, int lo, int hi) {
   return static_cast<int>(std::floor(v));
 }
 }  // namespace
+
+std::uint64_t OccupancyGrid::Identity::next() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
+}
 
 OccupancyGrid::OccupancyGrid(const OccupancyParams& params)
     : cell_(params.cell),
@@ -84,6 +91,29 @@ void OccupancyGrid::copy_classes(int i0, int j0, int columns, int rows,
   }
 }
 
+void OccupancyGrid::changed(const float* v) {
+  const auto k = static_cast<std::size_t>(v - values_.data());
+  const auto c = static_cast<std::size_t>(columns_);
+  const int ti = (static_cast<int>(k % c) + i0_) / kTile;
+  const int tj = (static_cast<int>(k / c) + j0_) / kTile;
+  tiles_[static_cast<std::size_t>(tj - tj0_) * static_cast<std::size_t>(tile_columns_) +
+         static_cast<std::size_t>(ti - ti0_)] = ++generation_;
+}
+
+void OccupancyGrid::changed_since(std::uint64_t since, std::vector<CellRect>& out) const {
+  for (int tj = 0; tj < tile_rows_; ++tj) {
+    for (int ti = 0; ti < tile_columns_; ++ti) {
+      if (tiles_[static_cast<std::size_t>(tj) * static_cast<std::size_t>(tile_columns_) +
+                 static_cast<std::size_t>(ti)] <= since) {
+        continue;
+      }
+      const int i = (ti0_ + ti) * kTile, j = (tj0_ + tj) * kTile;
+      out.push_back({std::max(i, i0_), std::max(j, j0_), std::min(i + kTile, i0_ + columns_),
+                     std::min(j + kTile, j0_ + rows_)});
+    }
+  }
+}
+
 void OccupancyGrid::cover(int ia, int ja, int ib, int jb) {
   // [ia, ib] × [ja, jb], already clipped to the lattice.
   if (columns_ > 0 && ia >= i0_ && ja >= j0_ && ib < i0_ + columns_ && jb < j0_ + rows_) return;
@@ -125,6 +155,13 @@ void OccupancyGrid::cover(int ia, int ja, int ib, int jb) {
   j0_ = nj0;
   columns_ = ni1 - ni0;
   rows_ = nj1 - nj0;
+  // A growth counts as a change of every tile (a reader remaps or rebuilds on it).
+  ti0_ = i0_ / kTile;
+  tj0_ = j0_ / kTile;
+  tile_columns_ = (i0_ + columns_ - 1) / kTile - ti0_ + 1;
+  tile_rows_ = (j0_ + rows_ - 1) / kTile - tj0_ + 1;
+  tiles_.assign(static_cast<std::size_t>(tile_columns_) * static_cast<std::size_t>(tile_rows_),
+                ++generation_);
 }
 
 void OccupancyGrid::insert(Vec2 origin, Vec2 dir, const double* range) {

@@ -43,8 +43,22 @@ struct OccupancyParams {
 /// updated at most once per beam. An update adds its log-odds and clamps to [kMin, kMax];
 /// a cell never updated is unknown. Storage is a rectangle of cells that grows (doubling) to hold
 /// every beam's cells, clipped to the limit; parts of beams beyond the limit are ignored.
+///
+/// The map also tells a reader which cells changed class since it last looked (so a reader can
+/// keep its own layers up to date from the changes only): a class generation counts the class
+/// changes and growths, and each tile of kTile × kTile lattice cells remembers the generation of
+/// its latest change. Each map object has its own identity (a copy gets a new one), so a reader
+/// can tell whether it is looking at the map it looked at before.
 class OccupancyGrid {
  public:
+  /// Side of a change tile, cells.
+  static constexpr int kTile = 16;
+
+  /// A rectangle of lattice cells [i0, i1) × [j0, j1).
+  struct CellRect {
+    int i0, j0, i1, j1;
+  };
+
   /// An empty map. Requires a positive finite cell and limit_min < limit_max.
   explicit OccupancyGrid(const OccupancyParams& params);
 
@@ -90,6 +104,16 @@ class OccupancyGrid {
   /// row; cells outside the storage or the lattice are unknown.
   void copy_classes(int i0, int j0, int columns, int rows, std::vector<CellClass>& out) const;
 
+  /// This map object's identity: unique among the maps of the process (copies included).
+  std::uint64_t identity() const { return identity_.value; }
+  /// Counts the events that change what copy_classes() gives: a cell changing class (unknown to
+  /// known, free to occupied or back) and the stored rectangle growing. 0 for a new map.
+  std::uint64_t class_generation() const { return generation_; }
+  /// Appends to `out` the tiles (clipped to the stored rectangle) holding every cell that
+  /// changed class after class generation `since`: a superset of the cells changed (whole tiles,
+  /// and after a growth every tile). Tiles ascend by row, then column.
+  void changed_since(std::uint64_t since, std::vector<CellRect>& out) const;
+
  private:
   static constexpr float kUnknown = -std::numeric_limits<float>::infinity();
 
@@ -103,6 +127,33 @@ class OccupancyGrid {
   std::vector<float> values_;  ///< Row-major from row j0; kUnknown for unknown.
   std::size_t known_ = 0;
   std::uint64_t updates_ = 0;
+  /// A copy's identity is new; a move takes the source's and gives the source a new one.
+  struct Identity {
+    std::uint64_t value = next();
+    Identity() = default;
+    Identity(const Identity&) : value(next()) {}
+    Identity(Identity&& o) noexcept : value(o.value) { o.value = next(); }
+    Identity& operator=(const Identity&) {
+      value = next();
+      return *this;
+    }
+    Identity& operator=(Identity&& o) noexcept {
+      value = o.value;
+      o.value = next();
+      return *this;
+    }
+    ~Identity() = default;
+    static std::uint64_t next();
+  };
+  Identity identity_;
+  std::uint64_t generation_ = 0;
+  /// Tiles over the stored rectangle: lattice tile (ti, tj) covers cells [ti · kTile, (ti + 1) ·
+  /// kTile) × [tj · kTile, …); stored from tile (ti0_, tj0_), tile_columns_ a row.
+  int ti0_ = 0, tj0_ = 0, tile_columns_ = 0, tile_rows_ = 0;
+  std::vector<std::uint64_t> tiles_;  ///< The generation of each tile's latest change.
+
+  /// Records that the cell at `v` changed class.
+  void changed(const float* v);
 
   void beam(Vec2 origin, Vec2 end, bool hit);
   void cover(int ia, int ja, int ib, int jb);
@@ -118,13 +169,16 @@ class OccupancyGrid {
     return i >= i0_ && j >= j0_ && i < i0_ + columns_ && j < j0_ + rows_;
   }
   void update(float* v, float delta) {
-    if (*v == kUnknown) {
+    const float old = *v;
+    if (old == kUnknown) {
       *v = 0.0f;
       ++known_;
     }
     const float u = *v + delta;
     *v = u < log_odds::kMin ? log_odds::kMin : (u > log_odds::kMax ? log_odds::kMax : u);
     ++updates_;
+    // Unknown is −∞, so `old > 0` is false for it: an unknown cell always changes class.
+    if (old == kUnknown || (old > 0.0f) != (*v > 0.0f)) changed(v);
   }
 };
 

@@ -225,5 +225,110 @@ TEST(Occupancy, CopyClassesMarksOutsideTheStorageUnknown) {
   EXPECT_EQ(out, (std::vector<CellClass>{u, u, u, u, u, u, f, f, o, u, u, u, u, u, u}));
 }
 
+/// The whole lattice's classes (unknown outside the storage).
+std::vector<CellClass> all_classes(const OccupancyGrid& g) {
+  std::vector<CellClass> out;
+  g.copy_classes(0, 0, g.lattice_columns(), g.lattice_rows(), out);
+  return out;
+}
+
+TEST(Occupancy, ChangedTilesHoldEveryCellThatChangedClass) {
+  // Random beams (short ones mostly, so the map grows in steps) on a 64 × 64 lattice: after each
+  // batch, every cell whose class differs from before lies in a tile reported since the last
+  // generation, the tiles are disjoint, within the storage and of at most kTile × kTile cells;
+  // with no change nothing is reported.
+  Rng rng(31, Stream::strategy);
+  OccupancyGrid g(unit_params(0.5, 32.0));
+  ASSERT_EQ(g.class_generation(), 0u);
+  std::vector<OccupancyGrid::CellRect> tiles;
+  g.changed_since(0, tiles);
+  EXPECT_TRUE(tiles.empty());
+  std::vector<CellClass> before = all_classes(g);
+  std::uint64_t seen = g.class_generation();
+  int changed_cells = 0, growths = 0, batches_without_change = 0;
+  for (int batch = 0; batch < 300; ++batch) {
+    const int columns = g.columns();
+    const int beams = static_cast<int>(rng.uniform(0.0, 6.0));
+    for (int b = 0; b < beams; ++b) {
+      const Vec2 o{rng.uniform(8.0, 24.0), rng.uniform(8.0, 16.0)};
+      const double reach = batch < 150 ? 3.0 : 20.0;
+      const Vec2 e = o + Vec2{rng.uniform(-reach, reach), rng.uniform(-reach, reach)};
+      if (rng.uniform(0.0, 1.0) < 0.5) {
+        g.insert_hit(o, e);
+      } else {
+        g.insert_miss(o, e);
+      }
+    }
+    growths += g.columns() != columns;
+    const std::vector<CellClass> after = all_classes(g);
+    tiles.clear();
+    g.changed_since(seen, tiles);
+    std::vector<int> covered(after.size(), 0);
+    for (const auto& t : tiles) {
+      ASSERT_TRUE(t.i0 >= g.i0() && t.j0 >= g.j0() && t.i1 <= g.i0() + g.columns() &&
+                  t.j1 <= g.j0() + g.rows() && t.i0 < t.i1 && t.j0 < t.j1);
+      ASSERT_LE(t.i1 - t.i0, OccupancyGrid::kTile);
+      ASSERT_LE(t.j1 - t.j0, OccupancyGrid::kTile);
+      for (int j = t.j0; j < t.j1; ++j) {
+        for (int i = t.i0; i < t.i1; ++i) {
+          ASSERT_EQ(++covered[static_cast<std::size_t>(j * g.lattice_columns() + i)], 1);
+        }
+      }
+    }
+    bool any = false;
+    for (std::size_t k = 0; k < after.size(); ++k) {
+      if (after[k] == before[k]) continue;
+      any = true;
+      ++changed_cells;
+      ASSERT_EQ(covered[k], 1) << "batch " << batch << " cell " << k;
+    }
+    if (!any && g.columns() == columns) {
+      ++batches_without_change;
+      EXPECT_EQ(g.class_generation(), seen);
+      EXPECT_TRUE(tiles.empty());
+    }
+    before = after;
+    seen = g.class_generation();
+  }
+  EXPECT_GT(changed_cells, 1000);
+  EXPECT_GE(growths, 2);
+  EXPECT_GT(batches_without_change, 10);
+}
+
+TEST(Occupancy, AClassChangeIsCountedAndAConfirmationIsNot) {
+  OccupancyGrid g(unit_params());
+  g.insert_hit({3.5, 3.5}, {3.5, 3.5});  // grows (1) and makes the cell occupied (2)
+  EXPECT_EQ(g.class_generation(), 2u);
+  g.insert_hit({3.5, 3.5}, {3.5, 3.5});  // still occupied
+  EXPECT_EQ(g.class_generation(), 2u);
+  g.insert_miss({3.5, 3.5}, {3.5, 3.5});  // 1.69 − 0.41: still occupied
+  g.insert_miss({3.5, 3.5}, {3.5, 3.5});
+  EXPECT_EQ(g.class_generation(), 2u);
+  g.insert_miss({3.5, 3.5}, {3.5, 3.5});
+  g.insert_miss({3.5, 3.5}, {3.5, 3.5});  // 1.69 − 1.62 > 0, then below
+  g.insert_miss({3.5, 3.5}, {3.5, 3.5});
+  EXPECT_EQ(g.classify(3, 3), CellClass::free);
+  EXPECT_EQ(g.class_generation(), 3u);
+  std::vector<OccupancyGrid::CellRect> tiles;
+  g.changed_since(2, tiles);
+  ASSERT_EQ(tiles.size(), 1u);
+  EXPECT_TRUE(tiles[0].i0 <= 3 && tiles[0].i1 > 3 && tiles[0].j0 <= 3 && tiles[0].j1 > 3);
+}
+
+TEST(Occupancy, ACopyHasItsOwnIdentityAndAMoveKeepsIt) {
+  OccupancyGrid a(unit_params());
+  a.insert_hit({1.5, 1.5}, {3.5, 1.5});
+  const std::uint64_t id = a.identity();
+  OccupancyGrid b = a;
+  EXPECT_NE(b.identity(), id);
+  EXPECT_EQ(all_classes(b), all_classes(a));
+  OccupancyGrid c = std::move(a);
+  EXPECT_EQ(c.identity(), id);
+  EXPECT_NE(a.identity(), id);  // NOLINT(bugprone-use-after-move): the source's identity is new
+  b = c;
+  EXPECT_NE(b.identity(), id);
+  EXPECT_NE(b.identity(), c.identity());
+}
+
 }  // namespace
 }  // namespace scout
