@@ -87,33 +87,33 @@ std::vector<Frontier> cluster_frontiers(const CellMap& map, const std::vector<st
   return out;
 }
 
-std::vector<double> clearance(const CellMap& map, double radius) {
-  std::vector<double> out(map.cells.size(), std::numeric_limits<double>::infinity());
-  const int w = map.columns, h = map.rows;
-  // The offsets (di, dj) whose cell centre lies within `radius` of the square of the cell at
-  // (0, 0), with that distance: the nearest point of the square is max(|d| − ½, 0) cells away
-  // on each axis.
-  const double r = radius / map.cell;
+std::vector<ClearanceOffset> clearance_stamp(double cell, double radius) {
+  // The nearest point of the square of cell (0, 0) to the centre of cell (di, dj) is
+  // max(|d| − ½, 0) cells away on each axis.
+  const double r = radius / cell;
   const int reach = static_cast<int>(std::ceil(r + 0.5));
-  struct Offset {
-    int di, dj;
-    double distance;  ///< units
-  };
-  std::vector<Offset> stamp;
+  std::vector<ClearanceOffset> stamp;
   for (int dj = -reach; dj <= reach; ++dj) {
     for (int di = -reach; di <= reach; ++di) {
       const double x = std::max(std::abs(di) - 0.5, 0.0);
       const double y = std::max(std::abs(dj) - 0.5, 0.0);
-      if (x * x + y * y <= r * r) stamp.push_back({di, dj, std::sqrt(x * x + y * y) * map.cell});
+      if (x * x + y * y <= r * r) stamp.push_back({di, dj, std::sqrt(x * x + y * y) * cell});
     }
   }
+  return stamp;
+}
+
+std::vector<double> clearance(const CellMap& map, double radius) {
+  std::vector<double> out(map.cells.size(), std::numeric_limits<double>::infinity());
+  const int w = map.columns, h = map.rows;
+  const std::vector<ClearanceOffset> stamp = clearance_stamp(map.cell, radius);
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
       if (map.cells[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
                     static_cast<std::size_t>(i)] != CellClass::occupied) {
         continue;
       }
-      for (const Offset& o : stamp) {
+      for (const ClearanceOffset& o : stamp) {
         const int ni = i + o.di, nj = j + o.dj;
         if (ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
         double& c = out[static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
@@ -132,13 +132,214 @@ std::vector<std::uint8_t> inflate(const CellMap& map, double radius) {
   return blocked;
 }
 
+std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::size_t>& cells,
+                                    std::size_t min_cells, std::vector<std::uint8_t>& scratch) {
+  // scratch: 1 for a listed cell not yet in a group, 2 for one grouped; 0 again at the end.
+  if (scratch.size() != map.cells.size()) scratch.assign(map.cells.size(), 0);
+  for (std::size_t k : cells) scratch[k] = 1;
+  const int w = map.columns, h = map.rows;
+  std::vector<Frontier> out;
+  std::vector<std::size_t> stack;
+  for (std::size_t first : cells) {
+    if (scratch[first] != 1) continue;
+    Frontier f;
+    scratch[first] = 2;
+    stack.assign(1, first);
+    while (!stack.empty()) {
+      const std::size_t k = stack.back();
+      stack.pop_back();
+      f.cells.push_back(k);
+      const int i = static_cast<int>(k % static_cast<std::size_t>(w));
+      const int j = static_cast<int>(k / static_cast<std::size_t>(w));
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          const int ni = i + di, nj = j + dj;
+          if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
+          const std::size_t n = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
+                                static_cast<std::size_t>(ni);
+          if (scratch[n] != 1) continue;
+          scratch[n] = 2;
+          stack.push_back(n);
+        }
+      }
+    }
+    if (f.cells.size() < min_cells) continue;
+    std::sort(f.cells.begin(), f.cells.end());
+    out.push_back(std::move(f));
+  }
+  for (std::size_t k : cells) scratch[k] = 0;
+  return out;
+}
+
+void FrontierLayers::rebuild(const OccupancyGrid& map, const std::vector<Vec2>& bumps,
+                             double radius) {
+  map_ = cell_map_of(map);
+  const std::size_t n = map_.cells.size();
+  bumped_.assign(n, 0);
+  for (Vec2 b : bumps) {
+    if (const std::ptrdiff_t k = map_.index_of(b); k >= 0) {
+      bumped_[static_cast<std::size_t>(k)] = 1;
+      map_.cells[static_cast<std::size_t>(k)] = CellClass::occupied;
+    }
+  }
+  mask_ = frontier_mask(map_);
+  clearance_ = scout::clearance(map_, radius);
+  stamp_ = clearance_stamp(map_.cell, radius);
+  frontier_.clear();
+  position_.assign(n, -1);
+  free_ = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (mask_[k] != 0) {
+      position_[k] = static_cast<std::int32_t>(frontier_.size());
+      frontier_.push_back(k);
+    }
+    if (map_.cells[k] == CellClass::free) ++free_;
+  }
+  stale_.assign(n, 0);
+  bumps_ = bumps.size();
+  radius_ = radius;
+  identity_ = map.identity();
+  generation_ = map.class_generation();
+  i0_ = map.i0();
+  j0_ = map.j0();
+  columns_ = map.columns();
+  rows_ = map.rows();
+  ++rebuilds_;
+}
+
+void FrontierLayers::set_mask(std::size_t k) {
+  const int w = map_.columns, h = map_.rows;
+  const int i = static_cast<int>(k % static_cast<std::size_t>(w));
+  const int j = static_cast<int>(k / static_cast<std::size_t>(w));
+  const auto& c = map_.cells;
+  const bool frontier =
+      c[k] == CellClass::free &&
+      ((i > 0 && c[k - 1] == CellClass::unknown) || (i + 1 < w && c[k + 1] == CellClass::unknown) ||
+       (j > 0 && c[k - static_cast<std::size_t>(w)] == CellClass::unknown) ||
+       (j + 1 < h && c[k + static_cast<std::size_t>(w)] == CellClass::unknown));
+  if (frontier == (mask_[k] != 0)) return;
+  mask_[k] = frontier ? 1 : 0;
+  if (frontier) {
+    position_[k] = static_cast<std::int32_t>(frontier_.size());
+    frontier_.push_back(k);
+  } else {
+    const auto p = static_cast<std::size_t>(position_[k]);
+    frontier_[p] = frontier_.back();
+    position_[frontier_[p]] = static_cast<std::int32_t>(p);
+    frontier_.pop_back();
+    position_[k] = -1;
+  }
+}
+
+void FrontierLayers::sync(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius) {
+  if (map.identity() != identity_ || map.i0() != i0_ || map.j0() != j0_ ||
+      map.columns() != columns_ || map.rows() != rows_ || map.cell_size() != map_.cell ||
+      radius != radius_ || bumps.size() < bumps_) {
+    rebuild(map, bumps, radius);
+    return;
+  }
+  // The cells whose class changed: in the tiles the map reports, then the new bumps.
+  changes_.clear();
+  if (map.class_generation() != generation_) {
+    tiles_.clear();
+    map.changed_since(generation_, tiles_);
+    const auto w = static_cast<std::size_t>(map_.columns);
+    for (const OccupancyGrid::CellRect& t : tiles_) {
+      for (int j = t.j0; j < t.j1; ++j) {
+        std::size_t k =
+            static_cast<std::size_t>(j - j0_ + 1) * w + static_cast<std::size_t>(t.i0 - i0_ + 1);
+        for (int i = t.i0; i < t.i1; ++i, ++k) {
+          if (bumped_[k] != 0) continue;
+          const CellClass now = map.classify(i, j);
+          if (now == map_.cells[k]) continue;
+          changes_.push_back({k, map_.cells[k], now});
+          map_.cells[k] = now;
+        }
+      }
+    }
+    generation_ = map.class_generation();
+  }
+  for (; bumps_ < bumps.size(); ++bumps_) {
+    const std::ptrdiff_t b = map_.index_of(bumps[bumps_]);
+    if (b < 0 || bumped_[static_cast<std::size_t>(b)] != 0) continue;
+    const auto k = static_cast<std::size_t>(b);
+    bumped_[k] = 1;
+    if (map_.cells[k] == CellClass::occupied) continue;
+    changes_.push_back({k, map_.cells[k], CellClass::occupied});
+    map_.cells[k] = CellClass::occupied;
+  }
+  if (changes_.empty()) return;
+
+  // Free count and clearance: an occupied cell added lowers the clearance within its stamp; one
+  // removed leaves the cells within its stamp to be recomputed from the classes now.
+  const int w = map_.columns, h = map_.rows;
+  const auto index = [w](int i, int j) {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
+  };
+  stale_cells_.clear();
+  for (const Change& c : changes_) {
+    if (c.before == CellClass::free) --free_;
+    if (c.after == CellClass::free) ++free_;
+    const int i = static_cast<int>(c.cell % static_cast<std::size_t>(w));
+    const int j = static_cast<int>(c.cell / static_cast<std::size_t>(w));
+    if (c.before == CellClass::occupied) {
+      for (const ClearanceOffset& o : stamp_) {
+        const int ni = i + o.di, nj = j + o.dj;
+        if (ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
+        const std::size_t n = index(ni, nj);
+        if (stale_[n] != 0) continue;
+        stale_[n] = 1;
+        stale_cells_.push_back(n);
+      }
+    } else if (c.after == CellClass::occupied) {
+      for (const ClearanceOffset& o : stamp_) {
+        const int ni = i + o.di, nj = j + o.dj;
+        if (ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
+        double& v = clearance_[index(ni, nj)];
+        v = std::min(v, o.distance);
+      }
+    }
+  }
+  for (std::size_t n : stale_cells_) {
+    const int i = static_cast<int>(n % static_cast<std::size_t>(w));
+    const int j = static_cast<int>(n / static_cast<std::size_t>(w));
+    double v = std::numeric_limits<double>::infinity();
+    for (const ClearanceOffset& o : stamp_) {
+      const int oi = i - o.di, oj = j - o.dj;
+      if (oi < 0 || oj < 0 || oi >= w || oj >= h) continue;
+      if (map_.cells[index(oi, oj)] == CellClass::occupied) v = std::min(v, o.distance);
+    }
+    clearance_[n] = v;
+    stale_[n] = 0;
+  }
+  // The frontier mask: a cell's class decides its own status and its 4 neighbours'.
+  for (const Change& c : changes_) {
+    const int i = static_cast<int>(c.cell % static_cast<std::size_t>(w));
+    const int j = static_cast<int>(c.cell / static_cast<std::size_t>(w));
+    set_mask(c.cell);
+    if (i > 0) set_mask(c.cell - 1);
+    if (i + 1 < w) set_mask(c.cell + 1);
+    if (j > 0) set_mask(c.cell - static_cast<std::size_t>(w));
+    if (j + 1 < h) set_mask(c.cell + static_cast<std::size_t>(w));
+  }
+}
+
 void GridPlanner::search(const CellMap& map, const std::vector<double>& clearance,
                          std::size_t start, const Visit& visit) {
   SCOUT_CHECK(clearance.size() == map.cells.size() && start < map.cells.size());
   const std::size_t n = map.cells.size();
-  distance_.assign(n, std::numeric_limits<double>::infinity());
-  parent_.assign(n, -1);
-  settled_.assign(n, 0);
+  if (distance_.size() != n) {
+    distance_.assign(n, std::numeric_limits<double>::infinity());
+    parent_.assign(n, -1);
+    settled_.assign(n, 0);
+  } else {
+    for (std::size_t k : touched_) {
+      distance_[k] = std::numeric_limits<double>::infinity();
+      parent_[k] = -1;
+      settled_[k] = 0;
+    }
+  }
+  touched_.clear();
   heap_.clear();
   cell_ = map.cell;
   const int w = map.columns, h = map.rows;
@@ -149,6 +350,7 @@ void GridPlanner::search(const CellMap& map, const std::vector<double>& clearanc
     return a.distance > b.distance || (a.distance == b.distance && a.cell > b.cell);
   };
   distance_[start] = 0.0;
+  touched_.push_back(start);
   heap_.push_back({0.0, start});
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), later);
@@ -182,6 +384,7 @@ void GridPlanner::search(const CellMap& map, const std::vector<double>& clearanc
         }
         const double d = e.distance + (diagonal ? std::numbers::sqrt2 : 1.0);
         if (d < distance_[k]) {
+          if (std::isinf(distance_[k])) touched_.push_back(k);
           distance_[k] = d;
           parent_[k] = static_cast<std::ptrdiff_t>(e.cell);
           heap_.push_back({d, k});

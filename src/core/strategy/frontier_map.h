@@ -53,9 +53,74 @@ std::vector<Frontier> cluster_frontiers(const CellMap& map, const std::vector<st
 /// infinity. The cells of finite clearance are those the robot's centre may not occupy.
 std::vector<double> clearance(const CellMap& map, double radius);
 
+/// The offsets (di, dj) whose cell centre lies within `radius` units (≤) of the square of cell
+/// (0, 0), with that distance in units: clearance()'s stamp, rows ascending, then columns.
+struct ClearanceOffset {
+  int di, dj;
+  double distance;
+};
+std::vector<ClearanceOffset> clearance_stamp(double cell, double radius);
+
 /// 1 for each cell the robot's centre may not occupy: an occupied cell, or one whose centre is
 /// within `radius` units (≤) of some point of an occupied cell's square (clearance() finite).
 std::vector<std::uint8_t> inflate(const CellMap& map, double radius);
+
+/// The 8-connected groups of the cells `cells` (ascending indices; every one marked in `mask`,
+/// those not listed count as unmarked) with at least `min_cells` cells, ordered by their lowest
+/// index: cluster_frontiers() on the listed cells only. `scratch` is all 0 (of the map's size, or
+/// empty) before and after.
+std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::size_t>& cells,
+                                    std::size_t min_cells, std::vector<std::uint8_t>& scratch);
+
+/// The layers a frontier plan needs, kept up to date from the occupancy map's changes: the
+/// classes with margin (cell_map_of() with the bumped cells occupied), the frontier mask and
+/// frontier_mask()'s cells, clearance() at a radius, and the count of free cells. Each equals
+/// its from-scratch computation on the same map and bumps after every sync(). A sync applies the
+/// cells that changed class since the last one (and the bumps added since); a map that is
+/// another object or whose stored rectangle grew, or a new radius, rebuilds everything.
+class FrontierLayers {
+ public:
+  /// Brings the layers up to date with `map` and the bumped points `bumps` (those of the last
+  /// sync first: the list only grows), at inflation radius `radius`.
+  void sync(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius);
+
+  const CellMap& map() const { return map_; }
+  const std::vector<std::uint8_t>& mask() const { return mask_; }
+  /// The frontier cells (those marked in mask()), in no particular order.
+  const std::vector<std::size_t>& frontier_cells() const { return frontier_; }
+  const std::vector<double>& clearance() const { return clearance_; }
+  std::size_t free_cells() const { return free_; }
+  /// Syncs so far that rebuilt everything.
+  std::size_t rebuilds() const { return rebuilds_; }
+
+ private:
+  void rebuild(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius);
+  void set_mask(std::size_t k);
+
+  CellMap map_;
+  std::vector<std::uint8_t> mask_;
+  std::vector<std::size_t> frontier_;
+  std::vector<std::int32_t> position_;  ///< Each cell's index in frontier_, or −1.
+  std::vector<double> clearance_;
+  std::vector<std::uint8_t> bumped_;
+  std::vector<ClearanceOffset> stamp_;
+  std::size_t free_ = 0;
+  std::size_t rebuilds_ = 0;
+  std::size_t bumps_ = 0;  ///< Bumps applied.
+  double radius_ = -1.0;
+  std::uint64_t identity_ = 0;
+  std::uint64_t generation_ = 0;
+  int i0_ = 0, j0_ = 0, columns_ = 0, rows_ = 0;  ///< The map's stored rectangle.
+  // Scratch of sync().
+  std::vector<OccupancyGrid::CellRect> tiles_;
+  struct Change {
+    std::size_t cell;
+    CellClass before, after;
+  };
+  std::vector<Change> changes_;
+  std::vector<std::uint8_t> stale_;
+  std::vector<std::size_t> stale_cells_;
+};
 
 /// Shortest paths over the cells (Dijkstra; 8-connected, steps of 1 and √2 cells, no diagonal
 /// past a cell the move could not enter). A cell is passable when free and not inflated. From
@@ -87,6 +152,7 @@ class GridPlanner {
   std::vector<double> distance_;  ///< In cells.
   std::vector<std::ptrdiff_t> parent_;
   std::vector<std::uint8_t> settled_;
+  std::vector<std::size_t> touched_;  ///< The cells of finite distance: reset at the next search.
   std::vector<Entry> heap_;
 };
 

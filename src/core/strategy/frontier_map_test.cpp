@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 
+#include "core/occupancy/occupancy.h"
 #include "core/random/rng.h"
 
 namespace scout {
@@ -350,6 +351,157 @@ TEST(GridPlanner, HandMadeCorridorAndEarlyStop) {
   });
   EXPECT_EQ(order.size(), 3u);
   EXPECT_TRUE(std::isinf(planner.distance(1 * 5 + 4)));
+}
+
+/// The layers from scratch: cell_map_of() with the bumped cells occupied.
+CellMap scratch_map(const OccupancyGrid& g, const std::vector<Vec2>& bumps) {
+  CellMap m = cell_map_of(g);
+  for (Vec2 b : bumps) {
+    if (const std::ptrdiff_t k = m.index_of(b); k >= 0) {
+      m.cells[static_cast<std::size_t>(k)] = CellClass::occupied;
+    }
+  }
+  return m;
+}
+
+/// Checks every layer against its from-scratch computation, bit for bit.
+void expect_layers_match(const FrontierLayers& layers, const OccupancyGrid& g,
+                         const std::vector<Vec2>& bumps, double radius, int step) {
+  const CellMap m = scratch_map(g, bumps);
+  ASSERT_EQ(layers.map().columns, m.columns) << step;
+  ASSERT_EQ(layers.map().rows, m.rows) << step;
+  ASSERT_EQ(layers.map().origin, m.origin) << step;
+  ASSERT_EQ(layers.map().cells, m.cells) << step;
+  const auto mask = frontier_mask(m);
+  ASSERT_EQ(layers.mask(), mask) << step;
+  std::vector<std::size_t> listed = layers.frontier_cells(), marked;
+  std::sort(listed.begin(), listed.end());
+  for (std::size_t k = 0; k < mask.size(); ++k) {
+    if (mask[k] != 0) marked.push_back(k);
+  }
+  ASSERT_EQ(listed, marked) << step;
+  const auto c = clearance(m, radius);
+  ASSERT_EQ(layers.clearance().size(), c.size());
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    // == on doubles: the same minimum of the same stamp distances, infinity included.
+    ASSERT_EQ(layers.clearance()[k], c[k]) << step << " cell " << k;
+  }
+  ASSERT_EQ(layers.free_cells(),
+            static_cast<std::size_t>(std::count(m.cells.begin(), m.cells.end(), CellClass::free)))
+      << step;
+}
+
+TEST(FrontierLayers, IncrementalLayersEqualTheFromScratchOnesAfterRandomUpdates) {
+  // Random beams (hits and misses, short then long so the map grows several times) and bumps,
+  // several radii; the layers synced after each batch equal the from-scratch computation.
+  for (int trial = 0; trial < 6; ++trial) {
+    Rng rng(40 + static_cast<std::uint64_t>(trial), Stream::strategy);
+    OccupancyParams p;
+    p.cell = trial % 2 == 0 ? 0.25 : 0.5;
+    p.limit_min = {-10, -8};
+    p.limit_max = {14, 12};
+    OccupancyGrid g(p);
+    const double radius = 0.3 + 0.35 * trial;
+    FrontierLayers layers;
+    std::vector<Vec2> bumps;
+    int changed = 0;
+    for (int step = 0; step < 120; ++step) {
+      const int beams = static_cast<int>(rng.uniform(0.0, 8.0));
+      const double reach = step < 40 ? 2.0 : (step < 80 ? 6.0 : 15.0);
+      for (int b = 0; b < beams; ++b) {
+        const Vec2 o{rng.uniform(-1.0, 3.0), rng.uniform(-1.0, 3.0)};
+        const Vec2 e = o + Vec2{rng.uniform(-reach, reach), rng.uniform(-reach, reach)};
+        // Hits three times in four: cells flip between free and occupied often.
+        if (rng.uniform(0.0, 1.0) < 0.75) {
+          g.insert_hit(o, e);
+        } else {
+          g.insert_miss(o, e);
+        }
+      }
+      if (rng.uniform(0.0, 1.0) < 0.1) bumps.push_back({rng.uniform(-4, 6), rng.uniform(-4, 6)});
+      if (g.known_cells() == 0) continue;
+      const std::size_t before = layers.rebuilds();
+      layers.sync(g, bumps, radius);
+      changed += layers.rebuilds() == before;
+      expect_layers_match(layers, g, bumps, radius, step);
+      if (HasFatalFailure()) return;
+    }
+    EXPECT_GT(changed, 60) << "the incremental path was exercised";
+    EXPECT_GE(layers.rebuilds(), 3u) << "the map grew";
+  }
+}
+
+TEST(FrontierLayers, AnotherMapOrRadiusRebuilds) {
+  OccupancyParams p;
+  p.limit_min = {-10, -10};
+  p.limit_max = {10, 10};
+  OccupancyGrid g(p);
+  g.insert_hit({0.25, 0.25}, {3.25, 0.25});
+  FrontierLayers layers;
+  layers.sync(g, {}, 0.6);
+  EXPECT_EQ(layers.rebuilds(), 1u);
+  layers.sync(g, {}, 0.6);
+  EXPECT_EQ(layers.rebuilds(), 1u);
+  OccupancyGrid copy = g;  // the same classes, another object
+  copy.insert_hit({0.25, 0.25}, {0.25, 1.25});
+  layers.sync(copy, {}, 0.6);
+  EXPECT_EQ(layers.rebuilds(), 2u);
+  expect_layers_match(layers, copy, {}, 0.6, 0);
+  layers.sync(copy, {}, 0.9);
+  EXPECT_EQ(layers.rebuilds(), 3u);
+  expect_layers_match(layers, copy, {}, 0.9, 1);
+  layers.sync(g, {}, 0.9);  // back to the first map: its state is not the copy's
+  expect_layers_match(layers, g, {}, 0.9, 2);
+}
+
+TEST(FrontierMap, ClusteringListedCellsEqualsClusteringTheMaskWithTheRestCleared) {
+  Rng rng(17, Stream::strategy);
+  std::vector<std::uint8_t> scratch;
+  for (int trial = 0; trial < 60; ++trial) {
+    const CellMap m = random_map(rng, 4 + trial % 19, 3 + (trial * 5) % 14, 0.35, 0.15);
+    std::vector<std::uint8_t> mask = frontier_mask(m);
+    std::vector<std::size_t> listed;
+    for (std::size_t k = 0; k < mask.size(); ++k) {
+      if (mask[k] == 0) continue;
+      if (rng.uniform(0.0, 1.0) < 0.2) {
+        mask[k] = 0;  // left out (as a blacklisted goal's cells are)
+      } else {
+        listed.push_back(k);
+      }
+    }
+    const std::size_t min_cells = static_cast<std::size_t>(1 + trial % 3);
+    const auto want = cluster_frontiers(m, mask, min_cells);
+    const auto got = cluster_cells(m, listed, min_cells, scratch);
+    ASSERT_EQ(got.size(), want.size()) << trial;
+    for (std::size_t c = 0; c < want.size(); ++c) ASSERT_EQ(got[c].cells, want[c].cells) << trial;
+    ASSERT_EQ(std::count(scratch.begin(), scratch.end(), 0),
+              static_cast<std::ptrdiff_t>(scratch.size()));
+  }
+}
+
+TEST(GridPlanner, AReusedPlannerSearchesAsANewOne) {
+  // The planner resets only the cells its last search touched: searches on maps of one size
+  // from one planner equal those of a new planner each time (distances, paths, what is settled).
+  Rng rng(23, Stream::strategy);
+  GridPlanner reused;
+  for (int trial = 0; trial < 30; ++trial) {
+    const CellMap m = random_map(rng, 16, 12, 0.75, 0.06);
+    const auto clear = clearance(m, trial % 2 == 0 ? 0.0 : 0.6);
+    const auto start = static_cast<std::size_t>(rng.uniform(0.0, 1.0) * 191.0);
+    const std::size_t stop_after = trial % 3 == 0 ? 20 : m.cells.size();
+    std::size_t a_count = 0, b_count = 0;
+    reused.search(m, clear, start, [&](std::size_t, double) { return ++a_count < stop_after; });
+    GridPlanner fresh;
+    fresh.search(m, clear, start, [&](std::size_t, double) { return ++b_count < stop_after; });
+    ASSERT_EQ(a_count, b_count);
+    for (std::size_t k = 0; k < m.cells.size(); ++k) {
+      const double d = fresh.distance(k);
+      ASSERT_EQ(reused.distance(k), d) << trial << " cell " << k;
+      if (!std::isinf(d)) {
+        ASSERT_EQ(reused.path_to(k), fresh.path_to(k));
+      }
+    }
+  }
 }
 
 }  // namespace
