@@ -44,20 +44,20 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   frontier_count_ = 0;
   cell_ = map.cell_size();
   if (map.known_cells() == 0) return true;
-  CellMap m = cell_map_of(map);
-  for (Vec2 b : bumps_) {
-    if (const std::ptrdiff_t k = m.index_of(b); k >= 0) {
-      m.cells[static_cast<std::size_t>(k)] = CellClass::occupied;
-    }
+  // The layers (classes with the bumps, frontier cells, clearance) are kept from plan to plan
+  // and updated from the map's changes: the same as cell_map_of(), frontier_mask() and
+  // clearance() of the map with the bumped cells occupied.
+  layers_.sync(map, bumps_, params_.inflation);
+  const CellMap& m = layers_.map();
+  sorted_.clear();
+  for (std::size_t k : layers_.frontier_cells()) {
+    if (!near_blacklist(m.centre(k))) sorted_.push_back(k);
   }
-  std::vector<std::uint8_t> mask = frontier_mask(m);
-  for (std::size_t k = 0; k < mask.size(); ++k) {
-    if (mask[k] != 0 && near_blacklist(m.centre(k))) mask[k] = 0;
-  }
+  std::sort(sorted_.begin(), sorted_.end());
   // Kept: cells × cell ≥ minFrontierSize (a small epsilon so 0.75 / 0.25 keeps 3 cells).
   const auto min_cells =
       static_cast<std::size_t>(std::max(1.0, std::ceil(params_.min_frontier_size / m.cell - 1e-9)));
-  const std::vector<Frontier> frontiers = cluster_frontiers(m, mask, min_cells);
+  const std::vector<Frontier> frontiers = cluster_cells(m, sorted_, min_cells, scratch_);
   frontier_count_ = frontiers.size();
   double largest = 0.0;
   for (std::size_t c = 0; c < frontiers.size(); ++c) {
@@ -69,12 +69,20 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
 
   // A frontier is approached from any cell within `radius` of one of its cells: one along a
   // wall lies in the inflated band, and the robot sees it from the band's edge. Each cell lists
-  // the frontiers it approaches (a linked list per cell: head, then next).
-  const std::vector<double> clear = clearance(m, params_.inflation);
+  // the frontiers it approaches (a linked list per cell: head, then next; the heads are kept
+  // from attempt to attempt, those set reset).
+  const std::vector<double>& clear = layers_.clearance();
   const double radius = approach_radius(m.cell);
   const int reach = static_cast<int>(std::floor(radius / m.cell));
-  std::vector<std::ptrdiff_t> head(m.cells.size(), -1);
-  std::vector<std::pair<std::size_t, std::ptrdiff_t>> entries;  // (frontier, next entry)
+  if (head_.size() != m.cells.size()) {
+    head_.assign(m.cells.size(), -1);
+  } else {
+    for (std::size_t k : heads_set_) head_[k] = -1;
+  }
+  heads_set_.clear();
+  std::vector<std::ptrdiff_t>& head = head_;
+  std::vector<std::pair<std::size_t, std::ptrdiff_t>>& entries = entries_;  // (frontier, next)
+  entries.clear();
   const auto w = static_cast<std::ptrdiff_t>(m.columns);
   for (std::size_t c = 0; c < frontiers.size(); ++c) {
     for (std::size_t f : frontiers[c].cells) {
@@ -90,6 +98,7 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
           const auto k = static_cast<std::size_t>(j * w + i);
           // A frontier is listed once per cell: its entry, if any, is the cell's newest.
           if (head[k] >= 0 && entries[static_cast<std::size_t>(head[k])].first == c) continue;
+          if (head[k] < 0) heads_set_.push_back(k);
           entries.emplace_back(c, head[k]);
           head[k] = static_cast<std::ptrdiff_t>(entries.size() - 1);
         }
@@ -119,8 +128,7 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
     return true;
   });
   if (best_cell < 0) {
-    complete_ = frontiers.empty() &&
-                std::find(m.cells.begin(), m.cells.end(), CellClass::free) != m.cells.end();
+    complete_ = frontiers.empty() && layers_.free_cells() > 0;
     return true;
   }
   const auto goal_cell = static_cast<std::size_t>(best_cell);

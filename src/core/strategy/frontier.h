@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/occupancy/occupancy.h"
@@ -68,7 +69,15 @@ class FrontierExplorer {
   double approach_radius(double cell) const;
 
   FrontierParams params_;
+  FrontierLayers layers_;
   GridPlanner planner_;
+  // Per-plan arrays kept for reuse: the frontier cells left after the blacklist (ascending),
+  // clustering's scratch, the approach lists' heads (and those set) and entries.
+  std::vector<std::size_t> sorted_;
+  std::vector<std::uint8_t> scratch_;
+  std::vector<std::ptrdiff_t> head_;
+  std::vector<std::size_t> heads_set_;
+  std::vector<std::pair<std::size_t, std::ptrdiff_t>> entries_;
   std::optional<Vec2> goal_;
   std::optional<Vec2> previous_goal_;  ///< The goal of the last successful plan.
   std::vector<Vec2> path_;

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "core/random/rng.h"
 
 namespace scout {
 namespace {
@@ -177,6 +180,76 @@ TEST(FrontierExplorer, CostWeighsDistanceAgainstSize) {
   ASSERT_TRUE(c.goal());
   EXPECT_EQ(*c.goal(), (Vec2{0.75, 2.25}));
   EXPECT_NEAR(c.goal_distance(), 7.5, 1e-12);
+}
+
+/// Walls of a 12 × 8 world: its outline, a wall at x = 6 with a doorway over y ∈ [3, 4.5) and a
+/// wall at y = 4 from x = 0 to 3.
+bool test_wall(Vec2 p) {
+  if (p.x < 0.2 || p.y < 0.2 || p.x > 11.8 || p.y > 7.8) return true;
+  if (std::abs(p.x - 6.0) < 0.15 && !(p.y >= 3.0 && p.y < 4.5)) return true;
+  return std::abs(p.y - 4.0) < 0.15 && p.x < 3.0;
+}
+
+/// One scan of `beams` beams from `o` (range 4): a hit at the first wall point along each beam
+/// (marched in steps of 0.02), else a miss to the end.
+void scan(OccupancyGrid& map, Vec2 o, int beams, double phase) {
+  for (int b = 0; b < beams; ++b) {
+    const double a = phase + 2 * kPi * b / beams;
+    const Vec2 dir{std::cos(a), std::sin(a)};
+    double r = 0.0;
+    while (r < 4.0 && !test_wall(o + r * dir)) r += 0.02;
+    if (r < 4.0) {
+      map.insert_hit(o, o + r * dir);
+    } else {
+      map.insert_miss(o, o + 4.0 * dir);
+    }
+  }
+}
+
+TEST(FrontierExplorer, PlansOnTheLiveMapEqualPlansRebuiltFromScratch) {
+  // An explorer planning on one map that scans update (its layers kept up to date from the
+  // changes) decides exactly as one planning on a copy of the map each time (another object:
+  // its layers rebuilt from scratch): goal, path, distance, frontiers, blacklist, completion.
+  for (int trial = 0; trial < 2; ++trial) {
+    OccupancyParams p;
+    p.cell = trial == 0 ? 0.25 : 0.1;
+    p.limit_min = {-2, -2};
+    p.limit_max = {14, 10};
+    OccupancyGrid live(p);
+    FrontierParams f;
+    f.inflation = 0.3;
+    f.reached = 0.2;
+    f.progress_timeout = 6.0;
+    FrontierExplorer incremental(f), rebuilt(f);
+    Rng rng(5 + static_cast<std::uint64_t>(trial), Stream::strategy);
+    Vec2 robot{1.5, 1.5};
+    int goals = 0;
+    for (int step = 0; step < 150 && !incremental.complete(); ++step) {
+      scan(live, robot, 36, 0.1 * step);
+      if (rng.uniform(0.0, 1.0) < 0.05) {
+        const Vec2 bump = robot + Vec2{rng.uniform(-1, 1), rng.uniform(-1, 1)};
+        incremental.add_obstacle(bump);
+        rebuilt.add_obstacle(bump);
+      }
+      const double t = static_cast<double>(step);
+      incremental.plan(live, robot, t);
+      const OccupancyGrid copy = live;
+      rebuilt.plan(copy, robot, t);
+      ASSERT_EQ(incremental.goal(), rebuilt.goal()) << trial << " step " << step;
+      ASSERT_EQ(incremental.path(), rebuilt.path()) << step;
+      ASSERT_EQ(incremental.goal_distance(), rebuilt.goal_distance()) << step;
+      ASSERT_EQ(incremental.blacklist(), rebuilt.blacklist()) << step;
+      ASSERT_EQ(incremental.complete(), rebuilt.complete()) << step;
+      ASSERT_EQ(incremental.frontier_cells(), rebuilt.frontier_cells()) << step;
+      ASSERT_EQ(incremental.frontier_count(), rebuilt.frontier_count()) << step;
+      // Move a few cells along the path, but stand still now and then (so goals time out).
+      if (const auto& path = incremental.path(); !path.empty() && step % 10 < 7) {
+        ++goals;
+        robot = path[std::min<std::size_t>(path.size() - 1, 6)];
+      }
+    }
+    EXPECT_GT(goals, 20);
+  }
 }
 
 }  // namespace
