@@ -7,6 +7,12 @@
 //                       x = 0 borders the unknown next to the robot)
 //   BM_FrontierPlan/1   the same map seen only within 8 units of the robot (a stored rectangle
 //                       of about 256 × 256 cells): the usual case
+//   BM_FrontierDecision/N   a decision as in a run: one explorer kept from plan to plan, each
+//                       plan after one 180-beam 360° scan (range 8, walls found by marching)
+//                       from a robot walking east along y = 2.5 through the doorways, 0.1 units
+//                       a plan (240 plans, 24 units); the scans' insertion is not timed. /0 on
+//                       the map of BM_FrontierPlan/0, /1 on that of /1 (which grows as the robot
+//                       sees more)
 // Counters: cells/s (map cells per second of planning).
 #include <benchmark/benchmark.h>
 
@@ -71,6 +77,57 @@ void BM_FrontierPlan(benchmark::State& state) {
       benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FrontierPlan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// One 180-beam 360° scan of range 8 from `o`: a hit at the first wall point (marched in steps
+/// of half a cell), else a miss to the range (or to the map's last column, left unknown).
+void scan(OccupancyGrid& map, Vec2 o, double phase) {
+  constexpr int kBeams = 180;
+  constexpr double kRange = 8.0;
+  for (int b = 0; b < kBeams; ++b) {
+    const double a = phase + 2.0 * 3.14159265358979323846 * b / kBeams;
+    const Vec2 dir{std::cos(a), std::sin(a)};
+    double r = 0.0;
+    const auto inside = [&](double d) { return o.x + d * dir.x < kSide - 2 * kCell; };
+    while (r < kRange && inside(r) && !wall(o + r * dir)) r += 0.5 * kCell;
+    if (r < kRange && inside(r)) {
+      map.insert_hit(o, o + r * dir);
+    } else {
+      map.insert_miss(o, o + r * dir);
+    }
+  }
+}
+
+constexpr int kDecisions = 240;
+
+void BM_FrontierDecision(benchmark::State& state) {
+  Vec2 robot{2.5, 2.5};
+  OccupancyGrid map = synthetic_map(state.range(0) == 1, robot);
+  FrontierParams params;
+  params.inflation = 0.5 * std::hypot(0.3, 0.3);
+  params.reached = 0.15;
+  FrontierExplorer explorer(params);
+  explorer.plan(map, robot, 0.0);  // the first plan builds the layers
+  double t = 0.0;
+  int k = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    robot.x = 2.5 + 0.1 * (k % kDecisions);
+    scan(map, robot, 0.01 * k);
+    ++k;
+    state.ResumeTiming();
+    explorer.plan(map, robot, t);
+    benchmark::DoNotOptimize(explorer.goal());
+    t += 1.0;
+  }
+  state.counters["cells/s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(map.columns() * map.rows()),
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FrontierDecision)
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(kDecisions)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace scout
