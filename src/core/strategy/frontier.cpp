@@ -59,10 +59,8 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
       static_cast<std::size_t>(std::max(1.0, std::ceil(params_.min_frontier_size / m.cell - 1e-9)));
   const std::vector<Frontier> frontiers = cluster_cells(m, sorted_, min_cells, scratch_);
   frontier_count_ = frontiers.size();
-  double largest = 0.0;
-  for (std::size_t c = 0; c < frontiers.size(); ++c) {
-    for (std::size_t k : frontiers[c].cells) frontier_cells_.push_back(m.centre(k));
-    largest = std::max(largest, static_cast<double>(frontiers[c].cells.size()) * m.cell);
+  for (const Frontier& f : frontiers) {
+    for (std::size_t k : f.cells) frontier_cells_.push_back(m.centre(k));
   }
   const std::ptrdiff_t start = m.index_of(position);
   if (start < 0) return true;  // the belief is off the map: nothing to plan from yet
@@ -107,19 +105,57 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   }
 
   // One search from the position settles cells nearest first; a frontier's distance is that of
-  // the first cell settled that approaches it (its goal). Once potential · d − gain · (largest
-  // size) cannot beat the best cost, no frontier settled later can: the search stops there.
+  // the first cell settled that approaches it (its goal). The search stops once no frontier
+  // still unsettled can beat the best cost: one settled later is at least d away, and at least
+  // its lower bound (below), so its cost is at least potential · max(d, bound) − gain · size.
+  // (A frontier already settled has a cost no less than the best, and that bound is above its
+  // cost: so the rule needs no list of the unsettled.) Frontiers ordered by bound: those within
+  // d count with the largest size among them, the rest with their least bound cost.
+  //
+  // A frontier's lower bound: a path of steps of 1 and √2 cells is no shorter than the straight
+  // line between its ends, and a frontier is approached from within `radius` of one of its
+  // cells, so its distance is at least (nearest cell's straight-line distance − radius), less a
+  // margin far above the rounding of the search's sums.
+  const double potential = params_.potential_scale, gain = params_.gain_scale;
+  const Vec2 from = m.centre(static_cast<std::size_t>(start));
+  order_.resize(frontiers.size());
+  bounds_.resize(frontiers.size());
+  for (std::size_t c = 0; c < frontiers.size(); ++c) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t f : frontiers[c].cells)
+      nearest = std::min(nearest, length(m.centre(f) - from));
+    bounds_[c] = std::max(0.0, (nearest / m.cell - radius / m.cell - 1e-6) * m.cell * (1.0 - 1e-9));
+    order_[c] = c;
+  }
+  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+    return bounds_[a] < bounds_[b] || (bounds_[a] == bounds_[b] && a < b);
+  });
+  // rest_[i]: the least potential · bound − gain · size over order_[i…].
+  rest_.assign(frontiers.size() + 1, std::numeric_limits<double>::infinity());
+  for (std::size_t i = frontiers.size(); i-- > 0;) {
+    const std::size_t c = order_[i];
+    const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;
+    rest_[i] = std::min(rest_[i + 1], potential * bounds_[c] - gain * size);
+  }
+  std::size_t within = 0;  // frontiers order_[0, within) have bounds ≤ d
+  double within_largest = -1.0;
   std::vector<std::uint8_t> seen(frontiers.size(), 0);
   double best_cost = std::numeric_limits<double>::infinity();
   std::ptrdiff_t best_cell = -1;
   planner_.search(m, clear, static_cast<std::size_t>(start), [&](std::size_t k, double d) {
-    if (params_.potential_scale * d - params_.gain_scale * largest >= best_cost) return false;
+    for (; within < frontiers.size() && bounds_[order_[within]] <= d; ++within) {
+      within_largest = std::max(
+          within_largest, static_cast<double>(frontiers[order_[within]].cells.size()) * m.cell);
+    }
+    const double near = within > 0 ? potential * d - gain * within_largest
+                                   : std::numeric_limits<double>::infinity();
+    if (std::min(near, rest_[within]) >= best_cost) return false;
     for (std::ptrdiff_t e = head[k]; e >= 0; e = entries[static_cast<std::size_t>(e)].second) {
       const std::size_t c = entries[static_cast<std::size_t>(e)].first;
       if (seen[c] != 0) continue;
       seen[c] = 1;
       const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;
-      const double cost = params_.potential_scale * d - params_.gain_scale * size;
+      const double cost = potential * d - gain * size;
       if (cost < best_cost) {
         best_cost = cost;
         best_cell = static_cast<std::ptrdiff_t>(k);

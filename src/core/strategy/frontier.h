@@ -78,6 +78,11 @@ class FrontierExplorer {
   std::vector<std::ptrdiff_t> head_;
   std::vector<std::size_t> heads_set_;
   std::vector<std::pair<std::size_t, std::ptrdiff_t>> entries_;
+  // The search's stopping rule: each frontier's lower bound of distance, the frontiers by bound,
+  // and the least bound cost of each suffix of that order.
+  std::vector<double> bounds_;
+  std::vector<std::size_t> order_;
+  std::vector<double> rest_;
   std::optional<Vec2> goal_;
   std::optional<Vec2> previous_goal_;  ///< The goal of the last successful plan.
   std::vector<Vec2> path_;
