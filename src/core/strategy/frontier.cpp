@@ -66,40 +66,45 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   if (start < 0) return true;  // the belief is off the map: nothing to plan from yet
 
   // A frontier is approached from any cell within `radius` of one of its cells: one along a
-  // wall lies in the inflated band, and the robot sees it from the band's edge. Each cell lists
-  // the frontiers it approaches (a linked list per cell: head, then next; the heads are kept
-  // from attempt to attempt, those set reset).
+  // wall lies in the inflated band, and the robot sees it from the band's edge. The cells of the
+  // kept frontiers know their frontier (owner_), and the cells that approach any are stamped
+  // (near_); a settled cell so stamped looks round itself for the frontiers it approaches. Both
+  // arrays are kept from attempt to attempt: the owners set are reset, the stamp is new.
   const std::vector<double>& clear = layers_.clearance();
   const double radius = approach_radius(m.cell);
   const int reach = static_cast<int>(std::floor(radius / m.cell));
-  if (head_.size() != m.cells.size()) {
-    head_.assign(m.cells.size(), -1);
-  } else {
-    for (std::size_t k : heads_set_) head_[k] = -1;
+  offsets_.clear();
+  for (int dj = -reach; dj <= reach; ++dj) {
+    for (int di = -reach; di <= reach; ++di) {
+      if (static_cast<double>(di * di + dj * dj) * m.cell * m.cell <= radius * radius) {
+        offsets_.push_back({di, dj});
+      }
+    }
   }
-  heads_set_.clear();
-  std::vector<std::ptrdiff_t>& head = head_;
-  std::vector<std::pair<std::size_t, std::ptrdiff_t>>& entries = entries_;  // (frontier, next)
-  entries.clear();
-  const auto w = static_cast<std::ptrdiff_t>(m.columns);
+  if (owner_.size() != m.cells.size()) {
+    owner_.assign(m.cells.size(), -1);
+    near_.assign(m.cells.size(), 0);
+    stamp_ = 0;
+  } else {
+    for (std::size_t k : owned_) owner_[k] = -1;
+  }
+  owned_.clear();
+  if (++stamp_ == 0) {  // the stamp wrapped round: no cell may carry the new one
+    std::fill(near_.begin(), near_.end(), 0);
+    stamp_ = 1;
+  }
+  const int w = m.columns, h = m.rows;
   for (std::size_t c = 0; c < frontiers.size(); ++c) {
     for (std::size_t f : frontiers[c].cells) {
-      const std::ptrdiff_t fi = static_cast<std::ptrdiff_t>(f) % w;
-      const std::ptrdiff_t fj = static_cast<std::ptrdiff_t>(f) / w;
-      for (std::ptrdiff_t dj = -reach; dj <= reach; ++dj) {
-        for (std::ptrdiff_t di = -reach; di <= reach; ++di) {
-          const std::ptrdiff_t i = fi + di, j = fj + dj;
-          if (i < 0 || j < 0 || i >= w || j >= m.rows) continue;
-          if (static_cast<double>(di * di + dj * dj) * m.cell * m.cell > radius * radius) {
-            continue;
-          }
-          const auto k = static_cast<std::size_t>(j * w + i);
-          // A frontier is listed once per cell: its entry, if any, is the cell's newest.
-          if (head[k] >= 0 && entries[static_cast<std::size_t>(head[k])].first == c) continue;
-          if (head[k] < 0) heads_set_.push_back(k);
-          entries.emplace_back(c, head[k]);
-          head[k] = static_cast<std::ptrdiff_t>(entries.size() - 1);
-        }
+      owner_[f] = static_cast<std::int32_t>(c);
+      owned_.push_back(f);
+      const int fi = static_cast<int>(f % static_cast<std::size_t>(w));
+      const int fj = static_cast<int>(f / static_cast<std::size_t>(w));
+      for (const auto& [di, dj] : offsets_) {
+        const int i = fi + di, j = fj + dj;
+        if (i < 0 || j < 0 || i >= w || j >= h) continue;
+        near_[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+              static_cast<std::size_t>(i)] = stamp_;
       }
     }
   }
@@ -150,8 +155,16 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
     const double near = within > 0 ? potential * d - gain * within_largest
                                    : std::numeric_limits<double>::infinity();
     if (std::min(near, rest_[within]) >= best_cost) return false;
-    for (std::ptrdiff_t e = head[k]; e >= 0; e = entries[static_cast<std::size_t>(e)].second) {
-      const std::size_t c = entries[static_cast<std::size_t>(e)].first;
+    if (near_[k] != stamp_) return true;
+    const int ki = static_cast<int>(k % static_cast<std::size_t>(w));
+    const int kj = static_cast<int>(k / static_cast<std::size_t>(w));
+    for (const auto& [di, dj] : offsets_) {
+      const int i = ki - di, j = kj - dj;
+      if (i < 0 || j < 0 || i >= w || j >= h) continue;
+      const std::int32_t owner = owner_[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                                        static_cast<std::size_t>(i)];
+      if (owner < 0) continue;
+      const auto c = static_cast<std::size_t>(owner);
       if (seen[c] != 0) continue;
       seen[c] = 1;
       const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;

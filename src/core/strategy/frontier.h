@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -72,12 +73,15 @@ class FrontierExplorer {
   FrontierLayers layers_;
   GridPlanner planner_;
   // Per-plan arrays kept for reuse: the frontier cells left after the blacklist (ascending),
-  // clustering's scratch, the approach lists' heads (and those set) and entries.
+  // clustering's scratch; the approach offsets, each kept frontier cell's frontier (−1 for
+  // other cells) and the cells set, and the stamp of the cells that approach a frontier.
   std::vector<std::size_t> sorted_;
   std::vector<std::uint8_t> scratch_;
-  std::vector<std::ptrdiff_t> head_;
-  std::vector<std::size_t> heads_set_;
-  std::vector<std::pair<std::size_t, std::ptrdiff_t>> entries_;
+  std::vector<std::pair<int, int>> offsets_;
+  std::vector<std::int32_t> owner_;
+  std::vector<std::size_t> owned_;
+  std::vector<std::uint32_t> near_;
+  std::uint32_t stamp_ = 0;
   // The search's stopping rule: each frontier's lower bound of distance, the frontiers by bound,
   // and the least bound cost of each suffix of that order.
   std::vector<double> bounds_;
