@@ -73,11 +73,15 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   const std::vector<double>& clear = layers_.clearance();
   const double radius = approach_radius(m.cell);
   const int reach = static_cast<int>(std::floor(radius / m.cell));
+  // The approach offsets (di, dj), and for each row offset dj the half-width of its run.
   offsets_.clear();
+  half_.assign(static_cast<std::size_t>(2 * reach + 1), -1);
   for (int dj = -reach; dj <= reach; ++dj) {
     for (int di = -reach; di <= reach; ++di) {
       if (static_cast<double>(di * di + dj * dj) * m.cell * m.cell <= radius * radius) {
         offsets_.push_back({di, dj});
+        int& half = half_[static_cast<std::size_t>(dj + reach)];
+        half = std::max(half, di);
       }
     }
   }
@@ -100,11 +104,13 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
       owned_.push_back(f);
       const int fi = static_cast<int>(f % static_cast<std::size_t>(w));
       const int fj = static_cast<int>(f / static_cast<std::size_t>(w));
-      for (const auto& [di, dj] : offsets_) {
-        const int i = fi + di, j = fj + dj;
-        if (i < 0 || j < 0 || i >= w || j >= h) continue;
-        near_[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
-              static_cast<std::size_t>(i)] = stamp_;
+      // The offsets of a row are a run symmetric about 0 (the disk's chord): filled at once.
+      for (int dj = -reach; dj <= reach; ++dj) {
+        const int j = fj + dj, half = half_[static_cast<std::size_t>(dj + reach)];
+        if (j < 0 || j >= h || half < 0) continue;
+        const int first = std::max(0, fi - half), past = std::min(w, fi + half + 1);
+        const auto row = near_.begin() + static_cast<std::ptrdiff_t>(j) * w;
+        std::fill(row + first, row + past, stamp_);
       }
     }
   }

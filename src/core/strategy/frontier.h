@@ -78,6 +78,7 @@ class FrontierExplorer {
   std::vector<std::size_t> sorted_;
   std::vector<std::uint8_t> scratch_;
   std::vector<std::pair<int, int>> offsets_;
+  std::vector<int> half_;
   std::vector<std::int32_t> owner_;
   std::vector<std::size_t> owned_;
   std::vector<std::uint32_t> near_;
