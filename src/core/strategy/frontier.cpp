@@ -153,35 +153,37 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   std::vector<std::uint8_t> seen(frontiers.size(), 0);
   double best_cost = std::numeric_limits<double>::infinity();
   std::ptrdiff_t best_cell = -1;
-  planner_.search(m, clear, static_cast<std::size_t>(start), [&](std::size_t k, double d) {
-    for (; within < frontiers.size() && bounds_[order_[within]] <= d; ++within) {
-      within_largest = std::max(
-          within_largest, static_cast<double>(frontiers[order_[within]].cells.size()) * m.cell);
-    }
-    const double near = within > 0 ? potential * d - gain * within_largest
-                                   : std::numeric_limits<double>::infinity();
-    if (std::min(near, rest_[within]) >= best_cost) return false;
-    if (near_[k] != stamp_) return true;
-    const int ki = static_cast<int>(k % static_cast<std::size_t>(w));
-    const int kj = static_cast<int>(k / static_cast<std::size_t>(w));
-    for (const auto& [di, dj] : offsets_) {
-      const int i = ki - di, j = kj - dj;
-      if (i < 0 || j < 0 || i >= w || j >= h) continue;
-      const std::int32_t owner = owner_[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
-                                        static_cast<std::size_t>(i)];
-      if (owner < 0) continue;
-      const auto c = static_cast<std::size_t>(owner);
-      if (seen[c] != 0) continue;
-      seen[c] = 1;
-      const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;
-      const double cost = potential * d - gain * size;
-      if (cost < best_cost) {
-        best_cost = cost;
-        best_cell = static_cast<std::ptrdiff_t>(k);
-      }
-    }
-    return true;
-  });
+  planner_.search(
+      m, clear, layers_.passable(), static_cast<std::size_t>(start), [&](std::size_t k, double d) {
+        for (; within < frontiers.size() && bounds_[order_[within]] <= d; ++within) {
+          within_largest = std::max(
+              within_largest, static_cast<double>(frontiers[order_[within]].cells.size()) * m.cell);
+        }
+        const double near = within > 0 ? potential * d - gain * within_largest
+                                       : std::numeric_limits<double>::infinity();
+        if (std::min(near, rest_[within]) >= best_cost) return false;
+        if (near_[k] != stamp_) return true;
+        const int ki = static_cast<int>(k % static_cast<std::size_t>(w));
+        const int kj = static_cast<int>(k / static_cast<std::size_t>(w));
+        for (const auto& [di, dj] : offsets_) {
+          const int i = ki - di, j = kj - dj;
+          if (i < 0 || j < 0 || i >= w || j >= h) continue;
+          const std::int32_t owner =
+              owner_[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                     static_cast<std::size_t>(i)];
+          if (owner < 0) continue;
+          const auto c = static_cast<std::size_t>(owner);
+          if (seen[c] != 0) continue;
+          seen[c] = 1;
+          const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;
+          const double cost = potential * d - gain * size;
+          if (cost < best_cost) {
+            best_cost = cost;
+            best_cell = static_cast<std::ptrdiff_t>(k);
+          }
+        }
+        return true;
+      });
   if (best_cell < 0) {
     complete_ = frontiers.empty() && layers_.free_cells() > 0;
     return true;

@@ -132,6 +132,15 @@ std::vector<std::uint8_t> inflate(const CellMap& map, double radius) {
   return blocked;
 }
 
+std::vector<std::uint8_t> passability(const CellMap& map, const std::vector<double>& clearance) {
+  SCOUT_CHECK(clearance.size() == map.cells.size());
+  std::vector<std::uint8_t> kinds(map.cells.size(), 0);
+  for (std::size_t k = 0; k < kinds.size(); ++k) {
+    if (map.cells[k] == CellClass::free) kinds[k] = std::isinf(clearance[k]) ? 2 : 1;
+  }
+  return kinds;
+}
+
 std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::size_t>& cells,
                                     std::size_t min_cells, std::vector<std::uint8_t>& scratch) {
   // scratch: 1 for a listed cell not yet in a group, 2 for one grouped; 0 again at the end.
@@ -184,6 +193,7 @@ void FrontierLayers::rebuild(const OccupancyGrid& map, const std::vector<Vec2>& 
   }
   mask_ = frontier_mask(map_);
   clearance_ = scout::clearance(map_, radius);
+  passable_ = passability(map_, clearance_);
   stamp_ = clearance_stamp(map_.cell, radius);
   frontier_.clear();
   position_.assign(n, -1);
@@ -312,6 +322,23 @@ void FrontierLayers::sync(const OccupancyGrid& map, const std::vector<Vec2>& bum
     clearance_[n] = v;
     stale_[n] = 0;
   }
+  // The planner's kinds: a cell's own, and those within the stamp of an occupied cell added or
+  // removed (whose clearance may have changed).
+  const auto kind = [&](std::size_t n) {
+    passable_[n] = map_.cells[n] != CellClass::free ? 0 : (std::isinf(clearance_[n]) ? 2 : 1);
+  };
+  for (const Change& c : changes_) {
+    if (c.before != CellClass::occupied && c.after != CellClass::occupied) {
+      kind(c.cell);
+      continue;
+    }
+    const int i = static_cast<int>(c.cell % static_cast<std::size_t>(w));
+    const int j = static_cast<int>(c.cell / static_cast<std::size_t>(w));
+    for (const ClearanceOffset& o : stamp_) {
+      const int ni = i + o.di, nj = j + o.dj;
+      if (ni >= 0 && nj >= 0 && ni < w && nj < h) kind(index(ni, nj));
+    }
+  }
   // The frontier mask: a cell's class decides its own status and its 4 neighbours'.
   for (const Change& c : changes_) {
     const int i = static_cast<int>(c.cell % static_cast<std::size_t>(w));
@@ -326,7 +353,14 @@ void FrontierLayers::sync(const OccupancyGrid& map, const std::vector<Vec2>& bum
 
 void GridPlanner::search(const CellMap& map, const std::vector<double>& clearance,
                          std::size_t start, const Visit& visit) {
-  SCOUT_CHECK(clearance.size() == map.cells.size() && start < map.cells.size());
+  search(map, clearance, passability(map, clearance), start, visit);
+}
+
+void GridPlanner::search(const CellMap& map, const std::vector<double>& clearance,
+                         const std::vector<std::uint8_t>& kinds, std::size_t start,
+                         const Visit& visit) {
+  SCOUT_CHECK(clearance.size() == map.cells.size() && kinds.size() == map.cells.size() &&
+              start < map.cells.size());
   const std::size_t n = map.cells.size();
   if (distance_.size() != n) {
     distance_.assign(n, std::numeric_limits<double>::infinity());
@@ -343,9 +377,7 @@ void GridPlanner::search(const CellMap& map, const std::vector<double>& clearanc
   heap_.clear();
   cell_ = map.cell;
   const int w = map.columns, h = map.rows;
-  const auto passable = [&](std::size_t k) {
-    return map.cells[k] == CellClass::free && std::isinf(clearance[k]);
-  };
+  const auto passable = [&](std::size_t k) { return kinds[k] == 2; };
   const auto later = [](const Entry& a, const Entry& b) {
     return a.distance > b.distance || (a.distance == b.distance && a.cell > b.cell);
   };
@@ -363,7 +395,7 @@ void GridPlanner::search(const CellMap& map, const std::vector<double>& clearanc
     const bool escaping = !passable(e.cell);
     const double here = clearance[e.cell];
     const auto enter = [&](std::size_t k) {
-      return passable(k) || (escaping && map.cells[k] == CellClass::free && clearance[k] >= here);
+      return passable(k) || (escaping && kinds[k] != 0 && clearance[k] >= here);
     };
     const int i = static_cast<int>(e.cell % static_cast<std::size_t>(w));
     const int j = static_cast<int>(e.cell / static_cast<std::size_t>(w));

@@ -65,6 +65,10 @@ std::vector<ClearanceOffset> clearance_stamp(double cell, double radius);
 /// within `radius` units (≤) of some point of an occupied cell's square (clearance() finite).
 std::vector<std::uint8_t> inflate(const CellMap& map, double radius);
 
+/// Each cell's kind for the planner: 0 not free, 1 free but of finite clearance (in the inflated
+/// band), 2 passable (free, clearance infinite). `clearance` is clearance()'s of `map`.
+std::vector<std::uint8_t> passability(const CellMap& map, const std::vector<double>& clearance);
+
 /// The 8-connected groups of the cells `cells` (ascending indices; every one marked in `mask`,
 /// those not listed count as unmarked) with at least `min_cells` cells, ordered by their lowest
 /// index: cluster_frontiers() on the listed cells only. `scratch` is all 0 (of the map's size, or
@@ -89,6 +93,8 @@ class FrontierLayers {
   /// The frontier cells (those marked in mask()), in no particular order.
   const std::vector<std::size_t>& frontier_cells() const { return frontier_; }
   const std::vector<double>& clearance() const { return clearance_; }
+  /// passability() of the classes and the clearance.
+  const std::vector<std::uint8_t>& passable() const { return passable_; }
   std::size_t free_cells() const { return free_; }
   /// Syncs so far that rebuilt everything.
   std::size_t rebuilds() const { return rebuilds_; }
@@ -102,6 +108,7 @@ class FrontierLayers {
   std::vector<std::size_t> frontier_;
   std::vector<std::int32_t> position_;  ///< Each cell's index in frontier_, or −1.
   std::vector<double> clearance_;
+  std::vector<std::uint8_t> passable_;
   std::vector<std::uint8_t> bumped_;
   std::vector<ClearanceOffset> stamp_;
   std::size_t free_ = 0;
@@ -138,6 +145,9 @@ class GridPlanner {
   /// `visit` returns false. `clearance` is clearance()'s of `map` at the inflation radius.
   void search(const CellMap& map, const std::vector<double>& clearance, std::size_t start,
               const Visit& visit);
+  /// The same with `kinds`, passability() of the map and clearance, given.
+  void search(const CellMap& map, const std::vector<double>& clearance,
+              const std::vector<std::uint8_t>& kinds, std::size_t start, const Visit& visit);
   /// The distance of `cell` found by the last search, units; infinite when not settled.
   double distance(std::size_t cell) const;
   /// The cells of a shortest path from the start to a settled `cell`, the start first.

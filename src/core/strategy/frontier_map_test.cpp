@@ -386,6 +386,7 @@ void expect_layers_match(const FrontierLayers& layers, const OccupancyGrid& g,
     // == on doubles: the same minimum of the same stamp distances, infinity included.
     ASSERT_EQ(layers.clearance()[k], c[k]) << step << " cell " << k;
   }
+  ASSERT_EQ(layers.passable(), passability(m, c)) << step;
   ASSERT_EQ(layers.free_cells(),
             static_cast<std::size_t>(std::count(m.cells.begin(), m.cells.end(), CellClass::free)))
       << step;
