@@ -98,6 +98,23 @@ void OccupancyGrid::changed(const float* v) {
   const int tj = (static_cast<int>(k / c) + j0_) / kTile;
   tiles_[static_cast<std::size_t>(tj - tj0_) * static_cast<std::size_t>(tile_columns_) +
          static_cast<std::size_t>(ti - ti0_)] = ++generation_;
+  if (journal_.size() >= 2 * values_.size()) {  // restart: older readers fall back to the tiles
+    journal_.clear();
+    journal_first_ = generation_;
+  }
+  journal_.push_back(k);
+}
+
+bool OccupancyGrid::changed_cells_since(std::uint64_t since,
+                                        std::vector<std::pair<int, int>>& out) const {
+  if (since >= generation_) return true;
+  if (since + 1 < journal_first_) return false;
+  const auto c = static_cast<std::size_t>(columns_);
+  for (auto e = static_cast<std::size_t>(since + 1 - journal_first_); e < journal_.size(); ++e) {
+    const std::size_t k = journal_[e];
+    out.emplace_back(static_cast<int>(k % c) + i0_, static_cast<int>(k / c) + j0_);
+  }
+  return true;
 }
 
 void OccupancyGrid::changed_since(std::uint64_t since, std::vector<CellRect>& out) const {
@@ -162,6 +179,8 @@ void OccupancyGrid::cover(int ia, int ja, int ib, int jb) {
   tile_rows_ = (j0_ + rows_ - 1) / kTile - tj0_ + 1;
   tiles_.assign(static_cast<std::size_t>(tile_columns_) * static_cast<std::size_t>(tile_rows_),
                 ++generation_);
+  journal_.clear();  // the indices are of the old rectangle
+  journal_first_ = generation_ + 1;
 }
 
 void OccupancyGrid::insert(Vec2 origin, Vec2 dir, const double* range) {

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/vec2.h"
@@ -113,6 +114,12 @@ class OccupancyGrid {
   /// changed class after class generation `since`: a superset of the cells changed (whole tiles,
   /// and after a growth every tile). Tiles ascend by row, then column.
   void changed_since(std::uint64_t since, std::vector<CellRect>& out) const;
+  /// Appends to `out` the lattice cells (i, j) that changed class after class generation
+  /// `since`, in the order of the changes (a cell once per change), and returns true; or returns
+  /// false, appending nothing, when the map's journal of changes no longer reaches back that far
+  /// (it restarts at each growth and when it grows past twice the stored cells): then
+  /// changed_since() still tells.
+  bool changed_cells_since(std::uint64_t since, std::vector<std::pair<int, int>>& out) const;
 
  private:
   static constexpr float kUnknown = -std::numeric_limits<float>::infinity();
@@ -151,6 +158,10 @@ class OccupancyGrid {
   /// kTile) × [tj · kTile, …); stored from tile (ti0_, tj0_), tile_columns_ a row.
   int ti0_ = 0, tj0_ = 0, tile_columns_ = 0, tile_rows_ = 0;
   std::vector<std::uint64_t> tiles_;  ///< The generation of each tile's latest change.
+  /// The stored cells' indices (row-major in the stored rectangle) of the latest class changes:
+  /// journal_[e] is the change of generation journal_first_ + e.
+  std::vector<std::size_t> journal_;
+  std::uint64_t journal_first_ = 1;
 
   /// Records that the cell at `v` changed class.
   void changed(const float* v);

@@ -247,7 +247,7 @@ TEST(Occupancy, ChangedTilesHoldEveryCellThatChangedClass) {
   std::uint64_t seen = g.class_generation();
   int changed_cells = 0, growths = 0, batches_without_change = 0;
   for (int batch = 0; batch < 300; ++batch) {
-    const int columns = g.columns();
+    const int columns = g.columns(), rows = g.rows();
     const int beams = static_cast<int>(rng.uniform(0.0, 6.0));
     for (int b = 0; b < beams; ++b) {
       const Vec2 o{rng.uniform(8.0, 24.0), rng.uniform(8.0, 16.0)};
@@ -259,7 +259,8 @@ TEST(Occupancy, ChangedTilesHoldEveryCellThatChangedClass) {
         g.insert_miss(o, e);
       }
     }
-    growths += g.columns() != columns;
+    const bool grew = g.columns() != columns || g.rows() != rows;
+    growths += grew;
     const std::vector<CellClass> after = all_classes(g);
     tiles.clear();
     g.changed_since(seen, tiles);
@@ -275,14 +276,32 @@ TEST(Occupancy, ChangedTilesHoldEveryCellThatChangedClass) {
         }
       }
     }
+    // The journal, when it reaches back (it does unless the map grew), lists every changed
+    // cell, and only cells inside the changed tiles.
+    std::vector<std::pair<int, int>> journal;
+    const bool reaches = g.changed_cells_since(seen, journal);
+    if (!grew) {
+      ASSERT_TRUE(reaches) << batch;
+    } else {
+      EXPECT_TRUE(journal.empty());
+    }
+    std::vector<int> listed(after.size(), 0);
+    for (const auto& [i, j] : journal) {
+      const auto k = static_cast<std::size_t>(j * g.lattice_columns() + i);
+      ASSERT_EQ(covered[k], 1) << batch;
+      listed[k] = 1;
+    }
     bool any = false;
     for (std::size_t k = 0; k < after.size(); ++k) {
       if (after[k] == before[k]) continue;
       any = true;
       ++changed_cells;
       ASSERT_EQ(covered[k], 1) << "batch " << batch << " cell " << k;
+      if (reaches) {
+        ASSERT_EQ(listed[k], 1) << "batch " << batch << " cell " << k;
+      }
     }
-    if (!any && g.columns() == columns) {
+    if (!any && !grew) {
       ++batches_without_change;
       EXPECT_EQ(g.class_generation(), seen);
       EXPECT_TRUE(tiles.empty());
@@ -313,6 +332,39 @@ TEST(Occupancy, AClassChangeIsCountedAndAConfirmationIsNot) {
   g.changed_since(2, tiles);
   ASSERT_EQ(tiles.size(), 1u);
   EXPECT_TRUE(tiles[0].i0 <= 3 && tiles[0].i1 > 3 && tiles[0].j0 <= 3 && tiles[0].j1 > 3);
+}
+
+TEST(Occupancy, TheJournalListsEachChangeAndRestartsPastTwiceTheStoredCells) {
+  OccupancyGrid g(unit_params());
+  g.insert_hit({3.5, 3.5}, {3.5, 3.5});  // grows to 3 × 3 cells (9 stored), cell (3, 3) occupied
+  ASSERT_EQ(g.columns() * g.rows(), 9);
+  std::vector<std::pair<int, int>> cells;
+  ASSERT_TRUE(g.changed_cells_since(1, cells));  // after the growth: the one change
+  EXPECT_EQ(cells, (std::vector<std::pair<int, int>>{{3, 3}}));
+  cells.clear();
+  EXPECT_FALSE(g.changed_cells_since(0, cells));  // the growth itself is not journalled
+  EXPECT_TRUE(cells.empty());
+  // Flip (3, 3) between occupied and free: three misses take 0.847 to −0.369 (free); then hit,
+  // miss, miss go 0.479 (occupied), 0.073, −0.332 (free), each such cycle 0.036 higher, so nine
+  // of them flip it twice each.
+  for (int k = 0; k < 3; ++k) g.insert_miss({3.5, 3.5}, {3.5, 3.5});
+  for (int k = 0; k < 9; ++k) {
+    g.insert_hit({3.5, 3.5}, {3.5, 3.5});
+    g.insert_miss({3.5, 3.5}, {3.5, 3.5});
+    g.insert_miss({3.5, 3.5}, {3.5, 3.5});
+  }
+  EXPECT_EQ(g.classify(3, 3), CellClass::free);
+  ASSERT_EQ(g.class_generation(), 2u + 1u + 18u);
+  // Changes of generations 2 … 21: the journal holds 18 (twice the stored cells) when change 20
+  // comes, so it restarts there; a reader of generation 19 is told of 20 and 21, one of 18 is
+  // not.
+  cells.clear();
+  ASSERT_TRUE(g.changed_cells_since(19, cells));
+  EXPECT_EQ(cells, (std::vector<std::pair<int, int>>(2, {3, 3})));
+  cells.clear();
+  EXPECT_FALSE(g.changed_cells_since(18, cells));
+  EXPECT_TRUE(g.changed_cells_since(21, cells));
+  EXPECT_TRUE(cells.empty());
 }
 
 TEST(Occupancy, ACopyHasItsOwnIdentityAndAMoveKeepsIt) {
