@@ -251,19 +251,26 @@ void FrontierLayers::sync(const OccupancyGrid& map, const std::vector<Vec2>& bum
   // The cells whose class changed: in the tiles the map reports, then the new bumps.
   changes_.clear();
   if (map.class_generation() != generation_) {
-    tiles_.clear();
-    map.changed_since(generation_, tiles_);
     const auto w = static_cast<std::size_t>(map_.columns);
-    for (const OccupancyGrid::CellRect& t : tiles_) {
-      for (int j = t.j0; j < t.j1; ++j) {
-        std::size_t k =
-            static_cast<std::size_t>(j - j0_ + 1) * w + static_cast<std::size_t>(t.i0 - i0_ + 1);
-        for (int i = t.i0; i < t.i1; ++i, ++k) {
-          if (bumped_[k] != 0) continue;
-          const CellClass now = map.classify(i, j);
-          if (now == map_.cells[k]) continue;
-          changes_.push_back({k, map_.cells[k], now});
-          map_.cells[k] = now;
+    const auto visit = [&](int i, int j) {
+      const std::size_t k =
+          static_cast<std::size_t>(j - j0_ + 1) * w + static_cast<std::size_t>(i - i0_ + 1);
+      if (bumped_[k] != 0) return;
+      const CellClass now = map.classify(i, j);
+      if (now == map_.cells[k]) return;
+      changes_.push_back({k, map_.cells[k], now});
+      map_.cells[k] = now;
+    };
+    cells_.clear();
+    if (map.changed_cells_since(generation_, cells_)) {
+      for (const auto& [i, j] : cells_) visit(i, j);
+    } else {
+      ++tile_syncs_;
+      tiles_.clear();
+      map.changed_since(generation_, tiles_);
+      for (const OccupancyGrid::CellRect& t : tiles_) {
+        for (int j = t.j0; j < t.j1; ++j) {
+          for (int i = t.i0; i < t.i1; ++i) visit(i, j);
         }
       }
     }

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/vec2.h"
@@ -80,8 +81,9 @@ std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::s
 /// classes with margin (cell_map_of() with the bumped cells occupied), the frontier mask and
 /// frontier_mask()'s cells, clearance() at a radius, and the count of free cells. Each equals
 /// its from-scratch computation on the same map and bumps after every sync(). A sync applies the
-/// cells that changed class since the last one (and the bumps added since); a map that is
-/// another object or whose stored rectangle grew, or a new radius, rebuilds everything.
+/// cells that changed class since the last one (the map's journal of changed cells, or its
+/// changed tiles when the journal does not reach back so far) and the bumps added since; a map
+/// that is another object or whose stored rectangle grew, or a new radius, rebuilds everything.
 class FrontierLayers {
  public:
   /// Brings the layers up to date with `map` and the bumped points `bumps` (those of the last
@@ -98,6 +100,9 @@ class FrontierLayers {
   std::size_t free_cells() const { return free_; }
   /// Syncs so far that rebuilt everything.
   std::size_t rebuilds() const { return rebuilds_; }
+  /// Syncs so far that read the changed tiles (the map's journal of changed cells did not reach
+  /// back to the last sync).
+  std::size_t tile_syncs() const { return tile_syncs_; }
 
  private:
   void rebuild(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius);
@@ -113,6 +118,7 @@ class FrontierLayers {
   std::vector<ClearanceOffset> stamp_;
   std::size_t free_ = 0;
   std::size_t rebuilds_ = 0;
+  std::size_t tile_syncs_ = 0;
   std::size_t bumps_ = 0;  ///< Bumps applied.
   double radius_ = -1.0;
   std::uint64_t identity_ = 0;
@@ -120,6 +126,7 @@ class FrontierLayers {
   int i0_ = 0, j0_ = 0, columns_ = 0, rows_ = 0;  ///< The map's stored rectangle.
   // Scratch of sync().
   std::vector<OccupancyGrid::CellRect> tiles_;
+  std::vector<std::pair<int, int>> cells_;
   struct Change {
     std::size_t cell;
     CellClass before, after;

@@ -432,6 +432,40 @@ TEST(FrontierLayers, IncrementalLayersEqualTheFromScratchOnesAfterRandomUpdates)
   }
 }
 
+TEST(FrontierLayers, ChangesPastTheJournalAreReadFromTheTiles) {
+  // Between two syncs a block of cells is hit and missed over and over (each flips between free
+  // and occupied: from −0.405, hit, miss, miss go 0.442, 0.037, −0.368, ten times) until the
+  // map's journal restarts: the sync reads the changed tiles instead.
+  OccupancyParams p;
+  p.cell = 0.5;
+  p.limit_min = {-10, -10};
+  p.limit_max = {10, 10};
+  OccupancyGrid g(p);
+  for (double y = -4.75; y < 5.0; y += 0.5) g.insert_miss({-4.75, y}, {4.75, y});
+  FrontierLayers layers;
+  layers.sync(g, {}, 0.6);
+  EXPECT_EQ(layers.tile_syncs(), 0u);
+  const std::uint64_t before = g.class_generation();
+  for (int cycle = 0; cycle < 10; ++cycle) {
+    for (double y = -2.25; y < 2.5; y += 0.5) {
+      for (double x = -2.25; x < 2.5; x += 0.5) {
+        g.insert_hit({x, y}, {x, y});
+        g.insert_miss({x, y}, {x, y});
+        g.insert_miss({x, y}, {x, y});
+      }
+    }
+  }
+  ASSERT_GT(g.class_generation() - before, 2u * static_cast<std::uint64_t>(g.columns() * g.rows()));
+  layers.sync(g, {}, 0.6);
+  EXPECT_EQ(layers.rebuilds(), 1u);
+  EXPECT_EQ(layers.tile_syncs(), 1u);
+  expect_layers_match(layers, g, {}, 0.6, 0);
+  g.insert_hit({2.25, 0.25}, {-3.25, 0.25});
+  layers.sync(g, {}, 0.6);
+  EXPECT_EQ(layers.tile_syncs(), 1u);
+  expect_layers_match(layers, g, {}, 0.6, 1);
+}
+
 TEST(FrontierLayers, AnotherMapOrRadiusRebuilds) {
   OccupancyParams p;
   p.limit_min = {-10, -10};
