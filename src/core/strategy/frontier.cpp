@@ -133,8 +133,9 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   bounds_.resize(frontiers.size());
   for (std::size_t c = 0; c < frontiers.size(); ++c) {
     double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t f : frontiers[c].cells)
+    for (std::size_t f : frontiers[c].cells) {
       nearest = std::min(nearest, length(m.centre(f) - from));
+    }
     bounds_[c] = std::max(0.0, (nearest / m.cell - radius / m.cell - 1e-6) * m.cell * (1.0 - 1e-9));
     order_[c] = c;
   }
