@@ -154,7 +154,7 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   std::vector<std::uint8_t> seen(frontiers.size(), 0);
   double best_cost = std::numeric_limits<double>::infinity();
   std::ptrdiff_t best_cell = -1;
-  planner_.search(
+  planner_.search_with(
       m, clear, layers_.passable(), static_cast<std::size_t>(start), [&](std::size_t k, double d) {
         for (; within < frontiers.size() && bounds_[order_[within]] <= d; ++within) {
           within_largest = std::max(

@@ -366,72 +366,7 @@ void GridPlanner::search(const CellMap& map, const std::vector<double>& clearanc
 void GridPlanner::search(const CellMap& map, const std::vector<double>& clearance,
                          const std::vector<std::uint8_t>& kinds, std::size_t start,
                          const Visit& visit) {
-  SCOUT_CHECK(clearance.size() == map.cells.size() && kinds.size() == map.cells.size() &&
-              start < map.cells.size());
-  const std::size_t n = map.cells.size();
-  if (distance_.size() != n) {
-    distance_.assign(n, std::numeric_limits<double>::infinity());
-    parent_.assign(n, -1);
-    settled_.assign(n, 0);
-  } else {
-    for (std::size_t k : touched_) {
-      distance_[k] = std::numeric_limits<double>::infinity();
-      parent_[k] = -1;
-      settled_[k] = 0;
-    }
-  }
-  touched_.clear();
-  heap_.clear();
-  cell_ = map.cell;
-  const int w = map.columns, h = map.rows;
-  const auto passable = [&](std::size_t k) { return kinds[k] == 2; };
-  const auto later = [](const Entry& a, const Entry& b) {
-    return a.distance > b.distance || (a.distance == b.distance && a.cell > b.cell);
-  };
-  distance_[start] = 0.0;
-  touched_.push_back(start);
-  heap_.push_back({0.0, start});
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), later);
-    const Entry e = heap_.back();
-    heap_.pop_back();
-    if (settled_[e.cell] != 0) continue;
-    settled_[e.cell] = 1;
-    if (!visit(e.cell, e.distance * map.cell)) return;
-    // Out of the band only passable cells; in it, passable ones or free ones no nearer a wall.
-    const bool escaping = !passable(e.cell);
-    const double here = clearance[e.cell];
-    const auto enter = [&](std::size_t k) {
-      return passable(k) || (escaping && kinds[k] != 0 && clearance[k] >= here);
-    };
-    const int i = static_cast<int>(e.cell % static_cast<std::size_t>(w));
-    const int j = static_cast<int>(e.cell / static_cast<std::size_t>(w));
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        const int ni = i + di, nj = j + dj;
-        if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
-        const std::size_t k = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
-                              static_cast<std::size_t>(ni);
-        if (settled_[k] != 0 || !enter(k)) continue;
-        const bool diagonal = di != 0 && dj != 0;
-        if (diagonal) {
-          const std::size_t side_a = static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
-                                     static_cast<std::size_t>(ni);
-          const std::size_t side_b = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
-                                     static_cast<std::size_t>(i);
-          if (!enter(side_a) || !enter(side_b)) continue;
-        }
-        const double d = e.distance + (diagonal ? std::numbers::sqrt2 : 1.0);
-        if (d < distance_[k]) {
-          if (std::isinf(distance_[k])) touched_.push_back(k);
-          distance_[k] = d;
-          parent_[k] = static_cast<std::ptrdiff_t>(e.cell);
-          heap_.push_back({d, k});
-          std::push_heap(heap_.begin(), heap_.end(), later);
-        }
-      }
-    }
-  }
+  search_with(map, clearance, kinds, start, visit);
 }
 
 double GridPlanner::distance(std::size_t cell) const {
