@@ -44,83 +44,149 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   frontier_count_ = 0;
   cell_ = map.cell_size();
   if (map.known_cells() == 0) return true;
-  CellMap m = cell_map_of(map);
-  for (Vec2 b : bumps_) {
-    if (const std::ptrdiff_t k = m.index_of(b); k >= 0) {
-      m.cells[static_cast<std::size_t>(k)] = CellClass::occupied;
-    }
+  // The layers (classes with the bumps, frontier cells, clearance) are kept from plan to plan
+  // and updated from the map's changes: the same as cell_map_of(), frontier_mask() and
+  // clearance() of the map with the bumped cells occupied.
+  layers_.sync(map, bumps_, params_.inflation);
+  const CellMap& m = layers_.map();
+  sorted_.clear();
+  for (std::size_t k : layers_.frontier_cells()) {
+    if (!near_blacklist(m.centre(k))) sorted_.push_back(k);
   }
-  std::vector<std::uint8_t> mask = frontier_mask(m);
-  for (std::size_t k = 0; k < mask.size(); ++k) {
-    if (mask[k] != 0 && near_blacklist(m.centre(k))) mask[k] = 0;
-  }
+  std::sort(sorted_.begin(), sorted_.end());
   // Kept: cells × cell ≥ minFrontierSize (a small epsilon so 0.75 / 0.25 keeps 3 cells).
   const auto min_cells =
       static_cast<std::size_t>(std::max(1.0, std::ceil(params_.min_frontier_size / m.cell - 1e-9)));
-  const std::vector<Frontier> frontiers = cluster_frontiers(m, mask, min_cells);
+  const std::vector<Frontier> frontiers = cluster_cells(m, sorted_, min_cells, scratch_);
   frontier_count_ = frontiers.size();
-  double largest = 0.0;
-  for (std::size_t c = 0; c < frontiers.size(); ++c) {
-    for (std::size_t k : frontiers[c].cells) frontier_cells_.push_back(m.centre(k));
-    largest = std::max(largest, static_cast<double>(frontiers[c].cells.size()) * m.cell);
+  for (const Frontier& f : frontiers) {
+    for (std::size_t k : f.cells) frontier_cells_.push_back(m.centre(k));
   }
   const std::ptrdiff_t start = m.index_of(position);
   if (start < 0) return true;  // the belief is off the map: nothing to plan from yet
 
   // A frontier is approached from any cell within `radius` of one of its cells: one along a
-  // wall lies in the inflated band, and the robot sees it from the band's edge. Each cell lists
-  // the frontiers it approaches (a linked list per cell: head, then next).
-  const std::vector<double> clear = clearance(m, params_.inflation);
+  // wall lies in the inflated band, and the robot sees it from the band's edge. The cells of the
+  // kept frontiers know their frontier (owner_), and the cells that approach any are stamped
+  // (near_); a settled cell so stamped looks round itself for the frontiers it approaches. Both
+  // arrays are kept from attempt to attempt: the owners set are reset, the stamp is new.
+  const std::vector<double>& clear = layers_.clearance();
   const double radius = approach_radius(m.cell);
   const int reach = static_cast<int>(std::floor(radius / m.cell));
-  std::vector<std::ptrdiff_t> head(m.cells.size(), -1);
-  std::vector<std::pair<std::size_t, std::ptrdiff_t>> entries;  // (frontier, next entry)
-  const auto w = static_cast<std::ptrdiff_t>(m.columns);
+  // The approach offsets (di, dj), and for each row offset dj the half-width of its run.
+  offsets_.clear();
+  half_.assign(static_cast<std::size_t>(2 * reach + 1), -1);
+  for (int dj = -reach; dj <= reach; ++dj) {
+    for (int di = -reach; di <= reach; ++di) {
+      if (static_cast<double>(di * di + dj * dj) * m.cell * m.cell <= radius * radius) {
+        offsets_.push_back({di, dj});
+        int& half = half_[static_cast<std::size_t>(dj + reach)];
+        half = std::max(half, di);
+      }
+    }
+  }
+  if (owner_.size() != m.cells.size()) {
+    owner_.assign(m.cells.size(), -1);
+    near_.assign(m.cells.size(), 0);
+    stamp_ = 0;
+  } else {
+    for (std::size_t k : owned_) owner_[k] = -1;
+  }
+  owned_.clear();
+  if (++stamp_ == 0) {  // the stamp wrapped round: no cell may carry the new one
+    std::fill(near_.begin(), near_.end(), 0);
+    stamp_ = 1;
+  }
+  const int w = m.columns, h = m.rows;
   for (std::size_t c = 0; c < frontiers.size(); ++c) {
     for (std::size_t f : frontiers[c].cells) {
-      const std::ptrdiff_t fi = static_cast<std::ptrdiff_t>(f) % w;
-      const std::ptrdiff_t fj = static_cast<std::ptrdiff_t>(f) / w;
-      for (std::ptrdiff_t dj = -reach; dj <= reach; ++dj) {
-        for (std::ptrdiff_t di = -reach; di <= reach; ++di) {
-          const std::ptrdiff_t i = fi + di, j = fj + dj;
-          if (i < 0 || j < 0 || i >= w || j >= m.rows) continue;
-          if (static_cast<double>(di * di + dj * dj) * m.cell * m.cell > radius * radius) {
-            continue;
-          }
-          const auto k = static_cast<std::size_t>(j * w + i);
-          // A frontier is listed once per cell: its entry, if any, is the cell's newest.
-          if (head[k] >= 0 && entries[static_cast<std::size_t>(head[k])].first == c) continue;
-          entries.emplace_back(c, head[k]);
-          head[k] = static_cast<std::ptrdiff_t>(entries.size() - 1);
-        }
+      owner_[f] = static_cast<std::int32_t>(c);
+      owned_.push_back(f);
+      const int fi = static_cast<int>(f % static_cast<std::size_t>(w));
+      const int fj = static_cast<int>(f / static_cast<std::size_t>(w));
+      // The offsets of a row are a run symmetric about 0 (the disk's chord): filled at once.
+      for (int dj = -reach; dj <= reach; ++dj) {
+        const int j = fj + dj, half = half_[static_cast<std::size_t>(dj + reach)];
+        if (j < 0 || j >= h || half < 0) continue;
+        const int first = std::max(0, fi - half), past = std::min(w, fi + half + 1);
+        const auto row = near_.begin() + static_cast<std::ptrdiff_t>(j) * w;
+        std::fill(row + first, row + past, stamp_);
       }
     }
   }
 
   // One search from the position settles cells nearest first; a frontier's distance is that of
-  // the first cell settled that approaches it (its goal). Once potential · d − gain · (largest
-  // size) cannot beat the best cost, no frontier settled later can: the search stops there.
+  // the first cell settled that approaches it (its goal). The search stops once no frontier
+  // still unsettled can beat the best cost: one settled later is at least d away, and at least
+  // its lower bound (below), so its cost is at least potential · max(d, bound) − gain · size.
+  // (A frontier already settled has a cost no less than the best, and that bound is above its
+  // cost: so the rule needs no list of the unsettled.) Frontiers ordered by bound: those within
+  // d count with the largest size among them, the rest with their least bound cost.
+  //
+  // A frontier's lower bound: a path of steps of 1 and √2 cells is no shorter than the straight
+  // line between its ends, and a frontier is approached from within `radius` of one of its
+  // cells, so its distance is at least (nearest cell's straight-line distance − radius), less a
+  // margin far above the rounding of the search's sums.
+  const double potential = params_.potential_scale, gain = params_.gain_scale;
+  const Vec2 from = m.centre(static_cast<std::size_t>(start));
+  order_.resize(frontiers.size());
+  bounds_.resize(frontiers.size());
+  for (std::size_t c = 0; c < frontiers.size(); ++c) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t f : frontiers[c].cells) {
+      nearest = std::min(nearest, length(m.centre(f) - from));
+    }
+    bounds_[c] = std::max(0.0, (nearest / m.cell - radius / m.cell - 1e-6) * m.cell * (1.0 - 1e-9));
+    order_[c] = c;
+  }
+  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+    return bounds_[a] < bounds_[b] || (bounds_[a] == bounds_[b] && a < b);
+  });
+  // rest_[i]: the least potential · bound − gain · size over order_[i…].
+  rest_.assign(frontiers.size() + 1, std::numeric_limits<double>::infinity());
+  for (std::size_t i = frontiers.size(); i-- > 0;) {
+    const std::size_t c = order_[i];
+    const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;
+    rest_[i] = std::min(rest_[i + 1], potential * bounds_[c] - gain * size);
+  }
+  std::size_t within = 0;  // frontiers order_[0, within) have bounds ≤ d
+  double within_largest = -1.0;
   std::vector<std::uint8_t> seen(frontiers.size(), 0);
   double best_cost = std::numeric_limits<double>::infinity();
   std::ptrdiff_t best_cell = -1;
-  planner_.search(m, clear, static_cast<std::size_t>(start), [&](std::size_t k, double d) {
-    if (params_.potential_scale * d - params_.gain_scale * largest >= best_cost) return false;
-    for (std::ptrdiff_t e = head[k]; e >= 0; e = entries[static_cast<std::size_t>(e)].second) {
-      const std::size_t c = entries[static_cast<std::size_t>(e)].first;
-      if (seen[c] != 0) continue;
-      seen[c] = 1;
-      const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;
-      const double cost = params_.potential_scale * d - params_.gain_scale * size;
-      if (cost < best_cost) {
-        best_cost = cost;
-        best_cell = static_cast<std::ptrdiff_t>(k);
-      }
-    }
-    return true;
-  });
+  planner_.search_with(
+      m, clear, layers_.passable(), static_cast<std::size_t>(start), [&](std::size_t k, double d) {
+        for (; within < frontiers.size() && bounds_[order_[within]] <= d; ++within) {
+          within_largest = std::max(
+              within_largest, static_cast<double>(frontiers[order_[within]].cells.size()) * m.cell);
+        }
+        const double near = within > 0 ? potential * d - gain * within_largest
+                                       : std::numeric_limits<double>::infinity();
+        if (std::min(near, rest_[within]) >= best_cost) return false;
+        if (near_[k] != stamp_) return true;
+        const int ki = static_cast<int>(k % static_cast<std::size_t>(w));
+        const int kj = static_cast<int>(k / static_cast<std::size_t>(w));
+        for (const auto& [di, dj] : offsets_) {
+          const int i = ki - di, j = kj - dj;
+          if (i < 0 || j < 0 || i >= w || j >= h) continue;
+          const std::int32_t owner =
+              owner_[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                     static_cast<std::size_t>(i)];
+          if (owner < 0) continue;
+          const auto c = static_cast<std::size_t>(owner);
+          if (seen[c] != 0) continue;
+          seen[c] = 1;
+          const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;
+          const double cost = potential * d - gain * size;
+          if (cost < best_cost) {
+            best_cost = cost;
+            best_cell = static_cast<std::ptrdiff_t>(k);
+          }
+        }
+        return true;
+      });
   if (best_cell < 0) {
-    complete_ = frontiers.empty() &&
-                std::find(m.cells.begin(), m.cells.end(), CellClass::free) != m.cells.end();
+    complete_ = frontiers.empty() && layers_.free_cells() > 0;
     return true;
   }
   const auto goal_cell = static_cast<std::size_t>(best_cell);

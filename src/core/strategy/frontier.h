@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/occupancy/occupancy.h"
@@ -68,7 +70,24 @@ class FrontierExplorer {
   double approach_radius(double cell) const;
 
   FrontierParams params_;
+  FrontierLayers layers_;
   GridPlanner planner_;
+  // Per-plan arrays kept for reuse: the frontier cells left after the blacklist (ascending),
+  // clustering's scratch; the approach offsets, each kept frontier cell's frontier (−1 for
+  // other cells) and the cells set, and the stamp of the cells that approach a frontier.
+  std::vector<std::size_t> sorted_;
+  std::vector<std::uint8_t> scratch_;
+  std::vector<std::pair<int, int>> offsets_;
+  std::vector<int> half_;
+  std::vector<std::int32_t> owner_;
+  std::vector<std::size_t> owned_;
+  std::vector<std::uint32_t> near_;
+  std::uint32_t stamp_ = 0;
+  // The search's stopping rule: each frontier's lower bound of distance, the frontiers by bound,
+  // and the least bound cost of each suffix of that order.
+  std::vector<double> bounds_;
+  std::vector<std::size_t> order_;
+  std::vector<double> rest_;
   std::optional<Vec2> goal_;
   std::optional<Vec2> previous_goal_;  ///< The goal of the last successful plan.
   std::vector<Vec2> path_;

@@ -1,10 +1,16 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
+#include <numbers>
+#include <utility>
 #include <vector>
 
+#include "core/check.h"
 #include "core/geometry/vec2.h"
 #include "core/occupancy/occupancy.h"
 
@@ -53,9 +59,87 @@ std::vector<Frontier> cluster_frontiers(const CellMap& map, const std::vector<st
 /// infinity. The cells of finite clearance are those the robot's centre may not occupy.
 std::vector<double> clearance(const CellMap& map, double radius);
 
+/// The offsets (di, dj) whose cell centre lies within `radius` units (≤) of the square of cell
+/// (0, 0), with that distance in units: clearance()'s stamp, rows ascending, then columns.
+struct ClearanceOffset {
+  int di, dj;
+  double distance;
+};
+std::vector<ClearanceOffset> clearance_stamp(double cell, double radius);
+
 /// 1 for each cell the robot's centre may not occupy: an occupied cell, or one whose centre is
 /// within `radius` units (≤) of some point of an occupied cell's square (clearance() finite).
 std::vector<std::uint8_t> inflate(const CellMap& map, double radius);
+
+/// Each cell's kind for the planner: 0 not free, 1 free but of finite clearance (in the inflated
+/// band), 2 passable (free, clearance infinite). `clearance` is clearance()'s of `map`.
+std::vector<std::uint8_t> passability(const CellMap& map, const std::vector<double>& clearance);
+
+/// The 8-connected groups of the cells `cells` (ascending indices; every one marked in `mask`,
+/// those not listed count as unmarked) with at least `min_cells` cells, ordered by their lowest
+/// index: cluster_frontiers() on the listed cells only. `scratch` is all 0 (of the map's size, or
+/// empty) before and after.
+std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::size_t>& cells,
+                                    std::size_t min_cells, std::vector<std::uint8_t>& scratch);
+
+/// The layers a frontier plan needs, kept up to date from the occupancy map's changes: the
+/// classes with margin (cell_map_of() with the bumped cells occupied), the frontier mask and
+/// frontier_mask()'s cells, clearance() at a radius, and the count of free cells. Each equals
+/// its from-scratch computation on the same map and bumps after every sync(). A sync applies the
+/// cells that changed class since the last one (the map's journal of changed cells, or its
+/// changed tiles when the journal does not reach back so far) and the bumps added since; a map
+/// that is another object or whose stored rectangle grew, or a new radius, rebuilds everything.
+class FrontierLayers {
+ public:
+  /// Brings the layers up to date with `map` and the bumped points `bumps` (those of the last
+  /// sync first: the list only grows), at inflation radius `radius`.
+  void sync(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius);
+
+  const CellMap& map() const { return map_; }
+  const std::vector<std::uint8_t>& mask() const { return mask_; }
+  /// The frontier cells (those marked in mask()), in no particular order.
+  const std::vector<std::size_t>& frontier_cells() const { return frontier_; }
+  const std::vector<double>& clearance() const { return clearance_; }
+  /// passability() of the classes and the clearance.
+  const std::vector<std::uint8_t>& passable() const { return passable_; }
+  std::size_t free_cells() const { return free_; }
+  /// Syncs so far that rebuilt everything.
+  std::size_t rebuilds() const { return rebuilds_; }
+  /// Syncs so far that read the changed tiles (the map's journal of changed cells did not reach
+  /// back to the last sync).
+  std::size_t tile_syncs() const { return tile_syncs_; }
+
+ private:
+  void rebuild(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius);
+  void set_mask(std::size_t k);
+
+  CellMap map_;
+  std::vector<std::uint8_t> mask_;
+  std::vector<std::size_t> frontier_;
+  std::vector<std::int32_t> position_;  ///< Each cell's index in frontier_, or −1.
+  std::vector<double> clearance_;
+  std::vector<std::uint8_t> passable_;
+  std::vector<std::uint8_t> bumped_;
+  std::vector<ClearanceOffset> stamp_;
+  std::size_t free_ = 0;
+  std::size_t rebuilds_ = 0;
+  std::size_t tile_syncs_ = 0;
+  std::size_t bumps_ = 0;  ///< Bumps applied.
+  double radius_ = -1.0;
+  std::uint64_t identity_ = 0;
+  std::uint64_t generation_ = 0;
+  int i0_ = 0, j0_ = 0, columns_ = 0, rows_ = 0;  ///< The map's stored rectangle.
+  // Scratch of sync().
+  std::vector<OccupancyGrid::CellRect> tiles_;
+  std::vector<std::pair<int, int>> cells_;
+  struct Change {
+    std::size_t cell;
+    CellClass before, after;
+  };
+  std::vector<Change> changes_;
+  std::vector<std::uint8_t> stale_;
+  std::vector<std::size_t> stale_cells_;
+};
 
 /// Shortest paths over the cells (Dijkstra; 8-connected, steps of 1 and √2 cells, no diagonal
 /// past a cell the move could not enter). A cell is passable when free and not inflated. From
@@ -73,6 +157,13 @@ class GridPlanner {
   /// `visit` returns false. `clearance` is clearance()'s of `map` at the inflation radius.
   void search(const CellMap& map, const std::vector<double>& clearance, std::size_t start,
               const Visit& visit);
+  /// The same with `kinds`, passability() of the map and clearance, given.
+  void search(const CellMap& map, const std::vector<double>& clearance,
+              const std::vector<std::uint8_t>& kinds, std::size_t start, const Visit& visit);
+  /// The same with any callable `visit(cell, distance)` returning bool, called directly.
+  template <class F>
+  void search_with(const CellMap& map, const std::vector<double>& clearance,
+                   const std::vector<std::uint8_t>& kinds, std::size_t start, F&& visit);
   /// The distance of `cell` found by the last search, units; infinite when not settled.
   double distance(std::size_t cell) const;
   /// The cells of a shortest path from the start to a settled `cell`, the start first.
@@ -87,7 +178,80 @@ class GridPlanner {
   std::vector<double> distance_;  ///< In cells.
   std::vector<std::ptrdiff_t> parent_;
   std::vector<std::uint8_t> settled_;
+  std::vector<std::size_t> touched_;  ///< The cells of finite distance: reset at the next search.
   std::vector<Entry> heap_;
 };
+
+template <class F>
+void GridPlanner::search_with(const CellMap& map, const std::vector<double>& clearance,
+                              const std::vector<std::uint8_t>& kinds, std::size_t start,
+                              F&& visit) {
+  SCOUT_CHECK(clearance.size() == map.cells.size() && kinds.size() == map.cells.size() &&
+              start < map.cells.size());
+  const std::size_t n = map.cells.size();
+  if (distance_.size() != n) {
+    distance_.assign(n, std::numeric_limits<double>::infinity());
+    parent_.assign(n, -1);
+    settled_.assign(n, 0);
+  } else {
+    for (std::size_t k : touched_) {
+      distance_[k] = std::numeric_limits<double>::infinity();
+      parent_[k] = -1;
+      settled_[k] = 0;
+    }
+  }
+  touched_.clear();
+  heap_.clear();
+  cell_ = map.cell;
+  const int w = map.columns, h = map.rows;
+  const auto passable = [&](std::size_t k) { return kinds[k] == 2; };
+  const auto later = [](const Entry& a, const Entry& b) {
+    return a.distance > b.distance || (a.distance == b.distance && a.cell > b.cell);
+  };
+  distance_[start] = 0.0;
+  touched_.push_back(start);
+  heap_.push_back({0.0, start});
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    const Entry e = heap_.back();
+    heap_.pop_back();
+    if (settled_[e.cell] != 0) continue;
+    settled_[e.cell] = 1;
+    if (!visit(e.cell, e.distance * map.cell)) return;
+    // Out of the band only passable cells; in it, passable ones or free ones no nearer a wall.
+    const bool escaping = !passable(e.cell);
+    const double here = clearance[e.cell];
+    const auto enter = [&](std::size_t k) {
+      return passable(k) || (escaping && kinds[k] != 0 && clearance[k] >= here);
+    };
+    const int i = static_cast<int>(e.cell % static_cast<std::size_t>(w));
+    const int j = static_cast<int>(e.cell / static_cast<std::size_t>(w));
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const int ni = i + di, nj = j + dj;
+        if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
+        const std::size_t k = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
+                              static_cast<std::size_t>(ni);
+        if (settled_[k] != 0 || !enter(k)) continue;
+        const bool diagonal = di != 0 && dj != 0;
+        if (diagonal) {
+          const std::size_t side_a = static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                                     static_cast<std::size_t>(ni);
+          const std::size_t side_b = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
+                                     static_cast<std::size_t>(i);
+          if (!enter(side_a) || !enter(side_b)) continue;
+        }
+        const double d = e.distance + (diagonal ? std::numbers::sqrt2 : 1.0);
+        if (d < distance_[k]) {
+          if (std::isinf(distance_[k])) touched_.push_back(k);
+          distance_[k] = d;
+          parent_[k] = static_cast<std::ptrdiff_t>(e.cell);
+          heap_.push_back({d, k});
+          std::push_heap(heap_.begin(), heap_.end(), later);
+        }
+      }
+    }
+  }
+}
 
 }  // namespace scout
