@@ -179,7 +179,12 @@ class GridPlanner {
   std::vector<std::ptrdiff_t> parent_;
   std::vector<std::uint8_t> settled_;
   std::vector<std::size_t> touched_;  ///< The cells of finite distance: reset at the next search.
-  std::vector<Entry> heap_;
+  /// The queue: bucket b holds the entries of distance in [b, b + 1) cells. Every step is at
+  /// least a cell, so settling from bucket b only adds to later buckets, and each bucket, sorted
+  /// by (distance, cell) when its turn comes, is settled in the order a priority queue of
+  /// (distance, cell) would give: the same order, without a heap's sifting.
+  std::vector<std::vector<Entry>> buckets_;
+  std::size_t buckets_used_ = 0;  ///< Buckets [0, buckets_used_) may hold entries.
 };
 
 template <class F>
@@ -201,53 +206,62 @@ void GridPlanner::search_with(const CellMap& map, const std::vector<double>& cle
     }
   }
   touched_.clear();
-  heap_.clear();
+  for (std::size_t b = 0; b < buckets_used_; ++b) buckets_[b].clear();
+  buckets_used_ = 0;
   cell_ = map.cell;
   const int w = map.columns, h = map.rows;
   const auto passable = [&](std::size_t k) { return kinds[k] == 2; };
-  const auto later = [](const Entry& a, const Entry& b) {
-    return a.distance > b.distance || (a.distance == b.distance && a.cell > b.cell);
+  const auto sooner = [](const Entry& a, const Entry& b) {
+    return a.distance < b.distance || (a.distance == b.distance && a.cell < b.cell);
+  };
+  // fl(d + step) ≥ floor(d) + 1 for a step ≥ 1, so an entry's bucket is later than its parent's.
+  const auto push = [&](double d, std::size_t k) {
+    const auto b = static_cast<std::size_t>(d);
+    if (b >= buckets_.size()) buckets_.resize(b + 1);
+    buckets_used_ = std::max(buckets_used_, b + 1);
+    buckets_[b].push_back({d, k});
   };
   distance_[start] = 0.0;
   touched_.push_back(start);
-  heap_.push_back({0.0, start});
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), later);
-    const Entry e = heap_.back();
-    heap_.pop_back();
-    if (settled_[e.cell] != 0) continue;
-    settled_[e.cell] = 1;
-    if (!visit(e.cell, e.distance * map.cell)) return;
-    // Out of the band only passable cells; in it, passable ones or free ones no nearer a wall.
-    const bool escaping = !passable(e.cell);
-    const double here = clearance[e.cell];
-    const auto enter = [&](std::size_t k) {
-      return passable(k) || (escaping && kinds[k] != 0 && clearance[k] >= here);
-    };
-    const int i = static_cast<int>(e.cell % static_cast<std::size_t>(w));
-    const int j = static_cast<int>(e.cell / static_cast<std::size_t>(w));
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        const int ni = i + di, nj = j + dj;
-        if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
-        const std::size_t k = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
-                              static_cast<std::size_t>(ni);
-        if (settled_[k] != 0 || !enter(k)) continue;
-        const bool diagonal = di != 0 && dj != 0;
-        if (diagonal) {
-          const std::size_t side_a = static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
-                                     static_cast<std::size_t>(ni);
-          const std::size_t side_b = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
-                                     static_cast<std::size_t>(i);
-          if (!enter(side_a) || !enter(side_b)) continue;
-        }
-        const double d = e.distance + (diagonal ? std::numbers::sqrt2 : 1.0);
-        if (d < distance_[k]) {
-          if (std::isinf(distance_[k])) touched_.push_back(k);
-          distance_[k] = d;
-          parent_[k] = static_cast<std::ptrdiff_t>(e.cell);
-          heap_.push_back({d, k});
-          std::push_heap(heap_.begin(), heap_.end(), later);
+  push(0.0, start);
+  for (std::size_t bucket = 0; bucket < buckets_used_; ++bucket) {
+    // By index: settling adds buckets, which may move this one (never adds to it).
+    std::sort(buckets_[bucket].begin(), buckets_[bucket].end(), sooner);
+    for (std::size_t at = 0; at < buckets_[bucket].size(); ++at) {
+      const Entry e = buckets_[bucket][at];
+      if (settled_[e.cell] != 0) continue;
+      settled_[e.cell] = 1;
+      if (!visit(e.cell, e.distance * map.cell)) return;
+      // Out of the band only passable cells; in it, passable ones or free ones no nearer a wall.
+      const bool escaping = !passable(e.cell);
+      const double here = clearance[e.cell];
+      const auto enter = [&](std::size_t k) {
+        return passable(k) || (escaping && kinds[k] != 0 && clearance[k] >= here);
+      };
+      const int i = static_cast<int>(e.cell % static_cast<std::size_t>(w));
+      const int j = static_cast<int>(e.cell / static_cast<std::size_t>(w));
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          const int ni = i + di, nj = j + dj;
+          if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
+          const std::size_t k = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
+                                static_cast<std::size_t>(ni);
+          if (settled_[k] != 0 || !enter(k)) continue;
+          const bool diagonal = di != 0 && dj != 0;
+          if (diagonal) {
+            const std::size_t side_a = static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                                       static_cast<std::size_t>(ni);
+            const std::size_t side_b = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
+                                       static_cast<std::size_t>(i);
+            if (!enter(side_a) || !enter(side_b)) continue;
+          }
+          const double d = e.distance + (diagonal ? std::numbers::sqrt2 : 1.0);
+          if (d < distance_[k]) {
+            if (std::isinf(distance_[k])) touched_.push_back(k);
+            distance_[k] = d;
+            parent_[k] = static_cast<std::ptrdiff_t>(e.cell);
+            push(d, k);
+          }
         }
       }
     }
