@@ -42,9 +42,9 @@ struct OccupancyParams {
 /// 1)). A beam from o to e gives every cell whose interior the closed segment [o, e] meets a miss,
 /// except the cell it enters at e, which gets a hit: the one containing e + ε·(e − o) for a
 /// small ε > 0 (on an axis the beam does not move along, the half-open [edge, edge + cell));
-/// each cell is updated at most once per beam. An update adds its log-odds and clamps to [kMin, kMax];
-/// a cell never updated is unknown. Storage is a rectangle of cells that grows (doubling) to hold
-/// every beam's cells, clipped to the limit; parts of beams beyond the limit are ignored.
+/// each cell is updated at most once per beam. An update adds its log-odds and clamps to [kMin,
+/// kMax]; a cell never updated is unknown. Storage is a rectangle of cells that grows (doubling) to
+/// hold every beam's cells, clipped to the limit; parts of beams beyond the limit are ignored.
 ///
 /// The map also tells a reader which cells changed class since it last looked (so a reader can
 /// keep its own layers up to date from the changes only): a class generation counts the class
