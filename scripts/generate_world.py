@@ -100,6 +100,11 @@ def rect_distance(p, r):
     return math.hypot(dx, dy)
 
 
+def count(n, noun):
+    """n and the noun, plural unless n is 1: 1 room, 2 rooms."""
+    return f"{n} {noun}{'' if n == 1 else 's'}"
+
+
 # ---------------------------------------------------------------------------------------------
 # Rooms and corridors
 
@@ -211,8 +216,8 @@ def rooms_world(stream):
     clear = lambda p: min((rect_distance(p, w) for w in walls), default=math.inf)
     beacons = place_beacons(side, clear, start)
     polygons = [(False, rect(*w)) for w in walls]
-    notes = [f"{len(world.rooms)} rooms, {len(world.corridors)} corridors, "
-             f"{len(world.doors)} doorways"]
+    notes = [f"{count(len(world.rooms), 'room')}, {count(len(world.corridors), 'corridor')}, "
+             f"{count(len(world.doors), 'doorway')}"]
     return side, start, beacons, polygons, notes
 
 
@@ -316,8 +321,8 @@ def write(family, seed, out):
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              f"<!-- Generated: scripts/generate_world.py {family} {seed} (the parameters are in",
              "     the script's header, fixed before any strategy was run here; never edit this",
-             f"     file by hand). {side} x {side}, {notes[0]}, {len(beacons)} "
-             f"beacon{'s' if len(beacons) != 1 else ''}. -->",
+             f"     file by hand). {side} x {side}, {notes[0]}, "
+             f"{count(len(beacons), 'beacon')}. -->",
              f'<environment width="{side}" height="{side}" '
              f'start="{number(start[0])} {number(start[1])} 0">']
     for b in beacons:

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated: scripts/generate_world.py rooms 2 (the parameters are in
      the script's header, fixed before any strategy was run here; never edit this
-     file by hand). 68 x 68, 22 rooms, 1 corridors, 22 doorways, 2 beacons. -->
+     file by hand). 68 x 68, 22 rooms, 1 corridor, 22 doorways, 2 beacons. -->
 <environment width="68" height="68" start="6.25 8.75 0">
   <polygon beacon="true">
     <vertex x="24.5" y="35.5"/><vertex x="27.5" y="35.5"/><vertex x="27.5" y="38.5"/><vertex x="24.5" y="38.5"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated: scripts/generate_world.py rooms 3 (the parameters are in
      the script's header, fixed before any strategy was run here; never edit this
-     file by hand). 60 x 60, 18 rooms, 1 corridors, 24 doorways, 1 beacon. -->
+     file by hand). 60 x 60, 18 rooms, 1 corridor, 24 doorways, 1 beacon. -->
 <environment width="60" height="60" start="6.75 6.5 0">
   <polygon beacon="true">
     <vertex x="31" y="28"/><vertex x="34" y="28"/><vertex x="34" y="31"/><vertex x="31" y="31"/>
