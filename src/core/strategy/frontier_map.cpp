@@ -53,38 +53,13 @@ std::vector<std::uint8_t> frontier_mask(const CellMap& map) {
 std::vector<Frontier> cluster_frontiers(const CellMap& map, const std::vector<std::uint8_t>& mask,
                                         std::size_t min_cells) {
   SCOUT_CHECK(mask.size() == map.cells.size());
-  const int w = map.columns, h = map.rows;
-  std::vector<std::uint8_t> seen(mask.size(), 0);
-  std::vector<Frontier> out;
-  std::vector<std::size_t> stack;
-  for (std::size_t first = 0; first < mask.size(); ++first) {
-    if (mask[first] == 0 || seen[first] != 0) continue;
-    Frontier f;
-    seen[first] = 1;
-    stack.assign(1, first);
-    while (!stack.empty()) {
-      const std::size_t k = stack.back();
-      stack.pop_back();
-      f.cells.push_back(k);
-      const int i = static_cast<int>(k % static_cast<std::size_t>(w));
-      const int j = static_cast<int>(k / static_cast<std::size_t>(w));
-      for (int dj = -1; dj <= 1; ++dj) {
-        for (int di = -1; di <= 1; ++di) {
-          const int ni = i + di, nj = j + dj;
-          if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
-          const std::size_t n = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
-                                static_cast<std::size_t>(ni);
-          if (mask[n] == 0 || seen[n] != 0) continue;
-          seen[n] = 1;
-          stack.push_back(n);
-        }
-      }
-    }
-    if (f.cells.size() < min_cells) continue;
-    std::sort(f.cells.begin(), f.cells.end());
-    out.push_back(std::move(f));
+  // The marked cells in ascending order: each group is then found from its lowest cell.
+  std::vector<std::size_t> cells;
+  for (std::size_t k = 0; k < mask.size(); ++k) {
+    if (mask[k] != 0) cells.push_back(k);
   }
-  return out;
+  std::vector<std::uint8_t> scratch;
+  return cluster_cells(map, cells, min_cells, scratch);
 }
 
 std::vector<ClearanceOffset> clearance_stamp(double cell, double radius) {

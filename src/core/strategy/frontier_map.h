@@ -50,7 +50,7 @@ struct Frontier {
 };
 
 /// The 8-connected groups of the cells marked in `mask` with at least `min_cells` cells, ordered
-/// by their lowest index.
+/// by their lowest index: cluster_cells() of the marked cells.
 std::vector<Frontier> cluster_frontiers(const CellMap& map, const std::vector<std::uint8_t>& mask,
                                         std::size_t min_cells);
 
@@ -77,8 +77,8 @@ std::vector<std::uint8_t> passability(const CellMap& map, const std::vector<doub
 
 /// The 8-connected groups of the cells `cells` (ascending indices; every one marked in `mask`,
 /// those not listed count as unmarked) with at least `min_cells` cells, ordered by their lowest
-/// index: cluster_frontiers() on the listed cells only. `scratch` is all 0 (of the map's size, or
-/// empty) before and after.
+/// index, each group's cells ascending. `scratch` is all 0 (of the map's size, or empty) before
+/// and after.
 std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::size_t>& cells,
                                     std::size_t min_cells, std::vector<std::uint8_t>& scratch);
 

@@ -489,26 +489,27 @@ TEST(FrontierLayers, AnotherMapOrRadiusRebuilds) {
   expect_layers_match(layers, g, {}, 0.9, 2);
 }
 
-TEST(FrontierMap, ClusteringListedCellsEqualsClusteringTheMaskWithTheRestCleared) {
+TEST(FrontierMap, ClusteringListedCellsMatchesBruteForceLabellingOfThem) {
   Rng rng(17, Stream::strategy);
   std::vector<std::uint8_t> scratch;
   for (int trial = 0; trial < 60; ++trial) {
     const CellMap m = random_map(rng, 4 + trial % 19, 3 + (trial * 5) % 14, 0.35, 0.15);
-    std::vector<std::uint8_t> mask = frontier_mask(m);
-    std::vector<std::size_t> listed;
+    const std::vector<std::uint8_t> mask = frontier_mask(m);
+    std::vector<std::size_t> listed;  // a fifth of the frontier cells left out, as blacklisted
     for (std::size_t k = 0; k < mask.size(); ++k) {
-      if (mask[k] == 0) continue;
-      if (rng.uniform(0.0, 1.0) < 0.2) {
-        mask[k] = 0;  // left out (as a blacklisted goal's cells are)
-      } else {
-        listed.push_back(k);
-      }
+      if (mask[k] != 0 && rng.uniform(0.0, 1.0) >= 0.2) listed.push_back(k);
     }
     const std::size_t min_cells = static_cast<std::size_t>(1 + trial % 3);
-    const auto want = cluster_frontiers(m, mask, min_cells);
     const auto got = cluster_cells(m, listed, min_cells, scratch);
-    ASSERT_EQ(got.size(), want.size()) << trial;
-    for (std::size_t c = 0; c < want.size(); ++c) ASSERT_EQ(got[c].cells, want[c].cells) << trial;
+    ASSERT_EQ(groups_of(got),
+              brute_groups(m, std::set<std::size_t>(listed.begin(), listed.end()), min_cells))
+        << trial;
+    for (std::size_t c = 0; c < got.size(); ++c) {
+      ASSERT_TRUE(std::is_sorted(got[c].cells.begin(), got[c].cells.end())) << trial;
+      if (c > 0) {
+        ASSERT_LT(got[c - 1].cells.front(), got[c].cells.front()) << trial;
+      }
+    }
     ASSERT_EQ(std::count(scratch.begin(), scratch.end(), 0),
               static_cast<std::ptrdiff_t>(scratch.size()));
   }
