@@ -59,12 +59,25 @@ OccupancyGrid synthetic_map(bool near_only, Vec2 robot) {
   return map;
 }
 
+/// The explorer's tunables for the office robot's 0.3 × 0.3.
+FrontierParams office_params() {
+  FrontierParams params;
+  params.inflation = 0.5 * std::hypot(0.3, 0.3);
+  params.reached = 0.15;
+  return params;
+}
+
+/// The counter cells/s: the map's stored cells over each plan's time.
+void count_cells(benchmark::State& state, const OccupancyGrid& map) {
+  state.counters["cells/s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(map.columns() * map.rows()),
+      benchmark::Counter::kIsRate);
+}
+
 void BM_FrontierPlan(benchmark::State& state) {
   const Vec2 robot{2.5, 2.5};
   const OccupancyGrid map = synthetic_map(state.range(0) == 1, robot);
-  FrontierParams params;
-  params.inflation = 0.5 * std::hypot(0.3, 0.3);  // the office robot's 0.3 × 0.3
-  params.reached = 0.15;
+  const FrontierParams params = office_params();
   double t = 0.0;
   for (auto _ : state) {
     FrontierExplorer explorer(params);
@@ -72,9 +85,7 @@ void BM_FrontierPlan(benchmark::State& state) {
     benchmark::DoNotOptimize(explorer.goal());
     t += 1.0;
   }
-  state.counters["cells/s"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(map.columns() * map.rows()),
-      benchmark::Counter::kIsRate);
+  count_cells(state, map);
 }
 BENCHMARK(BM_FrontierPlan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
@@ -102,10 +113,7 @@ constexpr int kDecisions = 240;
 void BM_FrontierDecision(benchmark::State& state) {
   Vec2 robot{2.5, 2.5};
   OccupancyGrid map = synthetic_map(state.range(0) == 1, robot);
-  FrontierParams params;
-  params.inflation = 0.5 * std::hypot(0.3, 0.3);
-  params.reached = 0.15;
-  FrontierExplorer explorer(params);
+  FrontierExplorer explorer(office_params());
   explorer.plan(map, robot, 0.0);  // the first plan builds the layers
   double t = 0.0;
   int k = 0;
@@ -119,9 +127,7 @@ void BM_FrontierDecision(benchmark::State& state) {
     benchmark::DoNotOptimize(explorer.goal());
     t += 1.0;
   }
-  state.counters["cells/s"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(map.columns() * map.rows()),
-      benchmark::Counter::kIsRate);
+  count_cells(state, map);
 }
 BENCHMARK(BM_FrontierDecision)
     ->Arg(0)

@@ -9,6 +9,26 @@
 
 namespace scout {
 
+namespace {
+/// Whether cell k is a frontier cell: free, with an unknown 4-neighbour inside the rectangle.
+bool frontier_cell(const CellMap& map, std::size_t k) {
+  const auto& c = map.cells;
+  if (c[k] != CellClass::free) return false;
+  const int w = map.columns, h = map.rows;
+  const int i = static_cast<int>(k % static_cast<std::size_t>(w));
+  const int j = static_cast<int>(k / static_cast<std::size_t>(w));
+  return (i > 0 && c[k - 1] == CellClass::unknown) ||
+         (i + 1 < w && c[k + 1] == CellClass::unknown) ||
+         (j > 0 && c[k - static_cast<std::size_t>(w)] == CellClass::unknown) ||
+         (j + 1 < h && c[k + static_cast<std::size_t>(w)] == CellClass::unknown);
+}
+
+/// A cell's kind for the planner (passability()): 0 not free, 1 free in the band, 2 passable.
+std::uint8_t cell_kind(CellClass c, double clearance) {
+  return c != CellClass::free ? 0 : (std::isinf(clearance) ? 2 : 1);
+}
+}  // namespace
+
 Vec2 CellMap::centre(std::size_t k) const {
   const auto c = static_cast<std::size_t>(columns);
   return origin + cell * Vec2{static_cast<double>(k % c) + 0.5, static_cast<double>(k / c) + 0.5};
@@ -33,20 +53,7 @@ CellMap cell_map_of(const OccupancyGrid& map) {
 
 std::vector<std::uint8_t> frontier_mask(const CellMap& map) {
   std::vector<std::uint8_t> mask(map.cells.size(), 0);
-  const int w = map.columns, h = map.rows;
-  for (int j = 0; j < h; ++j) {
-    for (int i = 0; i < w; ++i) {
-      const std::size_t k =
-          static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
-      if (map.cells[k] != CellClass::free) continue;
-      const bool unknown =
-          (i > 0 && map.cells[k - 1] == CellClass::unknown) ||
-          (i + 1 < w && map.cells[k + 1] == CellClass::unknown) ||
-          (j > 0 && map.cells[k - static_cast<std::size_t>(w)] == CellClass::unknown) ||
-          (j + 1 < h && map.cells[k + static_cast<std::size_t>(w)] == CellClass::unknown);
-      mask[k] = unknown ? 1 : 0;
-    }
-  }
+  for (std::size_t k = 0; k < mask.size(); ++k) mask[k] = frontier_cell(map, k) ? 1 : 0;
   return mask;
 }
 
@@ -110,9 +117,7 @@ std::vector<std::uint8_t> inflate(const CellMap& map, double radius) {
 std::vector<std::uint8_t> passability(const CellMap& map, const std::vector<double>& clearance) {
   SCOUT_CHECK(clearance.size() == map.cells.size());
   std::vector<std::uint8_t> kinds(map.cells.size(), 0);
-  for (std::size_t k = 0; k < kinds.size(); ++k) {
-    if (map.cells[k] == CellClass::free) kinds[k] = std::isinf(clearance[k]) ? 2 : 1;
-  }
+  for (std::size_t k = 0; k < kinds.size(); ++k) kinds[k] = cell_kind(map.cells[k], clearance[k]);
   return kinds;
 }
 
@@ -193,15 +198,7 @@ void FrontierLayers::rebuild(const OccupancyGrid& map, const std::vector<Vec2>& 
 }
 
 void FrontierLayers::set_mask(std::size_t k) {
-  const int w = map_.columns, h = map_.rows;
-  const int i = static_cast<int>(k % static_cast<std::size_t>(w));
-  const int j = static_cast<int>(k / static_cast<std::size_t>(w));
-  const auto& c = map_.cells;
-  const bool frontier =
-      c[k] == CellClass::free &&
-      ((i > 0 && c[k - 1] == CellClass::unknown) || (i + 1 < w && c[k + 1] == CellClass::unknown) ||
-       (j > 0 && c[k - static_cast<std::size_t>(w)] == CellClass::unknown) ||
-       (j + 1 < h && c[k + static_cast<std::size_t>(w)] == CellClass::unknown));
+  const bool frontier = frontier_cell(map_, k);
   if (frontier == (mask_[k] != 0)) return;
   mask_[k] = frontier ? 1 : 0;
   if (frontier) {
@@ -306,9 +303,7 @@ void FrontierLayers::sync(const OccupancyGrid& map, const std::vector<Vec2>& bum
   }
   // The planner's kinds: a cell's own, and those within the stamp of an occupied cell added or
   // removed (whose clearance may have changed).
-  const auto kind = [&](std::size_t n) {
-    passable_[n] = map_.cells[n] != CellClass::free ? 0 : (std::isinf(clearance_[n]) ? 2 : 1);
-  };
+  const auto kind = [&](std::size_t n) { passable_[n] = cell_kind(map_.cells[n], clearance_[n]); };
   for (const Change& c : changes_) {
     if (c.before != CellClass::occupied && c.after != CellClass::occupied) {
       kind(c.cell);
@@ -335,13 +330,7 @@ void FrontierLayers::sync(const OccupancyGrid& map, const std::vector<Vec2>& bum
 
 void GridPlanner::search(const CellMap& map, const std::vector<double>& clearance,
                          std::size_t start, const Visit& visit) {
-  search(map, clearance, passability(map, clearance), start, visit);
-}
-
-void GridPlanner::search(const CellMap& map, const std::vector<double>& clearance,
-                         const std::vector<std::uint8_t>& kinds, std::size_t start,
-                         const Visit& visit) {
-  search_with(map, clearance, kinds, start, visit);
+  search_with(map, clearance, passability(map, clearance), start, visit);
 }
 
 double GridPlanner::distance(std::size_t cell) const {

@@ -75,9 +75,9 @@ std::vector<std::uint8_t> inflate(const CellMap& map, double radius);
 /// band), 2 passable (free, clearance infinite). `clearance` is clearance()'s of `map`.
 std::vector<std::uint8_t> passability(const CellMap& map, const std::vector<double>& clearance);
 
-/// The 8-connected groups of the cells `cells` (ascending indices; every one marked in `mask`,
-/// those not listed count as unmarked) with at least `min_cells` cells, ordered by their lowest
-/// index, each group's cells ascending. `scratch` is all 0 (of the map's size, or empty) before
+/// The 8-connected groups of the cells `cells` (ascending indices; cells not listed count as
+/// outside every group) with at least `min_cells` cells, ordered by their lowest index, each
+/// group's cells ascending. `scratch` is all 0 (of the map's size, or empty) before
 /// and after.
 std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::size_t>& cells,
                                     std::size_t min_cells, std::vector<std::uint8_t>& scratch);
@@ -157,10 +157,8 @@ class GridPlanner {
   /// `visit` returns false. `clearance` is clearance()'s of `map` at the inflation radius.
   void search(const CellMap& map, const std::vector<double>& clearance, std::size_t start,
               const Visit& visit);
-  /// The same with `kinds`, passability() of the map and clearance, given.
-  void search(const CellMap& map, const std::vector<double>& clearance,
-              const std::vector<std::uint8_t>& kinds, std::size_t start, const Visit& visit);
-  /// The same with any callable `visit(cell, distance)` returning bool, called directly.
+  /// The same with `kinds`, passability() of the map and clearance, given, and any callable
+  /// `visit(cell, distance)` returning bool, called directly.
   template <class F>
   void search_with(const CellMap& map, const std::vector<double>& clearance,
                    const std::vector<std::uint8_t>& kinds, std::size_t start, F&& visit);
