@@ -178,9 +178,9 @@ TEST(Trace, GoldenHashOfAFixedScenario) {
   EXPECT_EQ(fnv1a64(trace), 0x5ab79ce2cbd66f40ULL) << std::hex << fnv1a64(trace);
 }
 
-// The same for each thesis strategy: 60 s in the example world, test 0, hashed over the trace
-// lines written in-process. Pins their decisions (and every random draw they make) across
-// builds and compilers.
+// The same for each strategy (the thesis's four and frontier): 60 s in the example world, test 0,
+// hashed over the trace lines written in-process. Pins their decisions (and every random draw
+// they make) across builds and compilers; for frontier, every plan on the occupancy map too.
 TEST(Trace, GoldenHashOfEachStrategy) {
   const io::Config config = io::load_config(testing::source_path("configs/example.xml"));
   const std::map<std::string, std::uint64_t> golden = {
@@ -188,6 +188,7 @@ TEST(Trace, GoldenHashOfEachStrategy) {
       {"random-avoidance", 0x849cf88116ee81ffULL},
       {"direct-quadrants", 0xd3a0eb9a5122991aULL},
       {"implied-quadrants", 0x181eb22f79bb0e59ULL},
+      {"frontier", 0xb9b4efff0771b34fULL},
   };
   for (const auto& [name, want] : golden) {
     auto spec = std::make_shared<ScenarioSpec>(config.scenario);
