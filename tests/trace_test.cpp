@@ -184,10 +184,8 @@ TEST(Trace, GoldenHashOfAFixedScenario) {
 TEST(Trace, GoldenHashOfEachStrategy) {
   const io::Config config = io::load_config(testing::source_path("configs/example.xml"));
   const std::map<std::string, std::uint64_t> golden = {
-      {"wall-following", 0x18bc7f173f6119f8ULL},
-      {"random-avoidance", 0x849cf88116ee81ffULL},
-      {"direct-quadrants", 0xd3a0eb9a5122991aULL},
-      {"implied-quadrants", 0x181eb22f79bb0e59ULL},
+      {"wall-following", 0x18bc7f173f6119f8ULL},   {"random-avoidance", 0x849cf88116ee81ffULL},
+      {"direct-quadrants", 0xd3a0eb9a5122991aULL}, {"implied-quadrants", 0x181eb22f79bb0e59ULL},
       {"frontier", 0xb9b4efff0771b34fULL},
   };
   for (const auto& [name, want] : golden) {
