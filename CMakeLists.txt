@@ -67,12 +67,13 @@ if(SCOUT_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-# scout_add_tests(TARGET LIB files...) builds one test binary from *_test.cpp files beside the code.
+# scout_add_tests(TARGET SOURCES files... LIBS libs... [ENVIRONMENT VAR=value]) builds one test
+# binary from *_test.cpp files beside the code; ENVIRONMENT is set for each of its tests.
 function(scout_add_tests name)
   if(NOT SCOUT_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "ENVIRONMENT" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_SOURCES)
     return()
   endif()
@@ -80,7 +81,12 @@ function(scout_add_tests name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main scout_flags)
   target_compile_definitions(${name} PRIVATE SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SCOUT_BINARY="$<TARGET_FILE:scout>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  if(ARG_ENVIRONMENT)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
+                         ENVIRONMENT "${ARG_ENVIRONMENT}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  endif()
 endfunction()
 
 # The top-level folders of src/ whose headers are Scout's own, for the dependency rule below.

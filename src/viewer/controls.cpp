@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "core/random/rng.h"
 
@@ -147,7 +148,15 @@ void RateMeter::add(double real_seconds, double sim_seconds) {
     fps_ = frames_ / real_;
     real_ = sim_ = 0.0;
     frames_ = 0;
+    measured_ = true;
   }
+}
+
+std::string RateMeter::text() const {
+  if (!measured_) return "real time and fps not measured yet";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f× real time  %.0f fps", rtf_, fps_);
+  return buf;
 }
 
 SimController::SimController(std::shared_ptr<const ScenarioSpec> spec,

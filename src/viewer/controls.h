@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -78,15 +79,21 @@ class RateMeter {
  public:
   /// One frame took `real_seconds` and advanced `sim_seconds`.
   void add(double real_seconds, double sim_seconds);
+  /// Whether a window has passed, so that the two rates below are measured.
+  bool measured() const { return measured_; }
   /// Simulated seconds per real second over the last window (0 until one has passed).
   double real_time_factor() const { return rtf_; }
   /// Frames per real second over the last window.
   double frame_rate() const { return fps_; }
+  /// "12.5× real time  30 fps", or "real time and fps not measured yet" before the first window
+  /// (a run that reaches its end sooner, as a --screenshot one may, never shows a made-up 0).
+  std::string text() const;
 
  private:
   double real_ = 0.0, sim_ = 0.0;
   int frames_ = 0;
   double rtf_ = 0.0, fps_ = 0.0;
+  bool measured_ = false;
 };
 
 /// The viewer's control of one test (docs/overview.md#the-step-loop, thesis requirement 17): the

@@ -168,15 +168,21 @@ TEST_F(Controller, StopAtPausesOnTheExactStep) {
 TEST(RateMeter, ReportsOverHalfSecondWindows) {
   RateMeter m;
   // Frames of 1/64 s sum exactly: the 32nd completes the half second.
+  EXPECT_EQ(m.text(), "real time and fps not measured yet");
   for (int i = 0; i < 31; ++i) m.add(1.0 / 64, 5.0 / 64);
   EXPECT_EQ(m.real_time_factor(), 0.0);  // not yet half a second
+  EXPECT_FALSE(m.measured());
+  EXPECT_EQ(m.text(), "real time and fps not measured yet");
   m.add(1.0 / 64, 5.0 / 64);
+  EXPECT_TRUE(m.measured());
   EXPECT_NEAR(m.real_time_factor(), 5.0, 1e-9);
   EXPECT_NEAR(m.frame_rate(), 64.0, 1e-9);
+  EXPECT_EQ(m.text(), "5.0× real time  64 fps");
   m.add(0.25, 0.0);
   m.add(0.25, 0.0);
   EXPECT_NEAR(m.real_time_factor(), 0.0, 1e-12);
   EXPECT_NEAR(m.frame_rate(), 4.0, 1e-9);
+  EXPECT_EQ(m.text(), "0.0× real time  4 fps");  // measured: a stalled simulation shows 0
 }
 
 TEST(Speed, MultipliersLabelsAndNames) {

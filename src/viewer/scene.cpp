@@ -308,9 +308,8 @@ std::vector<std::string> debug_lines(const SimController& c) {
     lines.push_back((from == 0 ? "strategy: " : "          ") + status.substr(from, end - from));
     from = end == status.size() ? end : end + 2;
   }
-  add(std::snprintf(buf, sizeof buf, "speed %s  %.1f× real time  %.0f fps",
-                    std::string(label(c.speed())).c_str(), c.rates().real_time_factor(),
-                    c.rates().frame_rate()));
+  add(std::snprintf(buf, sizeof buf, "speed %s  %s", std::string(label(c.speed())).c_str(),
+                    c.rates().text().c_str()));
   return lines;
 }
 
@@ -338,9 +337,8 @@ std::vector<std::string> replay_lines(const ReplayController& r) {
     add(std::snprintf(buf, sizeof buf, "completeness %.4f  accuracy %.4f  coverage %.4f",
                       s->completeness, s->accuracy, s->coverage));
   }
-  add(std::snprintf(buf, sizeof buf, "speed %s  %.1f× real time  %.0f fps",
-                    std::string(label(r.speed())).c_str(), r.rates().real_time_factor(),
-                    r.rates().frame_rate()));
+  add(std::snprintf(buf, sizeof buf, "speed %s  %s", std::string(label(r.speed())).c_str(),
+                    r.rates().text().c_str()));
   return lines;
 }
 

@@ -882,11 +882,11 @@ int run_live(const ViewerOptions& options, Recorder* recorder) {
     controller.frame(frame_seconds);
     if (frames % 30 == 0) {
       // The speed and the real-time factor achieved, visible whatever overlays are on.
-      char status[96];
-      std::snprintf(status, sizeof status, " — test %llu — %s%s, %.1f× real time",
+      char status[128];
+      std::snprintf(status, sizeof status, " — test %llu — %s%s, %s",
                     static_cast<unsigned long long>(controller.test_index()),
                     std::string(label(controller.speed())).c_str(),
-                    controller.paused() ? " paused" : "", controller.rates().real_time_factor());
+                    controller.paused() ? " paused" : "", controller.rates().text().c_str());
       glfwSetWindowTitle(window.get(), (title + status).c_str());
     }
     const Simulation& sim = controller.sim();
