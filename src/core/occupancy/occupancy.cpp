@@ -98,17 +98,24 @@ void OccupancyGrid::changed(const float* v) {
   const int tj = (static_cast<int>(k / c) + j0_) / kTile;
   tiles_[static_cast<std::size_t>(tj - tj0_) * static_cast<std::size_t>(tile_columns_) +
          static_cast<std::size_t>(ti - ti0_)] = ++generation_;
-  if (journal_.size() >= 2 * values_.size()) {  // restart: older readers fall back to the tiles
+  if (!journal_wanted_) {  // no reader yet: the journal would start with the next change
+    journal_first_ = generation_ + 1;
+    return;
+  }
+  if (journal_.size() >= values_.size()) {  // restart: older readers fall back to the tiles
     journal_.clear();
     journal_first_ = generation_;
   }
-  journal_.push_back(k);
+  journal_.push_back(static_cast<std::uint32_t>(k));
 }
 
 bool OccupancyGrid::changed_cells_since(std::uint64_t since,
                                         std::vector<std::pair<int, int>>& out) const {
+  // The first reader starts the journal with the next change (journal_first_ is already past
+  // every change so far, none of them journalled).
+  if (values_.size() <= std::numeric_limits<std::uint32_t>::max()) journal_wanted_ = true;
   if (since >= generation_) return true;
-  if (since + 1 < journal_first_) return false;
+  if (!journal_wanted_ || since + 1 < journal_first_) return false;
   const auto c = static_cast<std::size_t>(columns_);
   for (auto e = static_cast<std::size_t>(since + 1 - journal_first_); e < journal_.size(); ++e) {
     const std::size_t k = journal_[e];
@@ -181,6 +188,7 @@ void OccupancyGrid::cover(int ia, int ja, int ib, int jb) {
                 ++generation_);
   journal_.clear();  // the indices are of the old rectangle
   journal_first_ = generation_ + 1;
+  if (values_.size() > std::numeric_limits<std::uint32_t>::max()) journal_wanted_ = false;
 }
 
 void OccupancyGrid::insert(Vec2 origin, Vec2 dir, const double* range) {

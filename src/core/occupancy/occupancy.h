@@ -117,10 +117,14 @@ class OccupancyGrid {
   void changed_since(std::uint64_t since, std::vector<CellRect>& out) const;
   /// Appends to `out` the lattice cells (i, j) that changed class after class generation
   /// `since`, in the order of the changes (a cell once per change), and returns true; or returns
-  /// false, appending nothing, when the map's journal of changes no longer reaches back that far
-  /// (it restarts at each growth and when it grows past twice the stored cells): then
-  /// changed_since() still tells.
+  /// false, appending nothing, when the map's journal of changes does not reach back that far:
+  /// then changed_since() still tells. The journal is kept only once a reader has asked (the
+  /// first call starts it, so it reaches back only to that call; a run whose strategy never asks
+  /// keeps none), restarts at each growth and when it reaches as many entries as stored cells,
+  /// and is not kept for a map of more than 2³² − 1 stored cells: at most 4 bytes a cell.
   bool changed_cells_since(std::uint64_t since, std::vector<std::pair<int, int>>& out) const;
+  /// The entries the journal holds now (for the memory bound of docs/reliability.md).
+  std::size_t journal_entries() const { return journal_.size(); }
 
  private:
   static constexpr float kUnknown = -std::numeric_limits<float>::infinity();
@@ -160,9 +164,13 @@ class OccupancyGrid {
   int ti0_ = 0, tj0_ = 0, tile_columns_ = 0, tile_rows_ = 0;
   std::vector<std::uint64_t> tiles_;  ///< The generation of each tile's latest change.
   /// The stored cells' indices (row-major in the stored rectangle) of the latest class changes:
-  /// journal_[e] is the change of generation journal_first_ + e.
-  std::vector<std::size_t> journal_;
+  /// journal_[e] is the change of generation journal_first_ + e (without a journal, the next
+  /// change's generation). Kept while journal_wanted_: from a reader's first
+  /// changed_cells_since() on (mutable: asking starts it, which changes no answer of any other
+  /// query), and only while the stored cells fit 32-bit indices.
+  std::vector<std::uint32_t> journal_;
   std::uint64_t journal_first_ = 1;
+  mutable bool journal_wanted_ = false;
 
   /// Records that the cell at `v` changed class.
   void changed(const float* v);

@@ -274,6 +274,8 @@ TEST(Occupancy, ChangedTilesHoldEveryCellThatChangedClass) {
   std::vector<OccupancyGrid::CellRect> tiles;
   g.changed_since(0, tiles);
   EXPECT_TRUE(tiles.empty());
+  std::vector<std::pair<int, int>> none;
+  ASSERT_TRUE(g.changed_cells_since(0, none));  // a reader asks: the journal starts
   std::vector<CellClass> before = all_classes(g);
   std::uint64_t seen = g.class_generation();
   int changed_cells = 0, growths = 0, batches_without_change = 0;
@@ -365,11 +367,12 @@ TEST(Occupancy, AClassChangeIsCountedAndAConfirmationIsNot) {
   EXPECT_TRUE(tiles[0].i0 <= 3 && tiles[0].i1 > 3 && tiles[0].j0 <= 3 && tiles[0].j1 > 3);
 }
 
-TEST(Occupancy, TheJournalListsEachChangeAndRestartsPastTwiceTheStoredCells) {
+TEST(Occupancy, TheJournalListsEachChangeAndRestartsAtTheStoredCells) {
   OccupancyGrid g(unit_params());
+  std::vector<std::pair<int, int>> cells;
+  ASSERT_TRUE(g.changed_cells_since(0, cells));  // a reader asks before any change
   g.insert_hit({3.5, 3.5}, {3.5, 3.5});  // grows to 3 × 3 cells (9 stored), cell (3, 3) occupied
   ASSERT_EQ(g.columns() * g.rows(), 9);
-  std::vector<std::pair<int, int>> cells;
   ASSERT_TRUE(g.changed_cells_since(1, cells));  // after the growth: the one change
   EXPECT_EQ(cells, (std::vector<std::pair<int, int>>{{3, 3}}));
   cells.clear();
@@ -386,9 +389,9 @@ TEST(Occupancy, TheJournalListsEachChangeAndRestartsPastTwiceTheStoredCells) {
   }
   EXPECT_EQ(g.classify(3, 3), CellClass::free);
   ASSERT_EQ(g.class_generation(), 2u + 1u + 18u);
-  // Changes of generations 2 … 21: the journal holds 18 (twice the stored cells) when change 20
-  // comes, so it restarts there; a reader of generation 19 is told of 20 and 21, one of 18 is
-  // not.
+  // Changes of generations 2 … 21: the journal holds 9 (the stored cells) when change 11 comes
+  // and again when change 20 comes, so it restarts at each; a reader of generation 19 is told of
+  // 20 and 21, one of 18 is not.
   cells.clear();
   ASSERT_TRUE(g.changed_cells_since(19, cells));
   EXPECT_EQ(cells, (std::vector<std::pair<int, int>>(2, {3, 3})));
@@ -396,6 +399,55 @@ TEST(Occupancy, TheJournalListsEachChangeAndRestartsPastTwiceTheStoredCells) {
   EXPECT_FALSE(g.changed_cells_since(18, cells));
   EXPECT_TRUE(g.changed_cells_since(21, cells));
   EXPECT_TRUE(cells.empty());
+  EXPECT_EQ(g.journal_entries(), 2u);
+}
+
+TEST(Occupancy, NoJournalIsKeptUntilAReaderAsks) {
+  // A run whose strategy never reads the journal (every thesis strategy) keeps none; the first
+  // question starts it, reaching back to that question only, and it never holds more entries
+  // than stored cells, however many changes come.
+  Rng rng(7, Stream::strategy);
+  OccupancyGrid g(unit_params(0.5, 32.0));
+  for (int b = 0; b < 2000; ++b) {
+    const Vec2 o{rng.uniform(8.0, 24.0), rng.uniform(8.0, 24.0)};
+    const Vec2 e = o + Vec2{rng.uniform(-6.0, 6.0), rng.uniform(-6.0, 6.0)};
+    if (rng.uniform(0.0, 1.0) < 0.5) {
+      g.insert_hit(o, e);
+    } else {
+      g.insert_miss(o, e);
+    }
+  }
+  ASSERT_GT(g.class_generation(), 1000u);
+  EXPECT_EQ(g.journal_entries(), 0u);
+  const std::uint64_t asked = g.class_generation();
+  std::vector<std::pair<int, int>> cells;
+  EXPECT_FALSE(g.changed_cells_since(asked - 1, cells));  // the change before the question
+  EXPECT_TRUE(cells.empty());
+  EXPECT_TRUE(g.changed_cells_since(asked, cells));  // none since
+  EXPECT_TRUE(cells.empty());
+  // Flip a 5 × 5 block of cells between occupied and free until the changes pass twice the
+  // stored cells.
+  const std::size_t stored =
+      static_cast<std::size_t>(g.columns()) * static_cast<std::size_t>(g.rows());
+  std::size_t most = 0;
+  while (g.class_generation() - asked <= 2 * stored) {
+    for (int j = 30; j < 35; ++j) {
+      for (int i = 30; i < 35; ++i) {
+        const Vec2 p{0.5 * i + 0.25, 0.5 * j + 0.25};
+        while (g.classify(i, j) != CellClass::occupied) g.insert_hit(p, p);
+        while (g.classify(i, j) != CellClass::free) g.insert_miss(p, p);
+        most = std::max(most, g.journal_entries());
+      }
+    }
+  }
+  ASSERT_EQ(static_cast<std::size_t>(g.columns()) * static_cast<std::size_t>(g.rows()), stored);
+  EXPECT_EQ(most, stored);  // it filled to the stored cells and restarted there
+  EXPECT_FALSE(g.changed_cells_since(asked, cells));  // so the first question's era is gone
+  const std::uint64_t now = g.class_generation();
+  const Vec2 p{0.5 * 30 + 0.25, 0.5 * 30 + 0.25};
+  while (g.classify(30, 30) != CellClass::occupied) g.insert_hit(p, p);
+  ASSERT_TRUE(g.changed_cells_since(now, cells));
+  EXPECT_EQ(cells, (std::vector<std::pair<int, int>>{{30, 30}}));
 }
 
 TEST(Occupancy, ACopyHasItsOwnIdentityAndAMoveKeepsIt) {

@@ -455,7 +455,7 @@ TEST(FrontierLayers, ChangesPastTheJournalAreReadFromTheTiles) {
       }
     }
   }
-  ASSERT_GT(g.class_generation() - before, 2u * static_cast<std::uint64_t>(g.columns() * g.rows()));
+  ASSERT_GT(g.class_generation() - before, static_cast<std::uint64_t>(g.columns() * g.rows()));
   layers.sync(g, {}, 0.6);
   EXPECT_EQ(layers.rebuilds(), 1u);
   EXPECT_EQ(layers.tile_syncs(), 1u);
