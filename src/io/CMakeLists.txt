@@ -16,8 +16,10 @@ if(SCOUT_BUILD_TESTS AND SCOUT_LOCALEDEF AND EXISTS /usr/share/i18n/locales/de_D
   set(io_locale_dir ${CMAKE_CURRENT_BINARY_DIR}/locale)
   add_custom_command(
     OUTPUT ${io_locale_dir}/de_DE.UTF-8/LC_NUMERIC
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${io_locale_dir}
-    COMMAND ${SCOUT_LOCALEDEF} -i de_DE -f UTF-8 ${io_locale_dir}/de_DE.UTF-8
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${io_locale_dir}/de_DE.UTF-8
+    # A locale that does not compile leaves the test to skip itself; it does not fail the build.
+    COMMAND sh -c "'${SCOUT_LOCALEDEF}' -i de_DE -f UTF-8 '${io_locale_dir}/de_DE.UTF-8' || echo 'scout: the de_DE.UTF-8 locale did not compile: ParseFinite.IgnoresTheLocale will skip' >&2"
+    COMMAND ${CMAKE_COMMAND} -E touch ${io_locale_dir}/de_DE.UTF-8/LC_NUMERIC
     COMMENT "Compiling the de_DE.UTF-8 locale for the io tests")
   add_custom_target(scout_io_test_locale DEPENDS ${io_locale_dir}/de_DE.UTF-8/LC_NUMERIC)
   set(io_test_locale ENVIRONMENT LOCPATH=${io_locale_dir})
