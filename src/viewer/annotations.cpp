@@ -16,6 +16,22 @@ std::string title_text(const TitleInfo& i) {
   return i.source + "  |  " + i.strategy + tail;
 }
 
+namespace {
+Swatch swatch_of(DrawLayer::Mark mark) {
+  switch (mark) {
+    case DrawLayer::Mark::fill:
+      return Swatch::fill;
+    case DrawLayer::Mark::outline:
+      return Swatch::outline;
+    case DrawLayer::Mark::line:
+      return Swatch::line;
+    case DrawLayer::Mark::dot:
+      return Swatch::dot;
+  }
+  return Swatch::none;
+}
+}  // namespace
+
 std::vector<LegendEntry> legend_entries(const OverlaySet& on, std::span<const DrawLayer> layers) {
   std::vector<LegendEntry> out;
   for (const OverlayInfo& o : overlay_table()) {
@@ -72,11 +88,15 @@ std::vector<LegendEntry> legend_entries(const OverlaySet& on, std::span<const Dr
       case Overlay::title:
       case Overlay::legend:
         break;
-      default:  // a strategy's layer, drawn in the strategy's own colours
-        if (std::any_of(layers.begin(), layers.end(),
-                        [&](const DrawLayer& l) { return l.name == o.name; }))
-          out.push_back({Swatch::none, {}, o.label + " (strategy)"});
+      default: {  // a strategy's layer: its own legend lines, or its label alone
+        const auto l = std::find_if(layers.begin(), layers.end(),
+                                    [&](const DrawLayer& d) { return d.name == o.name; });
+        if (l == layers.end()) break;
+        if (l->keys.empty()) out.push_back({Swatch::none, {}, o.label + " (strategy)"});
+        for (const DrawLayer::Key& k : l->keys)
+          out.push_back({swatch_of(k.mark), k.colour, k.label});
         break;
+      }
     }
   }
   return out;

@@ -332,6 +332,60 @@ TEST(StrategyOverlays, RandomWalkAndWallFollowingDrawNoQuadrantsOrSeek) {
   EXPECT_TRUE(walk.draw("tracker").shapes.empty());
 }
 
+// Each legend line a strategy's layer declares names a colour the layer really draws: over a
+// 60 s run of the example world, some second's drawing of the layer has a shape in that colour,
+// and the mark fits the shape (a filled area, a closed outline, an open line or a dot).
+TEST(StrategyOverlays, EveryLegendKeyIsAColourTheLayerDraws) {
+  std::size_t keys = 0;
+  for (const char* strategy : {"wall-following", "direct-quadrants", "frontier"}) {
+    SCOPED_TRACE(strategy);
+    const StrategyInfo* info = find_strategy(strategy);
+    ASSERT_NE(info, nullptr);
+    StrategyRun run("example", strategy);
+    std::set<std::pair<std::string, std::string>> seen;  // (layer, "kind r g b a")
+    const auto tag = [](std::string_view kind, Rgba c) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " %d %d %d %d", c.r, c.g, c.b, c.a);
+      return std::string(kind) + buf;
+    };
+    for (int s = 0; s < 60; ++s) {
+      run.second();
+      for (const DrawLayer& l : info->layers) {
+        for (const auto& shape : run.draw(l.name).shapes) {
+          seen.insert({l.name, tag(shape.kind, shape.colour)});
+        }
+      }
+    }
+    for (const DrawLayer& l : info->layers) {
+      ASSERT_FALSE(l.keys.empty()) << l.name;
+      for (const DrawLayer::Key& k : l.keys) {
+        ++keys;
+        // The recording canvas's kinds for each mark.
+        std::vector<std::string_view> kinds;
+        switch (k.mark) {
+          case DrawLayer::Mark::fill:
+            kinds = {"rect", "convex"};
+            break;
+          case DrawLayer::Mark::outline:
+            kinds = {"loop"};
+            break;
+          case DrawLayer::Mark::line:
+            kinds = {"line"};
+            break;
+          case DrawLayer::Mark::dot:
+            kinds = {"dot"};
+            break;
+        }
+        const bool drawn = std::any_of(kinds.begin(), kinds.end(), [&](std::string_view kind) {
+          return seen.count({l.name, tag(kind, k.colour)}) > 0;
+        });
+        EXPECT_TRUE(drawn) << l.name << ": " << k.label;
+      }
+    }
+  }
+  EXPECT_EQ(keys, 9u);  // tracker 1, quadrants 3, seek 1, frontier cells 1, frontier plan 3
+}
+
 TEST(StrategyOverlays, DebugPanelShowsTheStrategysStatusLine) {
   for (const char* strategy :
        {"wall-following", "random-avoidance", "direct-quadrants", "implied-quadrants"}) {

@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/geometry/vec2.h"
 
@@ -40,9 +41,20 @@ class DebugDraw {
 /// Something a part of the core can draw, switched on and off by the user: the viewer lists it
 /// in its overlay menu and binds its key, and the config's <default> names it `name` + "V".
 struct DrawLayer {
+  /// How a legend line's sample is drawn.
+  enum class Mark { fill, outline, line, dot };
+  /// One line of the viewer's legend for the layer: a sample of a colour it draws and what it
+  /// means.
+  struct Key {
+    Mark mark = Mark::fill;
+    Rgba colour;
+    std::string label;
+  };
   std::string name;   ///< e.g. "quadrants"; unique among all overlays, a C identifier.
   std::string label;  ///< For the viewer's menu, e.g. "Quadrants".
   char key = 0;       ///< Its keyboard shortcut: an upper-case letter no other overlay uses.
+  /// Its legend lines; none: one line, the label, without a sample.
+  std::vector<Key> keys = {};
 };
 
 /// Where a layer's shapes go in the scene's back-to-front order.

@@ -389,8 +389,15 @@ StrategyInfo frontier_info() {
       {"turnTolerance", 20.0, 1.0, 180.0,
        "turn on the spot while the waypoint is further off the heading, degrees"},
   };
-  info.layers = {{"frontiers", "Frontier cells", 'Y'},
-                 {"frontierPlan", "Frontier goal, path and blacklisted goals", 'A'}};
+  using Mark = DrawLayer::Mark;
+  info.layers = {
+      {"frontiers", "Frontier cells", 'Y', {{Mark::fill, kFrontierColour, "frontier cells"}}},
+      {"frontierPlan",
+       "Frontier goal, path and blacklisted goals",
+       'A',
+       {{Mark::line, kPathColour, "planned path"},
+        {Mark::dot, kGoalColour, "frontier goal"},
+        {Mark::line, kBlacklistColour, "blacklisted goal (cross)"}}}};
   info.needs_occupancy = true;
   info.check = [](const StrategyParams&) -> std::optional<std::string> { return std::nullopt; };
   info.make = [](const StrategyParams& p) -> std::unique_ptr<Strategy> {

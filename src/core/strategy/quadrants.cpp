@@ -222,7 +222,14 @@ std::vector<StrategyParam> quadrant_params() {
 }
 
 std::vector<DrawLayer> quadrant_layers() {
-  return {{"quadrants", "Quadrants", 'Q'}, {"seek", "Seek vector", 'K'}};
+  using Mark = DrawLayer::Mark;
+  return {{"quadrants",
+           "Quadrants",
+           'Q',
+           {{Mark::outline, kQuadrantLineColour, "quadrant cells"},
+            {Mark::outline, kQuadrantNeighbourColour, "neighbours considered"},
+            {Mark::fill, kQuadrantChosenColour, "chosen quadrant"}}},
+          {"seek", "Seek vector", 'K', {{Mark::line, kSeekColour, "seek vector"}}}};
 }
 
 std::optional<std::string> check_quadrant_params(const StrategyParams& p) {

@@ -202,7 +202,10 @@ StrategyInfo wall_following_info() {
        "turning without getting a robot width away after which the band and the query are "
        "ignored for a robot width of travel, degrees"},
   };
-  info.layers = {{"tracker", "Wall tracker cells", 'T'}};
+  info.layers = {{"tracker",
+                  "Wall tracker cells",
+                  'T',
+                  {{DrawLayer::Mark::outline, kTrackerColour, "wall tracker cells"}}}};
   info.check = [](const StrategyParams& p) -> std::optional<std::string> {
     if (p.at("near") > p.at("far")) return "near must not exceed far";
     return std::nullopt;
