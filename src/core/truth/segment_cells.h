@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 #include "core/geometry/vec2.h"
@@ -53,13 +54,18 @@ struct NoSkip {
   bool operator()(int, int, int, int) const { return false; }
 };
 
+/// The fixed point of walk_columns: a row position in units of 2⁻³² rows.
+inline constexpr double kFixedUnit = 4294967296.0;  // 2³²
+
 /// The walk of for_each_interior_run along the columns, for a segment with a.x ≤ b.x (and
 /// a.y ≤ b.y when a.x = b.x), calling run(i, j_first, j_past) in the lattice's own frame. With
 /// chunk > 0 the columns are taken in chunks that end on multiples of `chunk`; before a chunk
 /// [i0, i1) the walk asks skip(i0, i1, j_lo, j_hi) with rows [j_lo, j_hi] a superset of those the
-/// segment meets there, and leaves the chunk's runs out when it answers true.
+/// segment meets there, and leaves the chunk's runs out when it answers true. `band_scale`
+/// multiplies the fixed point's near-edge band (1; tests set 0 to show the band is needed).
 template <class Run, class Skip>
-void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int chunk) {
+void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int chunk,
+                  double band_scale = 1.0) {
   const double inv = 1.0 / l.cell;
   const int last_column = l.columns - 1;
   const int last_row = l.rows - 1;
@@ -84,8 +90,6 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
   }
   const bool rising = b.y >= a.y;
   const double slope = (b.y - a.y) / (b.x - a.x);
-  const Vec2 low_point = rising ? a : b;
-  const Vec2 high_point = rising ? b : a;
   // a.y + (x − a.x)·slope for x in [a.x, b.x] is within 8ε(|a.y| + |b.y − a.y|) of the line's
   // y (a few roundings of terms bounded by those magnitudes); `tolerance` is generous above it.
   const double tolerance = 1e-14 * (std::abs(a.y) + 2.0 * std::abs(b.y - a.y)) + 1e-300;
@@ -106,48 +110,82 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
     return fraction > margin && fraction < 1.0 - margin ? j : -1;
   };
   const auto line_y = [&](double x) { return a.y + (x - a.x) * slope; };
-  // The left end of the current column: a in the first column when it lies inside it, else the
-  // line at the column's left edge; each column's right end is the next one's left end.
-  double left_y = l.edge_x(i_first) <= a.x ? a.y : line_y(l.edge_x(i_first));
-  int left_row = row_inside(left_y);
-  double left_x = l.edge_x(i_first);  // edge_x(i) of the current column
-  // The end of the current chunk; chunk ≤ 0 makes the whole walk one chunk that is never asked.
-  int chunk_past = chunk > 0 ? i_first : i_past;
-  for (int i = i_first; i < i_past; ++i) {
-    if (i == chunk_past) {
-      chunk_past = std::min(i_past, (i / chunk + 1) * chunk);
-      // The segment's y over the chunk lies between its y at the chunk's two ends, each within
-      // `tolerance` of the rounded value; a row of margin absorbs the rounding of the division.
-      const double end_y = l.edge_x(chunk_past) >= b.x ? b.y : line_y(l.edge_x(chunk_past));
-      const double lo = std::min(left_y, end_y) - tolerance;
-      const double hi = std::max(left_y, end_y) + tolerance;
-      const int j_lo = clamp_index((lo - l.origin.y) * inv - 1.0, 0, last_row);
-      const int j_hi = clamp_index((hi - l.origin.y) * inv + 1.0, 0, last_row);
-      if (skip(i, chunk_past, j_lo, j_hi)) {
-        i = chunk_past - 1;
-        if (chunk_past < i_past) {
-          left_x = l.edge_x(chunk_past);
-          left_y = line_y(left_x);
-          left_row = row_inside(left_y);
-        }
-        continue;
-      }
+  // The segment's y at column edge k of the walk (i_first ≤ k ≤ i_past): a's or b's where the
+  // edge lies outside [a.x, b.x], else the line's.
+  const auto end_y = [&](int k) {
+    const double x = l.edge_x(k);
+    if (x <= a.x) return a.y;
+    if (x >= b.x) return b.y;
+    return line_y(x);
+  };
+
+  // The inner edges k, i_first < k < i_past, lie strictly inside (a.x, b.x). There the walk
+  // sums the line's row position in fixed point, v(k) = v(i_first + 1) + (k − i_first − 1)·dv in
+  // units of 2⁻³² rows, exact integer sums, so that an edge costs an add. Against the exact
+  // (y(k) − origin.y)/cell of the true line at the computed edge, the sum errs by
+  //   start: tolerance/cell, the rounded quotient 3ε·|v| and the truncation to a unit;
+  //   per column: the truncated slope (a unit) and the rounded slope 3ε·|slope|;
+  //   the computed column edges, each within 2ε·(|origin.x| + columns·cell) of its place, times
+  //   the slope;
+  // and the computed row edges lie within 2ε·(|origin.y| + rows·cell)/cell rows of j. A position
+  // whose fraction lies farther than all that (`band`, doubled, in units) from 0 and 1 decides
+  // its row as row_inside would; nearer, the edge takes the exact path. The fixed point is left
+  // unused (every edge takes row_inside) when the band would exceed 2⁻⁸ row or the positions
+  // could leave ±2²⁸ rows.
+  const int inner = i_past - i_first - 1;  // inner edges
+  std::int64_t v = 0;                      // at the left edge of the current column
+  std::int64_t dv = 0;
+  std::uint32_t band = 0;
+  bool fixed = false;
+  if (inner > 0) {
+    constexpr double u = 1.1102230246251565e-16;  // 2⁻⁵³
+    const double v_a = (a.y - l.origin.y) * inv, v_b = (b.y - l.origin.y) * inv;
+    const double v_start = (line_y(l.edge_x(i_first + 1)) - l.origin.y) * inv;
+    const double s = std::abs(slope) * (1.0 + 8.0 * u);
+    const double columns_across = std::abs(l.origin.x) * inv + static_cast<double>(l.columns);
+    const double rows_across = std::abs(l.origin.y) * inv + static_cast<double>(l.rows) + 1.0;
+    const double error = tolerance * inv * 1.01 + 4.0 * u * (std::abs(v_start) + 1.0) +
+                         1.0 / kFixedUnit +
+                         static_cast<double>(inner) * (1.0 / kFixedUnit + 4.0 * u * s) +
+                         5.0 * u * s * columns_across + 3.0 * u * rows_across;
+    const double units =
+        std::ceil(2.0 * error * kFixedUnit * band_scale) + (band_scale > 0 ? 2.0 : 0.0);
+    constexpr double kRange = 268435456.0;  // 2²⁸
+    fixed = units < kFixedUnit / 256.0 && std::abs(v_a) < kRange && std::abs(v_b) < kRange &&
+            std::abs(v_start) < kRange && s < kRange;
+    if (fixed) {
+      band = static_cast<std::uint32_t>(units);
+      dv = static_cast<std::int64_t>(slope * kFixedUnit);
+      v = static_cast<std::int64_t>(v_start * kFixedUnit) - dv;
     }
-    // Over the column the segment spans x in [max(edge, a.x), min(edge, b.x)], and y between
-    // the line's y at those two ends: an end point's y (exact) or the line's y at a lattice edge,
-    // compared with a row edge by the exact orientation (a point lies above the line, to the
-    // left of a → b, when orient > 0).
-    const double x0 = left_x;
+  }
+  const auto rows_u = static_cast<std::uint64_t>(l.rows);
+  // The row of fixed position p, or −1 near a row edge or outside the lattice.
+  const auto fixed_row = [&](std::int64_t p) {
+    const auto fraction = static_cast<std::uint32_t>(static_cast<std::uint64_t>(p));
+    const auto row = static_cast<std::uint64_t>(p >> 32);
+    const bool decided =
+        static_cast<std::uint32_t>(fraction - band) <= ~std::uint32_t{0} - 2 * band && row < rows_u;
+    return decided ? static_cast<int>(row) : -1;
+  };
+
+  // Column i from its two end rows, when either is −1 (undecided) by the exact search: over the
+  // column the segment spans x in [max(edge, a.x), min(edge, b.x)], and y between the segment's y
+  // at those two ends: an end point's y (exact) or the line's y at a lattice edge, compared with
+  // a row edge by the exact orientation (a point lies above the line, to the left of a → b, when
+  // orient > 0).
+  const auto exact_column = [&](int i, int left_row, int right_row) {
+    const double x0 = l.edge_x(i);
     const double x1 = l.edge_x(i + 1);
-    left_x = x1;
     const bool left_is_a = x0 <= a.x;
     const bool right_is_b = x1 >= b.x;
-    const double right_y = right_is_b ? b.y : line_y(x1);
-    const int right_row = row_inside(right_y);
+    const double left_y = end_y(i), right_y = end_y(i + 1);
     const bool low_is_point = rising ? left_is_a : right_is_b;
     const bool high_is_point = rising ? right_is_b : left_is_a;
     const double low_x = rising ? x0 : x1;
     const double high_x = rising ? x1 : x0;
+    const Vec2 low_point = rising ? a : b;
+    const Vec2 high_point = rising ? b : a;
     // True when the row edge y lies strictly above the segment's lowest point over the column.
     const auto above_low = [&](double y) {
       if (low_is_point) return low_point.y < y;
@@ -158,9 +196,8 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
       if (high_is_point) return high_point.y > y;
       return orientation_sign(a, b, {high_x, y}) < 0;
     };
-    // Rows met: edge_y(j + 1) above the lowest point and edge_y(j) below the highest. When the
-    // rounded y lies farther than its error bound from the edges of its row, that row decides
-    // without an orientation; otherwise the exact search does.
+    // Rows met: edge_y(j + 1) above the lowest point and edge_y(j) below the highest; a decided
+    // end row stands for its search.
     const int low_row = rising ? left_row : right_row;
     const int high_row = rising ? right_row : left_row;
     const double low_y = rising ? left_y : right_y;
@@ -172,9 +209,67 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
     const int j_past = high_row >= 0 ? high_row + 1
                                      : first_true(0, last_row, row_guess(high_y),
                                                   [&](int j) { return !below_high(l.edge_y(j)); });
-    left_y = right_y;
-    left_row = right_row;
     if (j_first < j_past) run(i, j_first, j_past);
+  };
+
+  // The row of edge k's y, or −1: from the fixed point at inner edges, else from row_inside.
+  int left_row = row_inside(end_y(i_first));
+  // The end of the current chunk; chunk ≤ 0 makes the whole walk one chunk that is never asked.
+  int chunk_past = chunk > 0 ? i_first : i_past;
+  for (int i = i_first; i < i_past;) {
+    if (i == chunk_past) {
+      chunk_past = std::min(i_past, (i / chunk + 1) * chunk);
+      // The segment's rows over the chunk lie between its rows at the chunk's two ends, with a
+      // row of margin for the rounding (the fixed point's error is below 2⁻⁸ row, the double's
+      // within `tolerance` and the division's rounding).
+      int j_lo = 0, j_hi = 0;
+      if (fixed && i > i_first && chunk_past < i_past) {
+        const std::int64_t v_end = v + static_cast<std::int64_t>(chunk_past - i) * dv;
+        j_lo =
+            static_cast<int>(std::clamp<std::int64_t>((std::min(v, v_end) >> 32) - 1, 0, last_row));
+        j_hi =
+            static_cast<int>(std::clamp<std::int64_t>((std::max(v, v_end) >> 32) + 1, 0, last_row));
+      } else {
+        const double y0 = end_y(i), y1 = end_y(chunk_past);
+        j_lo = clamp_index((std::min(y0, y1) - tolerance - l.origin.y) * inv - 1.0, 0, last_row);
+        j_hi = clamp_index((std::max(y0, y1) + tolerance - l.origin.y) * inv + 1.0, 0, last_row);
+      }
+      if (skip(i, chunk_past, j_lo, j_hi)) {
+        v += static_cast<std::int64_t>(chunk_past - i) * dv;
+        i = chunk_past;
+        if (chunk_past < i_past) {
+          left_row = fixed ? fixed_row(v) : row_inside(end_y(chunk_past));
+        }
+        continue;
+      }
+    }
+    // The columns up to the chunk's end whose right edge is inner, while their rows are decided
+    // (almost always): an add, a test and the run (both end rows decided, the rows between).
+    if (fixed && left_row >= 0) {
+      const int stop = std::min(chunk_past, i_past - 1);
+      while (i < stop) {
+        const std::int64_t next = v + dv;
+        const int right_row = fixed_row(next);
+        if (right_row < 0) break;
+        run(i, std::min(left_row, right_row), std::max(left_row, right_row) + 1);
+        left_row = right_row;
+        v = next;
+        ++i;
+      }
+      if (i == chunk_past || i == i_past) continue;
+    }
+    v += dv;  // now at edge i + 1
+    const int right_row = fixed && i + 1 < i_past ? fixed_row(v) : row_inside(end_y(i + 1));
+    if ((left_row | right_row) >= 0) {
+      // Both ends decided: the rows between them (rising: left to right).
+      const int lo = rising ? left_row : right_row;
+      const int hi = rising ? right_row : left_row;
+      if (lo <= hi) run(i, lo, hi + 1);
+    } else {
+      exact_column(i, left_row, right_row);
+    }
+    left_row = right_row;
+    ++i;
   }
 }
 

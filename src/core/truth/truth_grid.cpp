@@ -151,35 +151,31 @@ TruthGrid::TruthGrid(const Environment& env, Vec2 origin, double width, double h
 }
 
 namespace {
-/// The bits of a block's mask (bit 8·row + column) in columns [c0, c1] and rows [r0, r1], all
-/// within 0..7.
-struct BlockMasks {
-  std::uint64_t columns[8][8] = {};  ///< Columns [c0, c1] in every row.
-  std::uint64_t rows[8][8] = {};     ///< Rows [r0, r1], every column.
-  constexpr BlockMasks() {
-    for (int lo = 0; lo < 8; ++lo) {
-      for (int hi = lo; hi < 8; ++hi) {
-        const std::uint64_t bits = ((std::uint64_t{2} << hi) - 1) & ~((std::uint64_t{1} << lo) - 1);
-        columns[lo][hi] = bits * 0x0101010101010101u;
-        rows[lo][hi] = (hi == 7 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * hi + 8)) - 1) &
-                       ~((std::uint64_t{1} << (8 * lo)) - 1);
-      }
-    }
+/// The bits of a block's mask (bit 8·row + column) in column 0, every row.
+constexpr std::uint64_t kColumn0 = 0x0101010101010101u;
+
+/// The bits of columns [c0, c1] in every row, and of rows [r0, r1] in every column (all within
+/// 0..7).
+std::uint64_t columns_mask(int c0, int c1) {
+  return (((std::uint64_t{2} << c1) - (std::uint64_t{1} << c0)) & 0xffu) * kColumn0;
+}
+std::uint64_t rows_mask(int r0, int r1) {
+  return (~std::uint64_t{0} << (8 * r0)) & (~std::uint64_t{0} >> (56 - 8 * r1));
+}
+
+/// The number of set bits of a mask within column 0 (at most one a byte): the bytes summed.
+int column_bit_count(std::uint64_t v) {
+  return static_cast<int>((v * kColumn0) >> 56);
+}
+
+/// The number of set bits of each byte value.
+struct ByteCounts {
+  std::uint8_t of[256] = {};
+  constexpr ByteCounts() {
+    for (int v = 1; v < 256; ++v) of[v] = static_cast<std::uint8_t>(of[v >> 1] + (v & 1));
   }
 };
-constexpr BlockMasks kMasks;
-
-std::uint64_t block_mask(int c0, int c1, int r0, int r1) {
-  return kMasks.columns[c0][c1] & kMasks.rows[r0][r1];
-}
-
-/// The number of set bits, inline on any x86-64 (std::popcount without -mpopcnt is a call).
-int bit_count(std::uint64_t v) {
-  v -= (v >> 1) & 0x5555555555555555u;
-  v = (v & 0x3333333333333333u) + ((v >> 2) & 0x3333333333333333u);
-  v = (v + (v >> 4)) & 0x0f0f0f0f0f0f0f0fu;
-  return static_cast<int>((v * 0x0101010101010101u) >> 56);
-}
+constexpr ByteCounts kByteCounts;
 }  // namespace
 
 void TruthGrid::reset_left() {
@@ -193,56 +189,119 @@ void TruthGrid::reset_left() {
   }
 }
 
-std::size_t TruthGrid::take(std::size_t b, int c0, int c1, int r0, int r1) {
-  const std::uint64_t taken = left_[b] & block_mask(c0, c1, r0, r1);
-  if (taken == 0) return 0;  // the usual case in explored space
-  left_[b] &= ~taken;
-  return static_cast<std::size_t>(bit_count(taken));
-}
-
 bool TruthGrid::band_done(int i0, int i1, int j_lo, int j_hi) const {
-  const int bi = i0 / kBlock;
-  const int c0 = i0 - bi * kBlock, c1 = i1 - 1 - bi * kBlock;
-  for (int bj = j_lo / kBlock; bj <= j_hi / kBlock; ++bj) {
-    const int r0 = std::max(j_lo - bj * kBlock, 0), r1 = std::min(j_hi - bj * kBlock, kBlock - 1);
-    if ((left_[block_of(i0, bj * kBlock)] & block_mask(c0, c1, r0, r1)) != 0) return false;
+  // Indices are ≥ 0: shifts and masks for the divisions.
+  const std::uint64_t columns = columns_mask(i0 & 7, (i1 - 1) & 7);
+  const auto stride = static_cast<std::size_t>(block_columns_);
+  std::size_t b = static_cast<std::size_t>(j_lo >> 3) * stride + static_cast<std::size_t>(i0 >> 3);
+  const std::size_t b_last =
+      static_cast<std::size_t>(j_hi >> 3) * stride + static_cast<std::size_t>(i0 >> 3);
+  std::uint64_t mask = columns & (~std::uint64_t{0} << (8 * (j_lo & 7)));
+  for (; b != b_last; b += stride, mask = columns) {
+    if ((left_[b] & mask) != 0) return false;
   }
-  return true;
+  return (left_[b] & mask & rows_mask(0, j_hi & 7)) == 0;
 }
 
 bool TruthGrid::band_done_transposed(int j0, int j1, int i_lo, int i_hi) const {
-  const int bj = j0 / kBlock;
-  const int r0 = j0 - bj * kBlock, r1 = j1 - 1 - bj * kBlock;
-  for (int bi = i_lo / kBlock; bi <= i_hi / kBlock; ++bi) {
-    const int c0 = std::max(i_lo - bi * kBlock, 0), c1 = std::min(i_hi - bi * kBlock, kBlock - 1);
-    if ((left_[block_of(bi * kBlock, j0)] & block_mask(c0, c1, r0, r1)) != 0) return false;
+  const std::uint64_t rows = rows_mask(j0 & 7, (j1 - 1) & 7);
+  const std::size_t row_start =
+      static_cast<std::size_t>(j0 >> 3) * static_cast<std::size_t>(block_columns_);
+  std::size_t b = row_start + static_cast<std::size_t>(i_lo >> 3);
+  const std::size_t b_last = row_start + static_cast<std::size_t>(i_hi >> 3);
+  std::uint64_t mask = rows & columns_mask(i_lo & 7, 7);
+  for (; b != b_last; ++b, mask = rows) {
+    if ((left_[b] & mask) != 0) return false;
   }
-  return true;
+  return (left_[b] & mask & columns_mask(0, i_hi & 7)) == 0;
 }
 
+namespace {
+/// The runs' masks within a block, indexed by 8·first + last (first ≤ last, both 0..7): the bits
+/// of rows [first, last] in column 0, and the bits of columns [first, last] in row 0.
+struct RunMasks {
+  std::uint64_t column0[64] = {};
+  std::uint64_t row0[64] = {};
+  constexpr RunMasks() {
+    for (int lo = 0; lo < 8; ++lo) {
+      for (int hi = lo; hi < 8; ++hi) {
+        for (int k = lo; k <= hi; ++k) {
+          column0[8 * lo + hi] |= std::uint64_t{1} << (8 * k);
+          row0[8 * lo + hi] |= std::uint64_t{1} << k;
+        }
+      }
+    }
+  }
+};
+constexpr RunMasks kRunMasks;
+
+/// observe's column runs: clears the run's bits of each block from the first to the last and
+/// counts them. The block pointer and stride are copies and the count a 32-bit member (a beam
+/// meets at most columns + rows cells), none of a type a word's store could alias, so that they
+/// stay in registers. Indices are ≥ 0: shifts and masks for the divisions.
+struct TakeColumnRuns {
+  std::uint64_t* left;
+  int stride;  // blocks a block row (at most 2¹⁸ blocks in all)
+  std::uint32_t added = 0;
+
+  void operator()(int i, int j_first, int j_past) {
+    const int c = i & 7;
+    const int j_last = j_past - 1;
+    std::uint64_t* w = left + ((j_first >> 3) * stride + (i >> 3));
+    const auto take = [&](std::uint64_t m) {
+      const std::uint64_t taken = *w & (m << c);
+      if (taken == 0) return;  // the usual case in explored space
+      *w ^= taken;
+      added += static_cast<std::uint32_t>(column_bit_count(taken >> c));
+    };
+    if (((j_first ^ j_last) >> 3) == 0) {  // within one block
+      take(kRunMasks.column0[8 * (j_first & 7) + (j_last & 7)]);
+      return;
+    }
+    std::uint64_t* const w_last = left + ((j_last >> 3) * stride + (i >> 3));
+    take(kRunMasks.column0[8 * (j_first & 7) + 7]);
+    for (w += stride; w != w_last; w += stride) take(kColumn0);
+    take(kRunMasks.column0[j_last & 7]);
+  }
+};
+
+/// observe's row runs: the row's byte of each block, likewise.
+struct TakeRowRuns {
+  std::uint64_t* left;
+  int stride;
+  std::uint32_t added = 0;
+
+  void operator()(int j, int i_first, int i_past) {
+    const int shift = 8 * (j & 7);
+    const int i_last = i_past - 1;
+    std::uint64_t* w = left + ((j >> 3) * stride + (i_first >> 3));
+    const auto take = [&](std::uint64_t m) {
+      const std::uint64_t taken = *w & (m << shift);
+      if (taken == 0) return;
+      *w ^= taken;
+      added += kByteCounts.of[taken >> shift];
+    };
+    if (((i_first ^ i_last) >> 3) == 0) {
+      take(kRunMasks.row0[8 * (i_first & 7) + (i_last & 7)]);
+      return;
+    }
+    std::uint64_t* const w_last = left + ((j >> 3) * stride + (i_last >> 3));
+    take(kRunMasks.row0[8 * (i_first & 7) + 7]);
+    for (++w; w != w_last; ++w) take(0xff);
+    take(kRunMasks.row0[i_last & 7]);
+  }
+};
+}  // namespace
+
 std::size_t TruthGrid::observe(Vec2 from, Vec2 to) {
-  std::size_t added = 0;
+  TakeColumnRuns columns{left_.data(), block_columns_};
+  TakeRowRuns rows{left_.data(), block_columns_};
   for_each_interior_run(
-      lattice_, from, to,
-      [&](int i, int j_first, int j_past) {
-        const int c = i % kBlock;
-        for (int bj = j_first / kBlock; bj <= (j_past - 1) / kBlock; ++bj) {
-          const int r0 = std::max(j_first - bj * kBlock, 0);
-          const int r1 = std::min(j_past - 1 - bj * kBlock, kBlock - 1);
-          added += take(block_of(i, bj * kBlock), c, c, r0, r1);
-        }
-      },
-      [&](int j, int i_first, int i_past) {
-        const int r = j % kBlock;
-        for (int bi = i_first / kBlock; bi <= (i_past - 1) / kBlock; ++bi) {
-          const int c0 = std::max(i_first - bi * kBlock, 0);
-          const int c1 = std::min(i_past - 1 - bi * kBlock, kBlock - 1);
-          added += take(block_of(bi * kBlock, j), c0, c1, r, r);
-        }
-      },
+      lattice_, from, to, columns, rows,
       [&](int i0, int i1, int j_lo, int j_hi) { return band_done(i0, i1, j_lo, j_hi); },
       [&](int j0, int j1, int i_lo, int i_hi) { return band_done_transposed(j0, j1, i_lo, i_hi); },
       kBlock);
+  const std::size_t added = std::size_t{columns.added} + std::size_t{rows.added};
   observed_ += added;
   return added;
 }

@@ -97,9 +97,6 @@ class TruthGrid {
   static std::uint64_t bit_of(int i, int j) {
     return std::uint64_t{1} << ((j % kBlock) * kBlock + i % kBlock);
   }
-  /// Clears the bits of columns [c0, c1] and rows [r0, r1] (within 0..7) of block b; returns how
-  /// many were set.
-  std::size_t take(std::size_t b, int c0, int c1, int r0, int r1);
   /// True when no cell of columns [i0, i1) (within one block column) and rows [j_lo, j_hi] is
   /// left to observe.
   bool band_done(int i0, int i1, int j_lo, int j_hi) const;

@@ -126,6 +126,149 @@ TEST(SegmentCells, MatchesExactBruteForceOnRandomAndDegenerateSegments) {
   EXPECT_EQ(degenerate, 4000);
 }
 
+/// brute_cells for any dyadic lattice and segment: every coordinate times `scale` (a power of
+/// two) must be an integer below 2³⁰ in magnitude, so that the orientation products are exact.
+std::set<Cell> brute_cells_scaled(const Lattice& l, Vec2 a, Vec2 b, double scale) {
+  const auto exact = [&](double v) {
+    const double s = v * scale;
+    EXPECT_EQ(s, std::round(s));
+    EXPECT_LT(std::abs(s), 1073741824.0);
+    return static_cast<std::int64_t>(s);
+  };
+  std::set<Cell> out;
+  const std::int64_t ax = exact(a.x), ay = exact(a.y), bx = exact(b.x), by = exact(b.y);
+  for (int i = 0; i < l.columns; ++i) {
+    const std::int64_t x0 = exact(l.edge_x(i)), x1 = exact(l.edge_x(i + 1));
+    if (std::max(ax, bx) <= x0 || std::min(ax, bx) >= x1) continue;
+    for (int j = 0; j < l.rows; ++j) {
+      if (std::max(ay, by) <= exact(l.edge_y(j)) || std::min(ay, by) >= exact(l.edge_y(j + 1))) {
+        continue;
+      }
+      if (segment_meets_open_square(ax, ay, bx, by, x0, exact(l.edge_y(j)), x1,
+                                    exact(l.edge_y(j + 1)))) {
+        out.insert({i, j});
+      }
+    }
+  }
+  return out;
+}
+
+/// The cells of walk_columns itself (a.x ≤ b.x, the segment at least as steep as 45°) with the
+/// fixed point's near-edge band scaled by `band_scale`.
+std::set<Cell> column_walk_cells(const Lattice& l, Vec2 a, Vec2 b, double band_scale) {
+  std::set<Cell> out;
+  auto run = [&](int i, int j_first, int j_past) {
+    for (int j = j_first; j < j_past; ++j) out.insert({i, j});
+  };
+  segment_cells_detail::NoSkip skip;
+  segment_cells_detail::walk_columns(l, a, b, run, skip, 0, band_scale);
+  return out;
+}
+
+// The column walk sums the line's row in fixed point and decides a row without the exact test
+// only where the sum lies farther than its error band from a row edge. Steep segments between
+// lattice points, cell-edge midpoints and points on edges, many of them crossing row edges
+// exactly at column edges (lattice vertices): with the band the walk matches the brute force;
+// with the band set to 0 the fixed point decides rows at those vertices and the walk goes wrong,
+// so the tests above and below can see the band's absence.
+TEST(SegmentCells, FixedPointBandIsNeeded) {
+  const Lattice l{{-1, -2}, 0.25, 40, 64};  // [-1, 9] × [-2, 14]
+  Rng rng(11, Stream::motion);
+  const auto on = [&](double step, double lo, double hi) {
+    const auto n = static_cast<std::uint32_t>((hi - lo) / step);
+    return lo + step * static_cast<double>(rng.next_u32() % (n + 1));
+  };
+  int with_band = 0, without_band = 0, segments = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double step = k % 3 == 0 ? 0.25 : (k % 3 == 1 ? 0.125 : 1.0 / 64);
+    Vec2 a{on(step, -1.5, 9.5), on(step, -2.5, 14.5)};
+    Vec2 b{on(step, -1.5, 9.5), on(step, -2.5, 14.5)};
+    if (b.x < a.x) std::swap(a, b);
+    if (std::abs(b.x - a.x) > std::abs(b.y - a.y) || a.x == b.x) continue;
+    ++segments;
+    const std::set<Cell> expected = brute_cells_scaled(l, a, b, 64);
+    with_band += column_walk_cells(l, a, b, 1.0) != expected;
+    without_band += column_walk_cells(l, a, b, 0.0) != expected;
+  }
+  EXPECT_GT(segments, 1000);
+  EXPECT_EQ(with_band, 0);
+  EXPECT_GT(without_band, 20);
+}
+
+// Far from the origin and with small cells (the fixed point's band grows with the coordinates'
+// magnitude in cells), through lattice vertices and along edges: exact against the brute force.
+TEST(SegmentCells, MatchesBruteForceFarOutAndWithSmallCells) {
+  struct Case {
+    Lattice lattice;
+    double scale;  // 1 / (a coordinate's step)
+  };
+  const double far = 262144;  // 2¹⁸
+  for (const Case& c : {Case{{{far, -far}, 1.0 / 64, 48, 40}, 1024},
+                        Case{{{-far / 4, far / 4}, 1.0 / 1024, 40, 48}, 4096},
+                        Case{{{far * 64, 1}, 1.0 / 2, 36, 40}, 4}}) {
+    const Lattice& l = c.lattice;
+    Rng rng(13, Stream::motion);
+    const double w = l.cell * l.columns, h = l.cell * l.rows;
+    const auto coordinate = [&](double origin, double extent, int k) {
+      const double step = k % 2 == 0 ? l.cell : (k % 4 == 1 ? l.cell / 2 : 1.0 / c.scale);
+      const auto n = static_cast<std::uint32_t>(extent * 1.25 / step);
+      return origin - extent / 8 + step * static_cast<double>(rng.next_u32() % (n + 1));
+    };
+    int mismatches = 0;
+    std::size_t cells = 0;
+    for (int k = 0; k < 400; ++k) {
+      const Vec2 a{coordinate(l.origin.x, w, k), coordinate(l.origin.y, h, k)};
+      Vec2 b{coordinate(l.origin.x, w, k + 1), coordinate(l.origin.y, h, k + 1)};
+      if (k % 5 == 0) b.y = a.y + (b.x - a.x);  // through lattice vertices when a is on one
+      const std::set<Cell> expected = brute_cells_scaled(l, a, b, c.scale);
+      cells += expected.size();
+      mismatches += walked_cells(l, a, b) != expected;
+    }
+    EXPECT_EQ(mismatches, 0) << "cell " << l.cell;
+    EXPECT_GT(cells, 2000u) << "cell " << l.cell;
+  }
+}
+
+// Long segments, across two thousand columns and rows (the fixed point's sum drifts by up to a
+// unit a column), and segments from 2²⁸ rows or more away (beyond which the walk decides every
+// edge by the rounded double instead of the fixed point): exact against the brute force.
+TEST(SegmentCells, MatchesBruteForceOnLongAndFarReachingSegments) {
+  const Lattice l{{-0.5, 0.25}, 1.0 / 64, 2048, 2048};  // [-0.5, 31.5] × [0.25, 32.25]
+  Rng rng(17, Stream::motion);
+  const auto on = [&](double step) {
+    return -1.0 +
+           step * static_cast<double>(rng.next_u32() % static_cast<std::uint32_t>(34 / step));
+  };
+  int mismatches = 0;
+  std::size_t cells = 0;
+  for (int k = 0; k < 12; ++k) {
+    const double step = k % 3 == 0 ? 1.0 / 64 : (k % 3 == 1 ? 1.0 / 128 : 1.0 / 1024);
+    Vec2 a{on(step), on(step)};
+    Vec2 b{on(step), on(step)};
+    if (k % 4 == 0) b.y = a.y + (k % 8 == 0 ? 1.0 : 2.0) * (b.x - a.x);  // slope 1 or 2
+    const std::set<Cell> expected = brute_cells_scaled(l, a, b, 1024);
+    cells += expected.size();
+    mismatches += walked_cells(l, a, b) != expected;
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(cells, 10000u);
+  // From far below the lattice (2²⁸ rows and more) into it, steep and shallow-ish.
+  const Lattice unit{{0, 0}, 1, 30, 30};
+  mismatches = 0;
+  cells = 0;
+  for (int k = 0; k < 60; ++k) {
+    const double below = -268435456.0 - static_cast<double>(rng.next_u32() % 64);  // -2²⁸ - …
+    const Vec2 a{k % 2 == 0 ? -0.5 * 268435456.0 : static_cast<double>(rng.next_u32() % 30), below};
+    const Vec2 b{static_cast<double>(rng.next_u32() % 64) / 2.0,
+                 static_cast<double>(rng.next_u32() % 64) / 2.0};
+    const std::set<Cell> expected = brute_cells_scaled(unit, a, b, 2);
+    cells += expected.size();
+    mismatches += walked_cells(unit, a, b) != expected;
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(cells, 300u);
+}
+
 /// A floating brute force for a lattice whose edges are not dyadic (c = 0.1): Liang–Barsky
 /// clipping of the segment to the open square in long double, kept when the clipped parameter
 /// interval is non-empty and its midpoint lies strictly inside.
