@@ -154,15 +154,6 @@ namespace {
 /// The bits of a block's mask (bit 8·row + column) in column 0, every row.
 constexpr std::uint64_t kColumn0 = 0x0101010101010101u;
 
-/// The bits of columns [c0, c1] in every row, and of rows [r0, r1] in every column (all within
-/// 0..7).
-std::uint64_t columns_mask(int c0, int c1) {
-  return (((std::uint64_t{2} << c1) - (std::uint64_t{1} << c0)) & 0xffu) * kColumn0;
-}
-std::uint64_t rows_mask(int r0, int r1) {
-  return (~std::uint64_t{0} << (8 * r0)) & (~std::uint64_t{0} >> (56 - 8 * r1));
-}
-
 /// The number of set bits of a mask within column 0 (at most one a byte): the bytes summed.
 int column_bit_count(std::uint64_t v) {
   return static_cast<int>((v * kColumn0) >> 56);
@@ -187,33 +178,6 @@ void TruthGrid::reset_left() {
       if (reachable(i, j)) left_[block_of(i, j)] |= bit_of(i, j);
     }
   }
-}
-
-bool TruthGrid::band_done(int i0, int i1, int j_lo, int j_hi) const {
-  // Indices are ≥ 0: shifts and masks for the divisions.
-  const std::uint64_t columns = columns_mask(i0 & 7, (i1 - 1) & 7);
-  const auto stride = static_cast<std::size_t>(block_columns_);
-  std::size_t b = static_cast<std::size_t>(j_lo >> 3) * stride + static_cast<std::size_t>(i0 >> 3);
-  const std::size_t b_last =
-      static_cast<std::size_t>(j_hi >> 3) * stride + static_cast<std::size_t>(i0 >> 3);
-  std::uint64_t mask = columns & (~std::uint64_t{0} << (8 * (j_lo & 7)));
-  for (; b != b_last; b += stride, mask = columns) {
-    if ((left_[b] & mask) != 0) return false;
-  }
-  return (left_[b] & mask & rows_mask(0, j_hi & 7)) == 0;
-}
-
-bool TruthGrid::band_done_transposed(int j0, int j1, int i_lo, int i_hi) const {
-  const std::uint64_t rows = rows_mask(j0 & 7, (j1 - 1) & 7);
-  const std::size_t row_start =
-      static_cast<std::size_t>(j0 >> 3) * static_cast<std::size_t>(block_columns_);
-  std::size_t b = row_start + static_cast<std::size_t>(i_lo >> 3);
-  const std::size_t b_last = row_start + static_cast<std::size_t>(i_hi >> 3);
-  std::uint64_t mask = rows & columns_mask(i_lo & 7, 7);
-  for (; b != b_last; ++b, mask = rows) {
-    if ((left_[b] & mask) != 0) return false;
-  }
-  return (left_[b] & mask & columns_mask(0, i_hi & 7)) == 0;
 }
 
 namespace {
@@ -254,13 +218,17 @@ struct TakeColumnRuns {
       *w ^= taken;
       added += static_cast<std::uint32_t>(column_bit_count(taken >> c));
     };
-    if (((j_first ^ j_last) >> 3) == 0) {  // within one block
+    const int blocks = (j_last >> 3) - (j_first >> 3);  // past the first
+    if (blocks == 0) {
       take(kRunMasks.column0[8 * (j_first & 7) + (j_last & 7)]);
       return;
     }
-    std::uint64_t* const w_last = left + ((j_last >> 3) * stride + (i >> 3));
     take(kRunMasks.column0[8 * (j_first & 7) + 7]);
-    for (w += stride; w != w_last; w += stride) take(kColumn0);
+    for (int k = 1; k < blocks; ++k) {
+      w += stride;
+      take(kColumn0);
+    }
+    w += stride;
     take(kRunMasks.column0[j_last & 7]);
   }
 };
@@ -281,14 +249,52 @@ struct TakeRowRuns {
       *w ^= taken;
       added += kByteCounts.of[taken >> shift];
     };
-    if (((i_first ^ i_last) >> 3) == 0) {
+    const int blocks = (i_last >> 3) - (i_first >> 3);
+    if (blocks == 0) {
       take(kRunMasks.row0[8 * (i_first & 7) + (i_last & 7)]);
       return;
     }
-    std::uint64_t* const w_last = left + ((j >> 3) * stride + (i_last >> 3));
     take(kRunMasks.row0[8 * (i_first & 7) + 7]);
-    for (++w; w != w_last; ++w) take(0xff);
+    for (int k = 1; k < blocks; ++k) {
+      ++w;
+      take(0xff);
+    }
+    ++w;
     take(kRunMasks.row0[i_last & 7]);
+  }
+};
+/// observe's chunk test along columns: true when no cell of columns [i0, i1) (within one block
+/// column) and rows [j_lo, j_hi] is left to observe.
+struct ColumnBandDone {
+  const std::uint64_t* left;
+  int stride;
+
+  bool operator()(int i0, int i1, int j_lo, int j_hi) const {
+    const std::uint64_t columns = kRunMasks.row0[8 * (i0 & 7) + ((i1 - 1) & 7)] * kColumn0;
+    const std::uint64_t* w = left + ((j_lo >> 3) * stride + (i0 >> 3));
+    const int blocks = (j_hi >> 3) - (j_lo >> 3);
+    std::uint64_t mask = columns & (~std::uint64_t{0} << (8 * (j_lo & 7)));
+    for (int k = 0; k < blocks; ++k, w += stride, mask = columns) {
+      if ((*w & mask) != 0) return false;
+    }
+    return (*w & mask & (kRunMasks.column0[j_hi & 7] * 0xffu)) == 0;
+  }
+};
+
+/// The same along rows: rows [j0, j1) (within one block row) and columns [i_lo, i_hi].
+struct RowBandDone {
+  const std::uint64_t* left;
+  int stride;
+
+  bool operator()(int j0, int j1, int i_lo, int i_hi) const {
+    const std::uint64_t rows = kRunMasks.column0[8 * (j0 & 7) + ((j1 - 1) & 7)] * 0xffu;
+    const std::uint64_t* w = left + ((j0 >> 3) * stride + (i_lo >> 3));
+    const int blocks = (i_hi >> 3) - (i_lo >> 3);
+    std::uint64_t mask = rows & (kRunMasks.row0[8 * (i_lo & 7) + 7] * kColumn0);
+    for (int k = 0; k < blocks; ++k, ++w, mask = rows) {
+      if ((*w & mask) != 0) return false;
+    }
+    return (*w & mask & (kRunMasks.row0[i_hi & 7] * kColumn0)) == 0;
   }
 };
 }  // namespace
@@ -296,11 +302,9 @@ struct TakeRowRuns {
 std::size_t TruthGrid::observe(Vec2 from, Vec2 to) {
   TakeColumnRuns columns{left_.data(), block_columns_};
   TakeRowRuns rows{left_.data(), block_columns_};
-  for_each_interior_run(
-      lattice_, from, to, columns, rows,
-      [&](int i0, int i1, int j_lo, int j_hi) { return band_done(i0, i1, j_lo, j_hi); },
-      [&](int j0, int j1, int i_lo, int i_hi) { return band_done_transposed(j0, j1, i_lo, i_hi); },
-      kBlock);
+  for_each_interior_run(lattice_, from, to, columns, rows,
+                        ColumnBandDone{left_.data(), block_columns_},
+                        RowBandDone{left_.data(), block_columns_}, kBlock);
   const std::size_t added = std::size_t{columns.added} + std::size_t{rows.added};
   observed_ += added;
   return added;

@@ -97,11 +97,6 @@ class TruthGrid {
   static std::uint64_t bit_of(int i, int j) {
     return std::uint64_t{1} << ((j % kBlock) * kBlock + i % kBlock);
   }
-  /// True when no cell of columns [i0, i1) (within one block column) and rows [j_lo, j_hi] is
-  /// left to observe.
-  bool band_done(int i0, int i1, int j_lo, int j_hi) const;
-  /// The same for rows [j0, j1) (within one block row) and columns [i_lo, i_hi].
-  bool band_done_transposed(int j0, int j1, int i_lo, int i_hi) const;
   void reset_left();
 
   std::size_t index(int i, int j) const {
