@@ -162,8 +162,9 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
   const auto rows_u = static_cast<std::uint64_t>(l.rows);
   // The row of fixed position p, or −1 near a row edge or outside the lattice.
   const auto fixed_row = [&](std::int64_t p) {
+    // Below the lattice p < 0, whose bits shifted are a row far beyond it.
     const auto fraction = static_cast<std::uint32_t>(static_cast<std::uint64_t>(p));
-    const auto row = static_cast<std::uint64_t>(p >> 32);
+    const auto row = static_cast<std::uint64_t>(p) >> 32;
     const bool decided =
         static_cast<std::uint32_t>(fraction - band) <= ~std::uint32_t{0} - 2 * band && row < rows_u;
     return decided ? static_cast<int>(row) : -1;
