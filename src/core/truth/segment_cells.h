@@ -226,10 +226,10 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
       int j_lo = 0, j_hi = 0;
       if (fixed && i > i_first && chunk_past < i_past) {
         const std::int64_t v_end = v + static_cast<std::int64_t>(chunk_past - i) * dv;
-        j_lo =
-            static_cast<int>(std::clamp<std::int64_t>((std::min(v, v_end) >> 32) - 1, 0, last_row));
-        j_hi =
-            static_cast<int>(std::clamp<std::int64_t>((std::max(v, v_end) >> 32) + 1, 0, last_row));
+        j_lo = static_cast<int>(
+            std::clamp<std::int64_t>((std::min(v, v_end) - band) >> 32, 0, last_row));
+        j_hi = static_cast<int>(
+            std::clamp<std::int64_t>((std::max(v, v_end) + band) >> 32, 0, last_row));
       } else {
         const double y0 = end_y(i), y1 = end_y(chunk_past);
         j_lo = clamp_index((std::min(y0, y1) - tolerance - l.origin.y) * inv - 1.0, 0, last_row);
