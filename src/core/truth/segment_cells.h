@@ -286,8 +286,10 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
 /// rounded line is used only where its error bound cannot change the answer.
 ///
 /// The walk steps along the axis the segment spans fewer lattice lines of: along x it reports
-/// one column run per column crossed, along y one row run per row. The cost is one span
-/// computation per run plus whatever the callbacks do.
+/// one column run per column crossed, along y one row run per row. Between the end columns a run
+/// costs an integer add and a test where the line's row, summed in fixed point, lies clear of a
+/// row edge (almost everywhere); elsewhere it costs an exact span search; plus whatever the
+/// callbacks do.
 ///
 /// With chunk > 0 the walk first asks, for each chunk of columns (or rows) ending on a multiple of
 /// `chunk`, column_skip(i0, i1, j_lo, j_hi) (or row_skip(j0, j1, i_lo, i_hi)) with a range of

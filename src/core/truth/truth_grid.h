@@ -66,9 +66,9 @@ class TruthGrid {
 
   /// Marks every reachable cell whose interior the closed segment [from, to] (finite end points)
   /// meets (exactly, as for_each_interior_cell) and returns how many were not observed before. The
-  /// cost is that of the walk, one span and a word or two per column (or row) it crosses, except
-  /// that a chunk of 8 columns (rows) whose band of cells holds nothing left to observe costs one
-  /// span and a word test per block: a beam through explored space costs a fraction of its walk.
+  /// cost is that of the walk, a fixed-point step and a masked word or two per column (or row) it
+  /// crosses, except that a chunk of 8 columns (rows) whose band of cells holds nothing left to
+  /// observe costs a word test per block: a beam through explored space costs part of its walk.
   std::size_t observe(Vec2 from, Vec2 to);
 
   /// Forgets every observation (the flags and counter), keeping free and reachable.
