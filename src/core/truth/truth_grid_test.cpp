@@ -490,6 +490,83 @@ INSTANTIATE_TEST_SUITE_P(TruthGrid, ObserveTest,
                          ::testing::Values(GridCase{{0, 0}, 12, 10, 0.25, {0.5, 0.5}, false},
                                            GridCase{{2, 1.5}, 8.5, 7.25, 0.125, {6.5, 5}, true}));
 
+// Beam by beam, not only in the end: each observe returns exactly the reachable cells of its
+// beam that no earlier beam met (brute force), so a chunk skipped wrongly cannot hide behind a
+// later beam that observes the same cells. Long beams from the world's corners and edges sweep
+// over explored and unexplored space alike, many through lattice vertices.
+TEST(TruthGrid, EachBeamAddsExactlyItsNewCells) {
+  const Environment env = test_world();
+  for (const GridCase& g : {GridCase{{0, 0}, 12, 10, 0.125, {0.5, 0.5}, false},
+                            GridCase{{0.5, 0.25}, 11, 9.5, 0.0625, {6.05, 9.5}, true}}) {
+    TruthGrid grid(env, g.origin, g.width, g.height, g.cell, g.start);
+    std::set<Cell> seen;
+    Rng rng(21, Stream::motion);
+    int mismatches = 0;
+    std::size_t total = 0;
+    for (int k = 0; k < 1500; ++k) {
+      // From a free point snapped to 1/64 (every third to a cell corner) to its hit.
+      Vec2 a{rng.uniform(0, 12), rng.uniform(0, 10)};
+      const Vec2 d = direction(rng.uniform(0, 2 * kPi));
+      const auto hit = env.cast(a, d);
+      Vec2 b = hit ? a + hit->distance * d : a;
+      const double snap = k % 3 == 0 ? 1.0 / g.cell : 64.0;
+      a = {std::round(a.x * snap) / snap, std::round(a.y * snap) / snap};
+      b = {std::round(b.x * snap) / snap, std::round(b.y * snap) / snap};
+      std::size_t fresh = 0;
+      for (const Cell& c : brute_cells(grid.lattice(), a, b)) {
+        if (grid.reachable(c.first, c.second) && seen.insert(c).second) ++fresh;
+      }
+      total += fresh;
+      mismatches += grid.observe(a, b) != fresh;
+    }
+    EXPECT_EQ(mismatches, 0) << "cell " << g.cell;
+    EXPECT_EQ(grid.observed_count(), seen.size());
+    EXPECT_GT(total, grid.reachable_count() / 2) << "cell " << g.cell;
+  }
+}
+
+// The chunk skip against its worst case: every reachable cell observed but one of the beam's
+// own, for each of its cells in turn (the others by segments along the rows' centres, the cell's
+// row in two pieces ending on its edges), so that the beam must report exactly that cell
+// however little of its chunk's band is left. Steep and shallow beams, many through vertices.
+TEST(TruthGrid, ABeamFindsItsOnlyCellLeft) {
+  const Environment env = test_world();
+  for (const GridCase& g : {GridCase{{0, 0}, 12, 10, 0.25, {0.5, 0.5}, false},
+                            GridCase{{2, 1.5}, 8.5, 7.25, 0.125, {6.5, 5}, true}}) {
+    TruthGrid grid(env, g.origin, g.width, g.height, g.cell, g.start);
+    const Lattice& l = grid.lattice();
+    Rng rng(23, Stream::motion);
+    int mismatches = 0, cells = 0;
+    for (int k = 0; k < 120; ++k) {
+      const double snap = k % 2 == 0 ? 1.0 / g.cell : 64.0;
+      const auto at = [&](double lo, double hi) {
+        return std::round(rng.uniform(lo, hi) * snap) / snap;
+      };
+      const Vec2 a{at(0, 12), at(0, 10)}, b{at(0, 12), at(0, 10)};
+      for (const Cell& c : brute_cells(l, a, b)) {
+        if (!grid.reachable(c.first, c.second)) continue;
+        grid.clear_observed();
+        const double left = l.origin.x - 1, right = l.edge_x(l.columns) + 1;
+        for (int j = 0; j < l.rows; ++j) {
+          const double y = (l.edge_y(j) + l.edge_y(j + 1)) / 2;
+          if (j != c.second) {
+            grid.observe({left, y}, {right, y});
+          } else {
+            grid.observe({left, y}, {l.edge_x(c.first), y});
+            grid.observe({l.edge_x(c.first + 1), y}, {right, y});
+          }
+        }
+        ++cells;
+        if (grid.observed_count() + 1 != grid.reachable_count() || grid.observe(a, b) != 1) {
+          ++mismatches;
+        }
+      }
+    }
+    EXPECT_EQ(mismatches, 0) << "cell " << g.cell;
+    EXPECT_GT(cells, 2000) << "cell " << g.cell;
+  }
+}
+
 TEST(TruthGrid, StartCellNotFreeReachesNothing) {
   const Environment env = test_world();
   const TruthGrid grid(env, {0, 0}, 12, 10, 0.25, {1.5, 1.5});  // inside the U's left arm
