@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 
 #include "core/geometry/vec2.h"
@@ -248,14 +249,26 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
     // (almost always): an add, a test and the run (both end rows decided, the rows between).
     if (fixed && left_row >= 0) {
       const int stop = std::min(chunk_past, i_past - 1);
-      while (i < stop) {
-        const std::int64_t next = v + dv;
-        const int right_row = fixed_row(next);
-        if (right_row < 0) break;
-        run(i, std::min(left_row, right_row), std::max(left_row, right_row) + 1);
-        left_row = right_row;
-        v = next;
-        ++i;
+      // Rising, the left row is the lower (both decided, so in order).
+      const auto columns = [&](auto rising_now) {
+        while (i < stop) {
+          const std::int64_t next = v + dv;
+          const int right_row = fixed_row(next);
+          if (right_row < 0) break;
+          if constexpr (decltype(rising_now)::value) {
+            run(i, left_row, right_row + 1);
+          } else {
+            run(i, right_row, left_row + 1);
+          }
+          left_row = right_row;
+          v = next;
+          ++i;
+        }
+      };
+      if (rising) {
+        columns(std::true_type{});
+      } else {
+        columns(std::false_type{});
       }
       if (i == chunk_past || i == i_past) continue;
     }
