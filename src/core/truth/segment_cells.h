@@ -221,9 +221,9 @@ void walk_columns(const Lattice& l, Vec2 a, Vec2 b, Run& run, Skip& skip, int ch
   for (int i = i_first; i < i_past;) {
     if (i == chunk_past) {
       chunk_past = std::min(i_past, (i / chunk + 1) * chunk);
-      // The segment's rows over the chunk lie between its rows at the chunk's two ends, with a
-      // row of margin for the rounding (the fixed point's error is below 2⁻⁸ row, the double's
-      // within `tolerance` and the division's rounding).
+      // The segment's rows over the chunk lie between its rows at the chunk's two ends: the fixed
+      // positions widened by the band (a row met lies within it, as a decided row does), else the
+      // doubles widened by `tolerance` and a row each side for the division's rounding.
       int j_lo = 0, j_hi = 0;
       if (fixed && i > i_first && chunk_past < i_past) {
         const std::int64_t v_end = v + static_cast<std::int64_t>(chunk_past - i) * dv;
