@@ -66,9 +66,9 @@ class TruthGrid {
 
   /// Marks every reachable cell whose interior the closed segment [from, to] (finite end points)
   /// meets (exactly, as for_each_interior_cell) and returns how many were not observed before. The
-  /// cost is that of the walk, one span and a word or two per column (or row) it crosses, except
-  /// that a chunk of 8 columns (rows) whose band of cells holds nothing left to observe costs one
-  /// span and a word test per block: a beam through explored space costs a fraction of its walk.
+  /// cost is that of the walk, a fixed-point step and a masked word or two per column (or row) it
+  /// crosses, except that a chunk of 8 columns (rows) whose band of cells holds nothing left to
+  /// observe costs a word test per block: a beam through explored space costs part of its walk.
   std::size_t observe(Vec2 from, Vec2 to);
 
   /// Forgets every observation (the flags and counter), keeping free and reachable.
@@ -97,14 +97,6 @@ class TruthGrid {
   static std::uint64_t bit_of(int i, int j) {
     return std::uint64_t{1} << ((j % kBlock) * kBlock + i % kBlock);
   }
-  /// Clears the bits of columns [c0, c1] and rows [r0, r1] (within 0..7) of block b; returns how
-  /// many were set.
-  std::size_t take(std::size_t b, int c0, int c1, int r0, int r1);
-  /// True when no cell of columns [i0, i1) (within one block column) and rows [j_lo, j_hi] is
-  /// left to observe.
-  bool band_done(int i0, int i1, int j_lo, int j_hi) const;
-  /// The same for rows [j0, j1) (within one block row) and columns [i_lo, i_hi].
-  bool band_done_transposed(int j0, int j1, int i_lo, int i_hi) const;
   void reset_left();
 
   std::size_t index(int i, int j) const {

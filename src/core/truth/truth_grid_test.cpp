@@ -126,6 +126,149 @@ TEST(SegmentCells, MatchesExactBruteForceOnRandomAndDegenerateSegments) {
   EXPECT_EQ(degenerate, 4000);
 }
 
+/// brute_cells for any dyadic lattice and segment: every coordinate times `scale` (a power of
+/// two) must be an integer below 2³⁰ in magnitude, so that the orientation products are exact.
+std::set<Cell> brute_cells_scaled(const Lattice& l, Vec2 a, Vec2 b, double scale) {
+  const auto exact = [&](double v) {
+    const double s = v * scale;
+    EXPECT_EQ(s, std::round(s));
+    EXPECT_LT(std::abs(s), 1073741824.0);
+    return static_cast<std::int64_t>(s);
+  };
+  std::set<Cell> out;
+  const std::int64_t ax = exact(a.x), ay = exact(a.y), bx = exact(b.x), by = exact(b.y);
+  for (int i = 0; i < l.columns; ++i) {
+    const std::int64_t x0 = exact(l.edge_x(i)), x1 = exact(l.edge_x(i + 1));
+    if (std::max(ax, bx) <= x0 || std::min(ax, bx) >= x1) continue;
+    for (int j = 0; j < l.rows; ++j) {
+      if (std::max(ay, by) <= exact(l.edge_y(j)) || std::min(ay, by) >= exact(l.edge_y(j + 1))) {
+        continue;
+      }
+      if (segment_meets_open_square(ax, ay, bx, by, x0, exact(l.edge_y(j)), x1,
+                                    exact(l.edge_y(j + 1)))) {
+        out.insert({i, j});
+      }
+    }
+  }
+  return out;
+}
+
+/// The cells of walk_columns itself (a.x ≤ b.x, the segment at least as steep as 45°) with the
+/// fixed point's near-edge band scaled by `band_scale`.
+std::set<Cell> column_walk_cells(const Lattice& l, Vec2 a, Vec2 b, double band_scale) {
+  std::set<Cell> out;
+  auto run = [&](int i, int j_first, int j_past) {
+    for (int j = j_first; j < j_past; ++j) out.insert({i, j});
+  };
+  segment_cells_detail::NoSkip skip;
+  segment_cells_detail::walk_columns(l, a, b, run, skip, 0, band_scale);
+  return out;
+}
+
+// The column walk sums the line's row in fixed point and decides a row without the exact test
+// only where the sum lies farther than its error band from a row edge. Steep segments between
+// lattice points, cell-edge midpoints and points on edges, many of them crossing row edges
+// exactly at column edges (lattice vertices): with the band the walk matches the brute force;
+// with the band set to 0 the fixed point decides rows at those vertices and the walk goes wrong,
+// so the tests above and below can see the band's absence.
+TEST(SegmentCells, FixedPointBandIsNeeded) {
+  const Lattice l{{-1, -2}, 0.25, 40, 64};  // [-1, 9] × [-2, 14]
+  Rng rng(11, Stream::motion);
+  const auto on = [&](double step, double lo, double hi) {
+    const auto n = static_cast<std::uint32_t>((hi - lo) / step);
+    return lo + step * static_cast<double>(rng.next_u32() % (n + 1));
+  };
+  int with_band = 0, without_band = 0, segments = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double step = k % 3 == 0 ? 0.25 : (k % 3 == 1 ? 0.125 : 1.0 / 64);
+    Vec2 a{on(step, -1.5, 9.5), on(step, -2.5, 14.5)};
+    Vec2 b{on(step, -1.5, 9.5), on(step, -2.5, 14.5)};
+    if (b.x < a.x) std::swap(a, b);
+    if (std::abs(b.x - a.x) > std::abs(b.y - a.y) || a.x == b.x) continue;
+    ++segments;
+    const std::set<Cell> expected = brute_cells_scaled(l, a, b, 64);
+    with_band += column_walk_cells(l, a, b, 1.0) != expected;
+    without_band += column_walk_cells(l, a, b, 0.0) != expected;
+  }
+  EXPECT_GT(segments, 1000);
+  EXPECT_EQ(with_band, 0);
+  EXPECT_GT(without_band, 20);
+}
+
+// Far from the origin and with small cells (the fixed point's band grows with the coordinates'
+// magnitude in cells), through lattice vertices and along edges: exact against the brute force.
+TEST(SegmentCells, MatchesBruteForceFarOutAndWithSmallCells) {
+  struct Case {
+    Lattice lattice;
+    double scale;  // 1 / (a coordinate's step)
+  };
+  const double far = 262144;  // 2¹⁸
+  for (const Case& c : {Case{{{far, -far}, 1.0 / 64, 48, 40}, 1024},
+                        Case{{{-far / 4, far / 4}, 1.0 / 1024, 40, 48}, 4096},
+                        Case{{{far * 64, 1}, 1.0 / 2, 36, 40}, 4}}) {
+    const Lattice& l = c.lattice;
+    Rng rng(13, Stream::motion);
+    const double w = l.cell * l.columns, h = l.cell * l.rows;
+    const auto coordinate = [&](double origin, double extent, int k) {
+      const double step = k % 2 == 0 ? l.cell : (k % 4 == 1 ? l.cell / 2 : 1.0 / c.scale);
+      const auto n = static_cast<std::uint32_t>(extent * 1.25 / step);
+      return origin - extent / 8 + step * static_cast<double>(rng.next_u32() % (n + 1));
+    };
+    int mismatches = 0;
+    std::size_t cells = 0;
+    for (int k = 0; k < 400; ++k) {
+      const Vec2 a{coordinate(l.origin.x, w, k), coordinate(l.origin.y, h, k)};
+      Vec2 b{coordinate(l.origin.x, w, k + 1), coordinate(l.origin.y, h, k + 1)};
+      if (k % 5 == 0) b.y = a.y + (b.x - a.x);  // through lattice vertices when a is on one
+      const std::set<Cell> expected = brute_cells_scaled(l, a, b, c.scale);
+      cells += expected.size();
+      mismatches += walked_cells(l, a, b) != expected;
+    }
+    EXPECT_EQ(mismatches, 0) << "cell " << l.cell;
+    EXPECT_GT(cells, 2000u) << "cell " << l.cell;
+  }
+}
+
+// Long segments, across two thousand columns and rows (the fixed point's sum drifts by up to a
+// unit a column), and segments from 2²⁸ rows or more away (beyond which the walk decides every
+// edge by the rounded double instead of the fixed point): exact against the brute force.
+TEST(SegmentCells, MatchesBruteForceOnLongAndFarReachingSegments) {
+  const Lattice l{{-0.5, 0.25}, 1.0 / 64, 2048, 2048};  // [-0.5, 31.5] × [0.25, 32.25]
+  Rng rng(17, Stream::motion);
+  const auto on = [&](double step) {
+    return -1.0 +
+           step * static_cast<double>(rng.next_u32() % static_cast<std::uint32_t>(34 / step));
+  };
+  int mismatches = 0;
+  std::size_t cells = 0;
+  for (int k = 0; k < 12; ++k) {
+    const double step = k % 3 == 0 ? 1.0 / 64 : (k % 3 == 1 ? 1.0 / 128 : 1.0 / 1024);
+    Vec2 a{on(step), on(step)};
+    Vec2 b{on(step), on(step)};
+    if (k % 4 == 0) b.y = a.y + (k % 8 == 0 ? 1.0 : 2.0) * (b.x - a.x);  // slope 1 or 2
+    const std::set<Cell> expected = brute_cells_scaled(l, a, b, 1024);
+    cells += expected.size();
+    mismatches += walked_cells(l, a, b) != expected;
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(cells, 10000u);
+  // From far below the lattice (2²⁸ rows and more) into it, steep and shallow-ish.
+  const Lattice unit{{0, 0}, 1, 30, 30};
+  mismatches = 0;
+  cells = 0;
+  for (int k = 0; k < 60; ++k) {
+    const double below = -268435456.0 - static_cast<double>(rng.next_u32() % 64);  // -2²⁸ - …
+    const Vec2 a{k % 2 == 0 ? -0.5 * 268435456.0 : static_cast<double>(rng.next_u32() % 30), below};
+    const Vec2 b{static_cast<double>(rng.next_u32() % 64) / 2.0,
+                 static_cast<double>(rng.next_u32() % 64) / 2.0};
+    const std::set<Cell> expected = brute_cells_scaled(unit, a, b, 2);
+    cells += expected.size();
+    mismatches += walked_cells(unit, a, b) != expected;
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(cells, 300u);
+}
+
 /// A floating brute force for a lattice whose edges are not dyadic (c = 0.1): Liang–Barsky
 /// clipping of the segment to the open square in long double, kept when the clipped parameter
 /// interval is non-empty and its midpoint lies strictly inside.
@@ -346,6 +489,83 @@ TEST_P(ObserveTest, MatchesBruteForceOverBeams) {
 INSTANTIATE_TEST_SUITE_P(TruthGrid, ObserveTest,
                          ::testing::Values(GridCase{{0, 0}, 12, 10, 0.25, {0.5, 0.5}, false},
                                            GridCase{{2, 1.5}, 8.5, 7.25, 0.125, {6.5, 5}, true}));
+
+// Beam by beam, not only in the end: each observe returns exactly the reachable cells of its
+// beam that no earlier beam met (brute force), so a chunk skipped wrongly cannot hide behind a
+// later beam that observes the same cells. Long beams from the world's corners and edges sweep
+// over explored and unexplored space alike, many through lattice vertices.
+TEST(TruthGrid, EachBeamAddsExactlyItsNewCells) {
+  const Environment env = test_world();
+  for (const GridCase& g : {GridCase{{0, 0}, 12, 10, 0.125, {0.5, 0.5}, false},
+                            GridCase{{0.5, 0.25}, 11, 9.5, 0.0625, {6.05, 9.5}, true}}) {
+    TruthGrid grid(env, g.origin, g.width, g.height, g.cell, g.start);
+    std::set<Cell> seen;
+    Rng rng(21, Stream::motion);
+    int mismatches = 0;
+    std::size_t total = 0;
+    for (int k = 0; k < 1500; ++k) {
+      // From a free point snapped to 1/64 (every third to a cell corner) to its hit.
+      Vec2 a{rng.uniform(0, 12), rng.uniform(0, 10)};
+      const Vec2 d = direction(rng.uniform(0, 2 * kPi));
+      const auto hit = env.cast(a, d);
+      Vec2 b = hit ? a + hit->distance * d : a;
+      const double snap = k % 3 == 0 ? 1.0 / g.cell : 64.0;
+      a = {std::round(a.x * snap) / snap, std::round(a.y * snap) / snap};
+      b = {std::round(b.x * snap) / snap, std::round(b.y * snap) / snap};
+      std::size_t fresh = 0;
+      for (const Cell& c : brute_cells(grid.lattice(), a, b)) {
+        if (grid.reachable(c.first, c.second) && seen.insert(c).second) ++fresh;
+      }
+      total += fresh;
+      mismatches += grid.observe(a, b) != fresh;
+    }
+    EXPECT_EQ(mismatches, 0) << "cell " << g.cell;
+    EXPECT_EQ(grid.observed_count(), seen.size());
+    EXPECT_GT(total, grid.reachable_count() / 2) << "cell " << g.cell;
+  }
+}
+
+// The chunk skip against its worst case: every reachable cell observed but one of the beam's
+// own, for each of its cells in turn (the others by segments along the rows' centres, the cell's
+// row in two pieces ending on its edges), so that the beam must report exactly that cell
+// however little of its chunk's band is left. Steep and shallow beams, many through vertices.
+TEST(TruthGrid, ABeamFindsItsOnlyCellLeft) {
+  const Environment env = test_world();
+  for (const GridCase& g : {GridCase{{0, 0}, 12, 10, 0.25, {0.5, 0.5}, false},
+                            GridCase{{2, 1.5}, 8.5, 7.25, 0.125, {6.5, 5}, true}}) {
+    TruthGrid grid(env, g.origin, g.width, g.height, g.cell, g.start);
+    const Lattice& l = grid.lattice();
+    Rng rng(23, Stream::motion);
+    int mismatches = 0, cells = 0;
+    for (int k = 0; k < 120; ++k) {
+      const double snap = k % 2 == 0 ? 1.0 / g.cell : 64.0;
+      const auto at = [&](double lo, double hi) {
+        return std::round(rng.uniform(lo, hi) * snap) / snap;
+      };
+      const Vec2 a{at(0, 12), at(0, 10)}, b{at(0, 12), at(0, 10)};
+      for (const Cell& c : brute_cells(l, a, b)) {
+        if (!grid.reachable(c.first, c.second)) continue;
+        grid.clear_observed();
+        const double left = l.origin.x - 1, right = l.edge_x(l.columns) + 1;
+        for (int j = 0; j < l.rows; ++j) {
+          const double y = (l.edge_y(j) + l.edge_y(j + 1)) / 2;
+          if (j != c.second) {
+            grid.observe({left, y}, {right, y});
+          } else {
+            grid.observe({left, y}, {l.edge_x(c.first), y});
+            grid.observe({l.edge_x(c.first + 1), y}, {right, y});
+          }
+        }
+        ++cells;
+        if (grid.observed_count() + 1 != grid.reachable_count() || grid.observe(a, b) != 1) {
+          ++mismatches;
+        }
+      }
+    }
+    EXPECT_EQ(mismatches, 0) << "cell " << g.cell;
+    EXPECT_GT(cells, 2000) << "cell " << g.cell;
+  }
+}
 
 TEST(TruthGrid, StartCellNotFreeReachesNothing) {
   const Environment env = test_world();
