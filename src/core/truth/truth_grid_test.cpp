@@ -439,6 +439,20 @@ TEST(TruthGrid, SizesAndCap) {
   EXPECT_THROW(TruthGrid(env, {0, 0}, 12, 10, 1e-4, {1, 1}), InvariantError);
 }
 
+/// A beam of test_world() from a random point (x in [0, 12], y in [0, 10]) in a random direction
+/// to its hit (or the point itself when it hits nothing), both ends rounded to multiples of
+/// 1/snap.
+std::pair<Vec2, Vec2> snapped_beam(const Environment& env, Rng& rng, double snap) {
+  const Vec2 a{rng.uniform(0, 12), rng.uniform(0, 10)};
+  const Vec2 d = direction(rng.uniform(0, 2 * kPi));
+  const auto hit = env.cast(a, d);
+  const Vec2 b = hit ? a + hit->distance * d : a;
+  const auto round = [&](Vec2 p) {
+    return Vec2{std::round(p.x * snap) / snap, std::round(p.y * snap) / snap};
+  };
+  return {round(a), round(b)};
+}
+
 class ObserveTest : public ::testing::TestWithParam<GridCase> {};
 
 TEST_P(ObserveTest, MatchesBruteForceOverBeams) {
@@ -451,13 +465,7 @@ TEST_P(ObserveTest, MatchesBruteForceOverBeams) {
   for (int k = 0; k < 3000; ++k) {
     // Beams from free points to their hit, rounded to 1/64 so the brute force is exact; every
     // fourth one snapped to cell corners to run along edges and through vertices.
-    Vec2 a{rng.uniform(0, 12), rng.uniform(0, 10)};
-    const Vec2 d = direction(rng.uniform(0, 2 * kPi));
-    const auto hit = env.cast(a, d);
-    Vec2 b = hit ? a + hit->distance * d : a;
-    const double snap = k % 4 == 0 ? 4.0 : 64.0;
-    a = {std::round(a.x * snap) / snap, std::round(a.y * snap) / snap};
-    b = {std::round(b.x * snap) / snap, std::round(b.y * snap) / snap};
+    const auto [a, b] = snapped_beam(env, rng, k % 4 == 0 ? 4.0 : 64.0);
     newly += grid.observe(a, b);
     for (const Cell& c : brute_cells(grid.lattice(), a, b)) {
       if (grid.reachable(c.first, c.second)) expected.insert(c);
@@ -505,13 +513,7 @@ TEST(TruthGrid, EachBeamAddsExactlyItsNewCells) {
     std::size_t total = 0;
     for (int k = 0; k < 1500; ++k) {
       // From a free point snapped to 1/64 (every third to a cell corner) to its hit.
-      Vec2 a{rng.uniform(0, 12), rng.uniform(0, 10)};
-      const Vec2 d = direction(rng.uniform(0, 2 * kPi));
-      const auto hit = env.cast(a, d);
-      Vec2 b = hit ? a + hit->distance * d : a;
-      const double snap = k % 3 == 0 ? 1.0 / g.cell : 64.0;
-      a = {std::round(a.x * snap) / snap, std::round(a.y * snap) / snap};
-      b = {std::round(b.x * snap) / snap, std::round(b.y * snap) / snap};
+      const auto [a, b] = snapped_beam(env, rng, k % 3 == 0 ? 1.0 / g.cell : 64.0);
       std::size_t fresh = 0;
       for (const Cell& c : brute_cells(grid.lattice(), a, b)) {
         if (grid.reachable(c.first, c.second) && seen.insert(c).second) ++fresh;
