@@ -109,11 +109,15 @@ void OccupancyGrid::changed(const float* v) {
   journal_.push_back(static_cast<std::uint32_t>(k));
 }
 
+void OccupancyGrid::keep_journal() const {
+  // The journal starts with the next change (journal_first_ is already past every change so
+  // far, none of them journalled).
+  if (values_.size() <= std::numeric_limits<std::uint32_t>::max()) journal_wanted_ = true;
+}
+
 bool OccupancyGrid::changed_cells_since(std::uint64_t since,
                                         std::vector<std::pair<int, int>>& out) const {
-  // The first reader starts the journal with the next change (journal_first_ is already past
-  // every change so far, none of them journalled).
-  if (values_.size() <= std::numeric_limits<std::uint32_t>::max()) journal_wanted_ = true;
+  keep_journal();  // the first reader starts it
   if (since >= generation_) return true;
   if (!journal_wanted_ || since + 1 < journal_first_) return false;
   const auto c = static_cast<std::size_t>(columns_);

@@ -123,6 +123,9 @@ class OccupancyGrid {
   /// keeps none), restarts at each growth and when it reaches as many entries as stored cells,
   /// and is not kept for a map of more than 2³² − 1 stored cells: at most 4 bytes a cell.
   bool changed_cells_since(std::uint64_t since, std::vector<std::pair<int, int>>& out) const;
+  /// Starts the journal, as a reader's first changed_cells_since() does, without asking
+  /// anything: changes from now on are journalled (for a map of at most 2³² − 1 stored cells).
+  void keep_journal() const;
   /// The entries the journal holds now (for the memory bound of docs/reliability.md).
   std::size_t journal_entries() const { return journal_.size(); }
 

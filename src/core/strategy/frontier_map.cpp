@@ -190,10 +190,9 @@ void FrontierLayers::rebuild(const OccupancyGrid& map, const std::vector<Vec2>& 
   radius_ = radius;
   identity_ = map.identity();
   generation_ = map.class_generation();
-  // Asking starts the map's journal (it keeps none until a reader asks), so the next sync can
-  // read the cells changed from here on instead of whole tiles.
-  cells_.clear();
-  map.changed_cells_since(generation_, cells_);
+  // The map keeps no journal until a reader wants one: from here on, so that the next sync can
+  // read the cells changed instead of whole tiles.
+  map.keep_journal();
   i0_ = map.i0();
   j0_ = map.j0();
   columns_ = map.columns();
