@@ -40,15 +40,33 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   goal_.reset();
   path_.clear();
   complete_ = false;
-  frontier_cells_.clear();
-  frontier_count_ = 0;
   cell_ = map.cell_size();
-  if (map.known_cells() == 0) return true;
+  if (map.known_cells() == 0) {
+    frontier_cells_.clear();
+    frontier_count_ = 0;
+    unreached_.reset();
+    return true;
+  }
   // The layers (classes with the bumps, frontier cells, clearance) are kept from plan to plan
   // and updated from the map's changes: the same as cell_map_of(), frontier_mask() and
   // clearance() of the map with the bumped cells occupied.
-  layers_.sync(map, bumps_, params_.inflation);
+  layers_.sync(map, bumps_, params_.inflation, approach_radius(cell_));
   const CellMap& m = layers_.map();
+  const std::ptrdiff_t start = m.index_of(position);
+  // An attempt that finds no reachable frontier depends on nothing but the classes, the bumps,
+  // the blacklist and the start's cell (time and the previous goal matter only once there is a
+  // goal). The same inputs again give the same outcome, left as it was: no goal, the same
+  // frontiers and completeness. (A robot looking round plans every step, and the map changes
+  // only when a scan shows it something new.)
+  const Inputs inputs{map.identity(), map.class_generation(), bumps_.size(), blacklist_.size(),
+                      start};
+  if (unreached_ && *unreached_ == inputs) {
+    complete_ = unreached_complete_;
+    return true;
+  }
+  unreached_.reset();
+  frontier_cells_.clear();
+  frontier_count_ = 0;
   sorted_.clear();
   for (std::size_t k : layers_.frontier_cells()) {
     if (!near_blacklist(m.centre(k))) sorted_.push_back(k);
@@ -62,56 +80,28 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   for (const Frontier& f : frontiers) {
     for (std::size_t k : f.cells) frontier_cells_.push_back(m.centre(k));
   }
-  const std::ptrdiff_t start = m.index_of(position);
   if (start < 0) return true;  // the belief is off the map: nothing to plan from yet
 
   // A frontier is approached from any cell within `radius` of one of its cells: one along a
   // wall lies in the inflated band, and the robot sees it from the band's edge. The cells of the
-  // kept frontiers know their frontier (owner_), and the cells that approach any are stamped
-  // (near_); a settled cell so stamped looks round itself for the frontiers it approaches. Both
-  // arrays are kept from attempt to attempt: the owners set are reset, the stamp is new.
+  // kept frontiers know their frontier (owner_, reset at the next attempt); the layers count for
+  // each cell the frontier cells it approaches (kept or not), and a settled cell with a count
+  // looks round itself for the kept frontiers it approaches.
   const std::vector<double>& clear = layers_.clearance();
   const double radius = approach_radius(m.cell);
-  const int reach = static_cast<int>(std::floor(radius / m.cell));
-  // The approach offsets (di, dj), and for each row offset dj the half-width of its run.
-  offsets_.clear();
-  half_.assign(static_cast<std::size_t>(2 * reach + 1), -1);
-  for (int dj = -reach; dj <= reach; ++dj) {
-    for (int di = -reach; di <= reach; ++di) {
-      if (static_cast<double>(di * di + dj * dj) * m.cell * m.cell <= radius * radius) {
-        offsets_.push_back({di, dj});
-        int& half = half_[static_cast<std::size_t>(dj + reach)];
-        half = std::max(half, di);
-      }
-    }
-  }
+  const std::vector<std::pair<int, int>>& offsets = layers_.approach();
+  const std::vector<std::uint32_t>& approaching = layers_.approaching();
   if (owner_.size() != m.cells.size()) {
     owner_.assign(m.cells.size(), -1);
-    near_.assign(m.cells.size(), 0);
-    stamp_ = 0;
   } else {
     for (std::size_t k : owned_) owner_[k] = -1;
   }
   owned_.clear();
-  if (++stamp_ == 0) {  // the stamp wrapped round: no cell may carry the new one
-    std::fill(near_.begin(), near_.end(), 0);
-    stamp_ = 1;
-  }
   const int w = m.columns, h = m.rows;
   for (std::size_t c = 0; c < frontiers.size(); ++c) {
     for (std::size_t f : frontiers[c].cells) {
       owner_[f] = static_cast<std::int32_t>(c);
       owned_.push_back(f);
-      const int fi = static_cast<int>(f % static_cast<std::size_t>(w));
-      const int fj = static_cast<int>(f / static_cast<std::size_t>(w));
-      // The offsets of a row are a run symmetric about 0 (the disk's chord): filled at once.
-      for (int dj = -reach; dj <= reach; ++dj) {
-        const int j = fj + dj, half = half_[static_cast<std::size_t>(dj + reach)];
-        if (j < 0 || j >= h || half < 0) continue;
-        const int first = std::max(0, fi - half), past = std::min(w, fi + half + 1);
-        const auto row = near_.begin() + static_cast<std::ptrdiff_t>(j) * w;
-        std::fill(row + first, row + past, stamp_);
-      }
     }
   }
 
@@ -154,6 +144,7 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   std::vector<std::uint8_t> seen(frontiers.size(), 0);
   double best_cost = std::numeric_limits<double>::infinity();
   std::ptrdiff_t best_cell = -1;
+  ++searches_;
   planner_.search_with(
       m, clear, layers_.passable(), static_cast<std::size_t>(start), [&](std::size_t k, double d) {
         for (; within < frontiers.size() && bounds_[order_[within]] <= d; ++within) {
@@ -163,10 +154,10 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
         const double near = within > 0 ? potential * d - gain * within_largest
                                        : std::numeric_limits<double>::infinity();
         if (std::min(near, rest_[within]) >= best_cost) return false;
-        if (near_[k] != stamp_) return true;
+        if (approaching[k] == 0) return true;
         const int ki = static_cast<int>(k % static_cast<std::size_t>(w));
         const int kj = static_cast<int>(k / static_cast<std::size_t>(w));
-        for (const auto& [di, dj] : offsets_) {
+        for (const auto& [di, dj] : offsets) {
           const int i = ki - di, j = kj - dj;
           if (i < 0 || j < 0 || i >= w || j >= h) continue;
           const std::int32_t owner =
@@ -187,6 +178,8 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
       });
   if (best_cell < 0) {
     complete_ = frontiers.empty() && layers_.free_cells() > 0;
+    unreached_ = inputs;
+    unreached_complete_ = complete_;
     return true;
   }
   const auto goal_cell = static_cast<std::size_t>(best_cell);

@@ -60,6 +60,9 @@ class FrontierExplorer {
   std::size_t frontier_count() const { return frontier_count_; }
   /// The cell side of the last plan's map, units.
   double cell() const { return cell_; }
+  /// Searches run so far (an attempt whose inputs equal those of the last one that found no
+  /// reachable frontier runs none).
+  std::size_t searches() const { return searches_; }
 
  private:
   /// One attempt: returns false when it blacklisted a goal (plan() then tries again).
@@ -73,21 +76,28 @@ class FrontierExplorer {
   FrontierLayers layers_;
   GridPlanner planner_;
   // Per-plan arrays kept for reuse: the frontier cells left after the blacklist (ascending),
-  // clustering's scratch; the approach offsets, each kept frontier cell's frontier (−1 for
-  // other cells) and the cells set, and the stamp of the cells that approach a frontier.
+  // clustering's scratch, each kept frontier cell's frontier (−1 for other cells) and the cells
+  // set.
   std::vector<std::size_t> sorted_;
   std::vector<std::uint8_t> scratch_;
-  std::vector<std::pair<int, int>> offsets_;
-  std::vector<int> half_;
   std::vector<std::int32_t> owner_;
   std::vector<std::size_t> owned_;
-  std::vector<std::uint32_t> near_;
-  std::uint32_t stamp_ = 0;
   // The search's stopping rule: each frontier's lower bound of distance, the frontiers by bound,
   // and the least bound cost of each suffix of that order.
   std::vector<double> bounds_;
   std::vector<std::size_t> order_;
   std::vector<double> rest_;
+  /// What an attempt's outcome depends on when it finds no goal (attempt()).
+  struct Inputs {
+    std::uint64_t map, generation;
+    std::size_t bumps, blacklisted;
+    std::ptrdiff_t start;
+    bool operator==(const Inputs&) const = default;
+  };
+  /// The inputs of the last attempt when it found no reachable frontier, and its completeness.
+  std::optional<Inputs> unreached_;
+  bool unreached_complete_ = false;
+  std::size_t searches_ = 0;
   std::optional<Vec2> goal_;
   std::optional<Vec2> previous_goal_;  ///< The goal of the last successful plan.
   std::vector<Vec2> path_;

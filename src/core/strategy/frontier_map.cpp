@@ -160,8 +160,35 @@ std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::s
   return out;
 }
 
+std::vector<std::pair<int, int>> approach_offsets(double cell, double radius) {
+  const int reach = static_cast<int>(std::floor(radius / cell));
+  std::vector<std::pair<int, int>> offsets;
+  for (int dj = -reach; dj <= reach; ++dj) {
+    for (int di = -reach; di <= reach; ++di) {
+      if (static_cast<double>(di * di + dj * dj) * cell * cell <= radius * radius) {
+        offsets.push_back({di, dj});
+      }
+    }
+  }
+  return offsets;
+}
+
+void FrontierLayers::count_approach(std::size_t k, std::uint32_t by) {
+  // A frontier cell is never on the margin, but a radius wider than the margin reaches past the
+  // rectangle: clipped.
+  const int w = map_.columns, h = map_.rows;
+  const int i = static_cast<int>(k % static_cast<std::size_t>(w));
+  const int j = static_cast<int>(k / static_cast<std::size_t>(w));
+  for (const auto& [di, dj] : approach_) {
+    const int ni = i + di, nj = j + dj;
+    if (ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
+    approaching_[static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
+                 static_cast<std::size_t>(ni)] += by;
+  }
+}
+
 void FrontierLayers::rebuild(const OccupancyGrid& map, const std::vector<Vec2>& bumps,
-                             double radius) {
+                             double radius, double approach) {
   map_ = cell_map_of(map);
   const std::size_t n = map_.cells.size();
   bumped_.assign(n, 0);
@@ -175,6 +202,8 @@ void FrontierLayers::rebuild(const OccupancyGrid& map, const std::vector<Vec2>& 
   clearance_ = scout::clearance(map_, radius);
   passable_ = passability(map_, clearance_);
   stamp_ = clearance_stamp(map_.cell, radius);
+  approach_ = approach_offsets(map_.cell, approach);
+  approaching_.assign(n, 0);
   frontier_.clear();
   position_.assign(n, -1);
   free_ = 0;
@@ -182,12 +211,14 @@ void FrontierLayers::rebuild(const OccupancyGrid& map, const std::vector<Vec2>& 
     if (mask_[k] != 0) {
       position_[k] = static_cast<std::int32_t>(frontier_.size());
       frontier_.push_back(k);
+      count_approach(k, 1);
     }
     if (map_.cells[k] == CellClass::free) ++free_;
   }
   stale_.assign(n, 0);
   bumps_ = bumps.size();
   radius_ = radius;
+  approach_radius_ = approach;
   identity_ = map.identity();
   generation_ = map.class_generation();
   // The map keeps no journal until a reader wants one: from here on, so that the next sync can
@@ -204,6 +235,7 @@ void FrontierLayers::set_mask(std::size_t k) {
   const bool frontier = frontier_cell(map_, k);
   if (frontier == (mask_[k] != 0)) return;
   mask_[k] = frontier ? 1 : 0;
+  count_approach(k, frontier ? 1U : ~0U);  // +1 or, wrapping, −1
   if (frontier) {
     position_[k] = static_cast<std::int32_t>(frontier_.size());
     frontier_.push_back(k);
@@ -216,11 +248,12 @@ void FrontierLayers::set_mask(std::size_t k) {
   }
 }
 
-void FrontierLayers::sync(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius) {
+void FrontierLayers::sync(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius,
+                          double approach) {
   if (map.identity() != identity_ || map.i0() != i0_ || map.j0() != j0_ ||
       map.columns() != columns_ || map.rows() != rows_ || map.cell_size() != map_.cell ||
-      radius != radius_ || bumps.size() < bumps_) {
-    rebuild(map, bumps, radius);
+      radius != radius_ || approach != approach_radius_ || bumps.size() < bumps_) {
+    rebuild(map, bumps, radius, approach);
     return;
   }
   // The cells whose class changed: in the tiles the map reports, then the new bumps.

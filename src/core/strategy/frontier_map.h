@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -82,18 +83,25 @@ std::vector<std::uint8_t> passability(const CellMap& map, const std::vector<doub
 std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::size_t>& cells,
                                     std::size_t min_cells, std::vector<std::uint8_t>& scratch);
 
+/// The offsets (di, dj) of the cells whose centre lies within `radius` units (≤) of the centre
+/// of cell (0, 0): those from which a frontier cell is approached. Rows ascending, then columns.
+std::vector<std::pair<int, int>> approach_offsets(double cell, double radius);
+
 /// The layers a frontier plan needs, kept up to date from the occupancy map's changes: the
 /// classes with margin (cell_map_of() with the bumped cells occupied), the frontier mask and
-/// frontier_mask()'s cells, clearance() at a radius, and the count of free cells. Each equals
-/// its from-scratch computation on the same map and bumps after every sync(). A sync applies the
-/// cells that changed class since the last one (the map's journal of changed cells, or its
-/// changed tiles when the journal does not reach back so far) and the bumps added since; a map
-/// that is another object or whose stored rectangle grew, or a new radius, rebuilds everything.
+/// frontier_mask()'s cells, clearance() at a radius, the count of free cells, and for each cell
+/// the number of frontier cells it approaches. Each equals its from-scratch computation on the
+/// same map and bumps after every sync(). A sync applies the cells that changed class since the
+/// last one (the map's journal of changed cells, or its changed tiles when the journal does not
+/// reach back so far) and the bumps added since; a map that is another object or whose stored
+/// rectangle grew, or a new radius, rebuilds everything.
 class FrontierLayers {
  public:
   /// Brings the layers up to date with `map` and the bumped points `bumps` (those of the last
-  /// sync first: the list only grows), at inflation radius `radius`.
-  void sync(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius);
+  /// sync first: the list only grows), at inflation radius `radius` and approach radius
+  /// `approach` (units).
+  void sync(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius,
+            double approach);
 
   const CellMap& map() const { return map_; }
   const std::vector<std::uint8_t>& mask() const { return mask_; }
@@ -103,6 +111,11 @@ class FrontierLayers {
   /// passability() of the classes and the clearance.
   const std::vector<std::uint8_t>& passable() const { return passable_; }
   std::size_t free_cells() const { return free_; }
+  /// Each cell's number of frontier cells whose centre lies within the approach radius of its
+  /// own (approach_offsets() of a frontier cell, counted).
+  const std::vector<std::uint32_t>& approaching() const { return approaching_; }
+  /// approach_offsets() at the approach radius.
+  const std::vector<std::pair<int, int>>& approach() const { return approach_; }
   /// Syncs so far that rebuilt everything.
   std::size_t rebuilds() const { return rebuilds_; }
   /// Syncs so far that read the changed tiles (the map's journal of changed cells did not reach
@@ -110,8 +123,11 @@ class FrontierLayers {
   std::size_t tile_syncs() const { return tile_syncs_; }
 
  private:
-  void rebuild(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius);
+  void rebuild(const OccupancyGrid& map, const std::vector<Vec2>& bumps, double radius,
+               double approach);
   void set_mask(std::size_t k);
+  /// Adds `by` (±1) to the approach count of the cells that approach frontier cell k.
+  void count_approach(std::size_t k, std::uint32_t by);
 
   CellMap map_;
   std::vector<std::uint8_t> mask_;
@@ -121,6 +137,9 @@ class FrontierLayers {
   std::vector<std::uint8_t> passable_;
   std::vector<std::uint8_t> bumped_;
   std::vector<ClearanceOffset> stamp_;
+  std::vector<std::uint32_t> approaching_;
+  std::vector<std::pair<int, int>> approach_;
+  double approach_radius_ = -1.0;
   std::size_t free_ = 0;
   std::size_t rebuilds_ = 0;
   std::size_t tile_syncs_ = 0;
@@ -172,6 +191,10 @@ class GridPlanner {
     double distance;
     std::size_t cell;
   };
+  /// search_with()'s loop, with bounds checks or without.
+  template <bool Checked, class F>
+  void settle(const CellMap& map, const std::vector<double>& clearance,
+              const std::vector<std::uint8_t>& kinds, std::size_t start, F& visit);
   double cell_ = 1.0;
   std::vector<double> distance_;  ///< In cells.
   std::vector<std::ptrdiff_t> parent_;
@@ -208,7 +231,41 @@ void GridPlanner::search_with(const CellMap& map, const std::vector<double>& cle
   buckets_used_ = 0;
   cell_ = map.cell;
   const int w = map.columns, h = map.rows;
-  const auto passable = [&](std::size_t k) { return kinds[k] == 2; };
+  // Only free cells are entered, so when no cell of the rectangle's edge is free every cell
+  // settled after the start has its eight neighbours inside (a CellMap of the occupancy map has
+  // an unknown margin): the loop then needs no bounds checks. A start on the edge, or a free
+  // edge cell (hand-made maps), takes the checked loop.
+  const auto on_edge = [&](std::size_t k) {
+    const std::size_t i = k % static_cast<std::size_t>(w), j = k / static_cast<std::size_t>(w);
+    return i == 0 || j == 0 || i + 1 == static_cast<std::size_t>(w) ||
+           j + 1 == static_cast<std::size_t>(h);
+  };
+  bool checked = on_edge(start);
+  for (int i = 0; i < w && !checked; ++i) {
+    checked = kinds[static_cast<std::size_t>(i)] != 0 ||
+              kinds[static_cast<std::size_t>(h - 1) * static_cast<std::size_t>(w) +
+                    static_cast<std::size_t>(i)] != 0;
+  }
+  for (int j = 0; j < h && !checked; ++j) {
+    checked = kinds[static_cast<std::size_t>(j) * static_cast<std::size_t>(w)] != 0 ||
+              kinds[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                    static_cast<std::size_t>(w - 1)] != 0;
+  }
+  if (checked) {
+    settle<true>(map, clearance, kinds, start, visit);
+  } else {
+    settle<false>(map, clearance, kinds, start, visit);
+  }
+}
+
+template <bool Checked, class F>
+void GridPlanner::settle(const CellMap& map, const std::vector<double>& clearance,
+                         const std::vector<std::uint8_t>& kinds, std::size_t start, F& visit) {
+  const int w = map.columns, h = map.rows;
+  const auto stride = static_cast<std::size_t>(w);
+  const std::uint8_t* const kind = kinds.data();
+  const double* const clear = clearance.data();
+  double* const distance = distance_.data();
   const auto sooner = [](const Entry& a, const Entry& b) {
     return a.distance < b.distance || (a.distance == b.distance && a.cell < b.cell);
   };
@@ -219,7 +276,17 @@ void GridPlanner::search_with(const CellMap& map, const std::vector<double>& cle
     buckets_used_ = std::max(buckets_used_, b + 1);
     buckets_[b].push_back({d, k});
   };
-  distance_[start] = 0.0;
+  // A shorter way to k from `from`. A settled cell is never shortened (its distance is at most
+  // the settling one's, and a step is at least a cell), so settled cells need no test here.
+  const auto relax = [&](std::size_t k, double d, std::size_t from) {
+    if (d < distance[k]) {
+      if (std::isinf(distance[k])) touched_.push_back(k);
+      distance[k] = d;
+      parent_[k] = static_cast<std::ptrdiff_t>(from);
+      push(d, k);
+    }
+  };
+  distance[start] = 0.0;
   touched_.push_back(start);
   push(0.0, start);
   for (std::size_t bucket = 0; bucket < buckets_used_; ++bucket) {
@@ -231,35 +298,57 @@ void GridPlanner::search_with(const CellMap& map, const std::vector<double>& cle
       settled_[e.cell] = 1;
       if (!visit(e.cell, e.distance * map.cell)) return;
       // Out of the band only passable cells; in it, passable ones or free ones no nearer a wall.
-      const bool escaping = !passable(e.cell);
-      const double here = clearance[e.cell];
+      const std::size_t c = e.cell;
+      const bool escaping = kind[c] != 2;
+      const double here = clear[c];
       const auto enter = [&](std::size_t k) {
-        return passable(k) || (escaping && kinds[k] != 0 && clearance[k] >= here);
+        return kind[k] == 2 || (escaping && kind[k] != 0 && clear[k] >= here);
       };
-      const int i = static_cast<int>(e.cell % static_cast<std::size_t>(w));
-      const int j = static_cast<int>(e.cell / static_cast<std::size_t>(w));
-      for (int dj = -1; dj <= 1; ++dj) {
-        for (int di = -1; di <= 1; ++di) {
-          const int ni = i + di, nj = j + dj;
-          if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
-          const std::size_t k = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
-                                static_cast<std::size_t>(ni);
-          if (settled_[k] != 0 || !enter(k)) continue;
-          const bool diagonal = di != 0 && dj != 0;
-          if (diagonal) {
-            const std::size_t side_a = static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
-                                       static_cast<std::size_t>(ni);
-            const std::size_t side_b = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
-                                       static_cast<std::size_t>(i);
-            if (!enter(side_a) || !enter(side_b)) continue;
+      const double straight = e.distance + 1.0, diagonal = e.distance + std::numbers::sqrt2;
+      if constexpr (Checked) {
+        const int i = static_cast<int>(c % stride), j = static_cast<int>(c / stride);
+        const auto at_cell = [&](int ni, int nj) {
+          return static_cast<std::size_t>(nj) * stride + static_cast<std::size_t>(ni);
+        };
+        for (int dj = -1; dj <= 1; ++dj) {
+          for (int di = -1; di <= 1; ++di) {
+            const int ni = i + di, nj = j + dj;
+            if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
+            const std::size_t k = at_cell(ni, nj);
+            if (!enter(k)) continue;
+            if (di != 0 && dj != 0) {
+              // No diagonal past a cell the move could not enter.
+              if (!enter(at_cell(ni, j)) || !enter(at_cell(i, nj))) continue;
+              relax(k, diagonal, c);
+            } else {
+              relax(k, straight, c);
+            }
           }
-          const double d = e.distance + (diagonal ? std::numbers::sqrt2 : 1.0);
-          if (d < distance_[k]) {
-            if (std::isinf(distance_[k])) touched_.push_back(k);
-            distance_[k] = d;
-            parent_[k] = static_cast<std::ptrdiff_t>(e.cell);
-            push(d, k);
-          }
+        }
+      } else {
+        // The same moves by index: left, right, down, up, then the diagonals, each past the
+        // two straight neighbours it passes between. Gathered first, so that the relaxing is
+        // one loop (inlined, where eight calls were not).
+        const bool left = enter(c - 1), right = enter(c + 1);
+        const bool down = enter(c - stride), up = enter(c + stride);
+        std::array<std::size_t, 8> next;
+        std::array<double, 8> step;
+        int moves = 0;
+        const auto add = [&](bool ok, std::size_t k, double d) {
+          next[static_cast<std::size_t>(moves)] = k;
+          step[static_cast<std::size_t>(moves)] = d;
+          moves += ok ? 1 : 0;
+        };
+        add(left, c - 1, straight);
+        add(right, c + 1, straight);
+        add(down, c - stride, straight);
+        add(up, c + stride, straight);
+        add(down && left && enter(c - stride - 1), c - stride - 1, diagonal);
+        add(down && right && enter(c - stride + 1), c - stride + 1, diagonal);
+        add(up && left && enter(c + stride - 1), c + stride - 1, diagonal);
+        add(up && right && enter(c + stride + 1), c + stride + 1, diagonal);
+        for (int t = 0; t < moves; ++t) {
+          relax(next[static_cast<std::size_t>(t)], step[static_cast<std::size_t>(t)], c);
         }
       }
     }

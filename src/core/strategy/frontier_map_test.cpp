@@ -49,6 +49,24 @@ CellMap random_map(Rng& rng, int columns, int rows, double p_free, double p_occu
   return m;
 }
 
+/// `m` with a margin of one unknown cell all round (as cell_map_of() gives): no free cell on
+/// the edge, so the planner's search takes its loop without bounds checks.
+CellMap with_margin(const CellMap& m) {
+  CellMap out;
+  out.columns = m.columns + 2;
+  out.rows = m.rows + 2;
+  out.cell = m.cell;
+  out.origin = m.origin - Vec2{m.cell, m.cell};
+  out.cells.assign(static_cast<std::size_t>(out.columns * out.rows), CellClass::unknown);
+  for (int j = 0; j < m.rows; ++j) {
+    for (int i = 0; i < m.columns; ++i) {
+      out.cells[static_cast<std::size_t>((j + 1) * out.columns + i + 1)] =
+          m.cells[static_cast<std::size_t>(j * m.columns + i)];
+    }
+  }
+  return out;
+}
+
 int col(const CellMap& m, std::size_t k) {
   return static_cast<int>(k % static_cast<std::size_t>(m.columns));
 }
@@ -255,7 +273,10 @@ TEST(GridPlanner, DistancesMatchBellmanFordAndPathsAvoidTheInflation) {
   GridPlanner planner;
   int checked_paths = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    const CellMap m = random_map(rng, 10 + trial % 15, 8 + trial % 11, 0.8, 0.04);
+    // Odd trials with an unknown margin (the unchecked loop, as in a run), even ones with free
+    // cells on the edge (the checked loop).
+    const CellMap drawn = random_map(rng, 10 + trial % 15, 8 + trial % 11, 0.8, 0.04);
+    const CellMap m = trial % 2 == 1 ? with_margin(drawn) : drawn;
     const double radius = trial % 3 == 0 ? 0.0 : 0.6;
     const auto clear = brute_clearance(m, radius);
     const auto start = static_cast<std::size_t>(
@@ -364,9 +385,15 @@ CellMap scratch_map(const OccupancyGrid& g, const std::vector<Vec2>& bumps) {
   return m;
 }
 
+/// The approach radius the layer tests use with inflation radius `radius` (the explorer's is
+/// the radius plus a cell).
+double approach_of(double radius) {
+  return radius + 0.4;
+}
+
 /// Checks every layer against its from-scratch computation, bit for bit.
 void expect_layers_match(const FrontierLayers& layers, const OccupancyGrid& g,
-                         const std::vector<Vec2>& bumps, double radius, int step) {
+                         const std::vector<Vec2>& bumps, double radius, double approach, int step) {
   const CellMap m = scratch_map(g, bumps);
   ASSERT_EQ(layers.map().columns, m.columns) << step;
   ASSERT_EQ(layers.map().rows, m.rows) << step;
@@ -387,6 +414,27 @@ void expect_layers_match(const FrontierLayers& layers, const OccupancyGrid& g,
     ASSERT_EQ(layers.clearance()[k], c[k]) << step << " cell " << k;
   }
   ASSERT_EQ(layers.passable(), passability(m, c)) << step;
+  // The approach counts, cell by cell from coordinates: the frontier cells whose centre is
+  // within `approach` of the cell's.
+  const int reach = static_cast<int>(std::ceil(approach / m.cell)) + 1;
+  ASSERT_EQ(layers.approaching().size(), m.cells.size());
+  for (int j = 0; j < m.rows; ++j) {
+    for (int i = 0; i < m.columns; ++i) {
+      std::uint32_t count = 0;
+      for (int fj = std::max(0, j - reach); fj <= std::min(m.rows - 1, j + reach); ++fj) {
+        for (int fi = std::max(0, i - reach); fi <= std::min(m.columns - 1, i + reach); ++fi) {
+          const Vec2 d = m.centre(static_cast<std::size_t>(fj * m.columns + fi)) -
+                         m.centre(static_cast<std::size_t>(j * m.columns + i));
+          if (mask[static_cast<std::size_t>(fj * m.columns + fi)] != 0 &&
+              dot(d, d) <= approach * approach * (1 + 1e-12)) {
+            ++count;
+          }
+        }
+      }
+      ASSERT_EQ(layers.approaching()[static_cast<std::size_t>(j * m.columns + i)], count)
+          << step << " cell " << i << ", " << j;
+    }
+  }
   ASSERT_EQ(layers.free_cells(),
             static_cast<std::size_t>(std::count(m.cells.begin(), m.cells.end(), CellClass::free)))
       << step;
@@ -422,9 +470,9 @@ TEST(FrontierLayers, IncrementalLayersEqualTheFromScratchOnesAfterRandomUpdates)
       if (rng.uniform(0.0, 1.0) < 0.1) bumps.push_back({rng.uniform(-4, 6), rng.uniform(-4, 6)});
       if (g.known_cells() == 0) continue;
       const std::size_t before = layers.rebuilds();
-      layers.sync(g, bumps, radius);
+      layers.sync(g, bumps, radius, approach_of(radius));
       changed += layers.rebuilds() == before;
-      expect_layers_match(layers, g, bumps, radius, step);
+      expect_layers_match(layers, g, bumps, radius, approach_of(radius), step);
       if (HasFatalFailure()) return;
     }
     EXPECT_GT(changed, 60) << "the incremental path was exercised";
@@ -443,7 +491,7 @@ TEST(FrontierLayers, ChangesPastTheJournalAreReadFromTheTiles) {
   OccupancyGrid g(p);
   for (double y = -4.75; y < 5.0; y += 0.5) g.insert_miss({-4.75, y}, {4.75, y});
   FrontierLayers layers;
-  layers.sync(g, {}, 0.6);
+  layers.sync(g, {}, 0.6, approach_of(0.6));
   EXPECT_EQ(layers.tile_syncs(), 0u);
   const std::uint64_t before = g.class_generation();
   for (int cycle = 0; cycle < 10; ++cycle) {
@@ -456,14 +504,14 @@ TEST(FrontierLayers, ChangesPastTheJournalAreReadFromTheTiles) {
     }
   }
   ASSERT_GT(g.class_generation() - before, static_cast<std::uint64_t>(g.columns() * g.rows()));
-  layers.sync(g, {}, 0.6);
+  layers.sync(g, {}, 0.6, approach_of(0.6));
   EXPECT_EQ(layers.rebuilds(), 1u);
   EXPECT_EQ(layers.tile_syncs(), 1u);
-  expect_layers_match(layers, g, {}, 0.6, 0);
+  expect_layers_match(layers, g, {}, 0.6, approach_of(0.6), 0);
   g.insert_hit({2.25, 0.25}, {-3.25, 0.25});
-  layers.sync(g, {}, 0.6);
+  layers.sync(g, {}, 0.6, approach_of(0.6));
   EXPECT_EQ(layers.tile_syncs(), 1u);
-  expect_layers_match(layers, g, {}, 0.6, 1);
+  expect_layers_match(layers, g, {}, 0.6, approach_of(0.6), 1);
 }
 
 TEST(FrontierLayers, AnotherMapOrRadiusRebuilds) {
@@ -473,20 +521,24 @@ TEST(FrontierLayers, AnotherMapOrRadiusRebuilds) {
   OccupancyGrid g(p);
   g.insert_hit({0.25, 0.25}, {3.25, 0.25});
   FrontierLayers layers;
-  layers.sync(g, {}, 0.6);
+  layers.sync(g, {}, 0.6, approach_of(0.6));
   EXPECT_EQ(layers.rebuilds(), 1u);
-  layers.sync(g, {}, 0.6);
+  layers.sync(g, {}, 0.6, approach_of(0.6));
   EXPECT_EQ(layers.rebuilds(), 1u);
   OccupancyGrid copy = g;  // the same classes, another object
   copy.insert_hit({0.25, 0.25}, {0.25, 1.25});
-  layers.sync(copy, {}, 0.6);
+  layers.sync(copy, {}, 0.6, approach_of(0.6));
   EXPECT_EQ(layers.rebuilds(), 2u);
-  expect_layers_match(layers, copy, {}, 0.6, 0);
-  layers.sync(copy, {}, 0.9);
+  expect_layers_match(layers, copy, {}, 0.6, approach_of(0.6), 0);
+  layers.sync(copy, {}, 0.9, approach_of(0.9));
   EXPECT_EQ(layers.rebuilds(), 3u);
-  expect_layers_match(layers, copy, {}, 0.9, 1);
-  layers.sync(g, {}, 0.9);  // back to the first map: its state is not the copy's
-  expect_layers_match(layers, g, {}, 0.9, 2);
+  expect_layers_match(layers, copy, {}, 0.9, approach_of(0.9), 1);
+  layers.sync(g, {}, 0.9, approach_of(0.9));  // back to the first map: its state is not the copy's
+  expect_layers_match(layers, g, {}, 0.9, approach_of(0.9), 2);
+  const std::size_t before = layers.rebuilds();
+  layers.sync(g, {}, 0.9, 2.0);  // another approach radius alone
+  EXPECT_EQ(layers.rebuilds(), before + 1);
+  expect_layers_match(layers, g, {}, 0.9, 2.0, 3);
 }
 
 TEST(FrontierMap, ClusteringListedCellsMatchesBruteForceLabellingOfThem) {

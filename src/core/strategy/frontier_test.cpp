@@ -135,6 +135,48 @@ TEST(FrontierExplorer, AFrontierLeftThatCannotBeReachedIsNotCompletion) {
   EXPECT_TRUE(e.goal());
 }
 
+// Looking round, the strategy plans every step; an attempt that found no reachable frontier is
+// not searched again until the map's classes, the bumps, the blacklist or the start's cell
+// change, and then it finds what a new explorer finds.
+TEST(FrontierExplorer, AnUnreachableOutcomeIsKeptOnlyWhileItsInputsAreTheSame) {
+  OccupancyGrid map = room_with_opening();
+  for (double y = 0.25; y < 5.0; y += 0.5) wall_at(map, {5.25, y});
+  const Vec2 west{2.0, 2.5}, west_same_cell{2.2, 2.7}, east{7.6, 2.6};
+  FrontierExplorer e(test_params());
+  e.plan(map, west, 0.0);
+  ASSERT_FALSE(e.goal());
+  EXPECT_EQ(e.searches(), 1u);
+  e.plan(map, west_same_cell, 1.0);  // the same cell, the same map
+  EXPECT_FALSE(e.goal());
+  EXPECT_FALSE(e.complete());
+  EXPECT_EQ(e.frontier_count(), 1u);
+  EXPECT_EQ(e.frontier_cells().size(), 6u);
+  EXPECT_EQ(e.searches(), 1u);
+  e.plan(map, east, 2.0);  // another cell: searched, and the frontier is reachable from there
+  EXPECT_TRUE(e.goal());
+  EXPECT_EQ(e.searches(), 2u);
+  e.plan(map, west, 3.0);
+  EXPECT_FALSE(e.goal());
+  EXPECT_EQ(e.searches(), 3u);
+  // A bump anywhere is a new input: searched again (still nothing reachable).
+  e.add_obstacle({1.25, 4.25});
+  e.plan(map, west, 4.0);
+  EXPECT_FALSE(e.goal());
+  EXPECT_EQ(e.searches(), 4u);
+  // The wall seen open: the map's classes changed, and the west now reaches the frontier.
+  for (int pass = 0; pass < 20; ++pass) {
+    for (double y = 0.25; y < 5.0; y += 0.5) map.insert_miss({4.75, y}, {5.75, y});
+  }
+  FrontierExplorer fresh(test_params());
+  fresh.add_obstacle({1.25, 4.25});
+  fresh.plan(map, west, 5.0);
+  ASSERT_TRUE(fresh.goal());
+  e.plan(map, west, 5.0);
+  EXPECT_EQ(e.goal(), fresh.goal());
+  EXPECT_EQ(e.path(), fresh.path());
+  EXPECT_EQ(e.searches(), 5u);
+}
+
 TEST(FrontierExplorer, CostWeighsDistanceAgainstSize) {
   // Two openings: a narrow one in the east wall (3 free cells, x = 10.25, y ∈ [1.5, 3)) near
   // the robot, and the whole west side (no west wall: 10 cells) far from it.
