@@ -79,7 +79,7 @@ class FrontierExplorer {
   // clustering's scratch, each kept frontier cell's frontier (−1 for other cells) and the cells
   // set.
   std::vector<std::size_t> sorted_;
-  std::vector<std::uint8_t> scratch_;
+  std::vector<std::int32_t> scratch_;
   std::vector<std::int32_t> owner_;
   std::vector<std::size_t> owned_;
   // The search's stopping rule: each frontier's lower bound of distance, the frontiers by bound,

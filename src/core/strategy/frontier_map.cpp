@@ -65,7 +65,7 @@ std::vector<Frontier> cluster_frontiers(const CellMap& map, const std::vector<st
   for (std::size_t k = 0; k < mask.size(); ++k) {
     if (mask[k] != 0) cells.push_back(k);
   }
-  std::vector<std::uint8_t> scratch;
+  std::vector<std::int32_t> scratch;
   return cluster_cells(map, cells, min_cells, scratch);
 }
 
@@ -122,39 +122,61 @@ std::vector<std::uint8_t> passability(const CellMap& map, const std::vector<doub
 }
 
 std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::size_t>& cells,
-                                    std::size_t min_cells, std::vector<std::uint8_t>& scratch) {
-  // scratch: 1 for a listed cell not yet in a group, 2 for one grouped; 0 again at the end.
+                                    std::size_t min_cells, std::vector<std::int32_t>& scratch) {
+  // Union-find over the listed cells: scratch holds each listed cell's position in `cells` + 1.
+  // Each cell is joined to its listed neighbours that come before it in the raster (left, and the
+  // three below), so every 8-adjacent pair is joined once, from the later cell. A root is always
+  // the group's lowest position, so with `cells` ascending the groups come out ordered by their
+  // lowest cell and, filled in list order, each ascending.
   if (scratch.size() != map.cells.size()) scratch.assign(map.cells.size(), 0);
-  for (std::size_t k : cells) scratch[k] = 1;
-  const int w = map.columns, h = map.rows;
-  std::vector<Frontier> out;
-  std::vector<std::size_t> stack;
-  for (std::size_t first : cells) {
-    if (scratch[first] != 1) continue;
-    Frontier f;
-    scratch[first] = 2;
-    stack.assign(1, first);
-    while (!stack.empty()) {
-      const std::size_t k = stack.back();
-      stack.pop_back();
-      f.cells.push_back(k);
-      const int i = static_cast<int>(k % static_cast<std::size_t>(w));
-      const int j = static_cast<int>(k / static_cast<std::size_t>(w));
-      for (int dj = -1; dj <= 1; ++dj) {
-        for (int di = -1; di <= 1; ++di) {
-          const int ni = i + di, nj = j + dj;
-          if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
-          const std::size_t n = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
-                                static_cast<std::size_t>(ni);
-          if (scratch[n] != 1) continue;
-          scratch[n] = 2;
-          stack.push_back(n);
-        }
-      }
+  const auto n = static_cast<std::int32_t>(cells.size());
+  for (std::int32_t p = 0; p < n; ++p) scratch[cells[static_cast<std::size_t>(p)]] = p + 1;
+  std::vector<std::int32_t> parent(cells.size());
+  const auto find = [&](std::int32_t p) {
+    while (parent[static_cast<std::size_t>(p)] != p) {
+      const std::int32_t up = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(p)])];
+      parent[static_cast<std::size_t>(p)] = up;  // path halving
+      p = up;
     }
-    if (f.cells.size() < min_cells) continue;
-    std::sort(f.cells.begin(), f.cells.end());
-    out.push_back(std::move(f));
+    return p;
+  };
+  const int w = map.columns;
+  for (std::int32_t p = 0; p < n; ++p) {
+    parent[static_cast<std::size_t>(p)] = p;
+    const std::size_t k = cells[static_cast<std::size_t>(p)];
+    const int i = static_cast<int>(k % static_cast<std::size_t>(w));
+    const int j = static_cast<int>(k / static_cast<std::size_t>(w));
+    const auto join = [&](int ni, int nj) {
+      if (ni < 0 || nj < 0 || ni >= w) return;
+      const std::int32_t q = scratch[static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
+                                     static_cast<std::size_t>(ni)];
+      if (q == 0) return;
+      const std::int32_t a = find(p), b = find(q - 1);
+      if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    };
+    join(i - 1, j);
+    join(i - 1, j - 1);
+    join(i, j - 1);
+    join(i + 1, j - 1);
+  }
+  // Sizes by root, then the kept groups numbered in order of their root (their lowest cell).
+  std::vector<std::int32_t> slot(cells.size(), 0);
+  for (std::int32_t p = 0; p < n; ++p) ++slot[static_cast<std::size_t>(find(p))];
+  std::vector<Frontier> out;
+  for (std::int32_t p = 0; p < n; ++p) {
+    auto& s = slot[static_cast<std::size_t>(p)];
+    if (parent[static_cast<std::size_t>(p)] != p) continue;
+    if (static_cast<std::size_t>(s) < min_cells) {
+      s = -1;
+      continue;
+    }
+    out.emplace_back().cells.reserve(static_cast<std::size_t>(s));
+    s = static_cast<std::int32_t>(out.size() - 1);
+  }
+  for (std::int32_t p = 0; p < n; ++p) {
+    const std::int32_t s = slot[static_cast<std::size_t>(find(p))];
+    if (s >= 0)
+      out[static_cast<std::size_t>(s)].cells.push_back(cells[static_cast<std::size_t>(p)]);
   }
   for (std::size_t k : cells) scratch[k] = 0;
   return out;

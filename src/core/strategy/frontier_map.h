@@ -78,10 +78,9 @@ std::vector<std::uint8_t> passability(const CellMap& map, const std::vector<doub
 
 /// The 8-connected groups of the cells `cells` (ascending indices; cells not listed count as
 /// outside every group) with at least `min_cells` cells, ordered by their lowest index, each
-/// group's cells ascending. `scratch` is all 0 (of the map's size, or empty) before
-/// and after.
+/// group's cells ascending. `scratch` is all 0 (of the map's size, or empty) before and after.
 std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::size_t>& cells,
-                                    std::size_t min_cells, std::vector<std::uint8_t>& scratch);
+                                    std::size_t min_cells, std::vector<std::int32_t>& scratch);
 
 /// The offsets (di, dj) of the cells whose centre lies within `radius` units (≤) of the centre
 /// of cell (0, 0): those from which a frontier cell is approached. Rows ascending, then columns.

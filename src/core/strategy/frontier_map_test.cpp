@@ -543,13 +543,16 @@ TEST(FrontierLayers, AnotherMapOrRadiusRebuilds) {
 
 TEST(FrontierMap, ClusteringListedCellsMatchesBruteForceLabellingOfThem) {
   Rng rng(17, Stream::strategy);
-  std::vector<std::uint8_t> scratch;
-  for (int trial = 0; trial < 60; ++trial) {
-    const CellMap m = random_map(rng, 4 + trial % 19, 3 + (trial * 5) % 14, 0.35, 0.15);
+  std::vector<std::int32_t> scratch;
+  for (int trial = 0; trial < 65; ++trial) {
+    // The last five larger, with most cells listed: long winding groups, deep unions.
+    const bool large = trial >= 60;
+    const CellMap m = large ? random_map(rng, 48, 36, 0.6, 0.05)
+                            : random_map(rng, 4 + trial % 19, 3 + (trial * 5) % 14, 0.35, 0.15);
     const std::vector<std::uint8_t> mask = frontier_mask(m);
     std::vector<std::size_t> listed;  // a fifth of the frontier cells left out, as blacklisted
     for (std::size_t k = 0; k < mask.size(); ++k) {
-      if (mask[k] != 0 && rng.uniform(0.0, 1.0) >= 0.2) listed.push_back(k);
+      if (mask[k] != 0 && rng.uniform(0.0, 1.0) >= (large ? 0.02 : 0.2)) listed.push_back(k);
     }
     const std::size_t min_cells = static_cast<std::size_t>(1 + trial % 3);
     const auto got = cluster_cells(m, listed, min_cells, scratch);
