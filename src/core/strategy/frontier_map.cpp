@@ -196,11 +196,18 @@ std::vector<std::pair<int, int>> approach_offsets(double cell, double radius) {
 }
 
 void FrontierLayers::count_approach(std::size_t k, std::uint32_t by) {
-  // A frontier cell is never on the margin, but a radius wider than the margin reaches past the
-  // rectangle: clipped.
   const int w = map_.columns, h = map_.rows;
   const int i = static_cast<int>(k % static_cast<std::size_t>(w));
   const int j = static_cast<int>(k / static_cast<std::size_t>(w));
+  if (i >= approach_reach_ && j >= approach_reach_ && i + approach_reach_ < w &&
+      j + approach_reach_ < h) {
+    // The whole disk inside the rectangle (almost always): by index.
+    for (const std::ptrdiff_t d : approach_steps_) {
+      approaching_[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + d)] += by;
+    }
+    return;
+  }
+  // Near the edge the disk is clipped (a radius wider than the margin reaches past it).
   for (const auto& [di, dj] : approach_) {
     const int ni = i + di, nj = j + dj;
     if (ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
@@ -224,7 +231,19 @@ void FrontierLayers::rebuild(const OccupancyGrid& map, const std::vector<Vec2>& 
   clearance_ = scout::clearance(map_, radius);
   passable_ = passability(map_, clearance_);
   stamp_ = clearance_stamp(map_.cell, radius);
+  stamp_steps_.clear();
+  stamp_reach_ = 0;
+  for (const ClearanceOffset& o : stamp_) {
+    stamp_steps_.push_back(static_cast<std::ptrdiff_t>(o.dj) * map_.columns + o.di);
+    stamp_reach_ = std::max({stamp_reach_, std::abs(o.di), std::abs(o.dj)});
+  }
   approach_ = approach_offsets(map_.cell, approach);
+  approach_steps_.clear();
+  approach_reach_ = 0;
+  for (const auto& [di, dj] : approach_) {
+    approach_steps_.push_back(static_cast<std::ptrdiff_t>(dj) * map_.columns + di);
+    approach_reach_ = std::max({approach_reach_, std::abs(di), std::abs(dj)});
+  }
   approaching_.assign(n, 0);
   frontier_.clear();
   position_.assign(n, -1);
@@ -351,10 +370,19 @@ void FrontierLayers::sync(const OccupancyGrid& map, const std::vector<Vec2>& bum
     const int i = static_cast<int>(n % static_cast<std::size_t>(w));
     const int j = static_cast<int>(n / static_cast<std::size_t>(w));
     double v = std::numeric_limits<double>::infinity();
-    for (const ClearanceOffset& o : stamp_) {
-      const int oi = i - o.di, oj = j - o.dj;
-      if (oi < 0 || oj < 0 || oi >= w || oj >= h) continue;
-      if (map_.cells[index(oi, oj)] == CellClass::occupied) v = std::min(v, o.distance);
+    if (i >= stamp_reach_ && j >= stamp_reach_ && i + stamp_reach_ < w && j + stamp_reach_ < h) {
+      // The whole stamp inside the rectangle: by index.
+      for (std::size_t o = 0; o < stamp_.size(); ++o) {
+        const auto from =
+            static_cast<std::size_t>(static_cast<std::ptrdiff_t>(n) - stamp_steps_[o]);
+        if (map_.cells[from] == CellClass::occupied) v = std::min(v, stamp_[o].distance);
+      }
+    } else {
+      for (const ClearanceOffset& o : stamp_) {
+        const int oi = i - o.di, oj = j - o.dj;
+        if (oi < 0 || oj < 0 || oi >= w || oj >= h) continue;
+        if (map_.cells[index(oi, oj)] == CellClass::occupied) v = std::min(v, o.distance);
+      }
     }
     clearance_[n] = v;
     stale_[n] = 0;

@@ -136,8 +136,12 @@ class FrontierLayers {
   std::vector<std::uint8_t> passable_;
   std::vector<std::uint8_t> bumped_;
   std::vector<ClearanceOffset> stamp_;
+  std::vector<std::ptrdiff_t> stamp_steps_;  ///< stamp_ as index steps in map_.
+  int stamp_reach_ = 0;                      ///< The largest |di| or |dj| of stamp_.
   std::vector<std::uint32_t> approaching_;
   std::vector<std::pair<int, int>> approach_;
+  std::vector<std::ptrdiff_t> approach_steps_;  ///< approach_ as index steps in map_.
+  int approach_reach_ = 0;                      ///< The largest |di| or |dj| of approach_.
   double approach_radius_ = -1.0;
   std::size_t free_ = 0;
   std::size_t rebuilds_ = 0;
