@@ -19,12 +19,32 @@ double FrontierExplorer::approach_radius(double cell) const {
   return params_.inflation + cell;
 }
 
-bool FrontierExplorer::near_blacklist(Vec2 p) const {
-  const double r2 = approach_radius(cell_) * approach_radius(cell_);
-  return std::any_of(blacklist_.begin(), blacklist_.end(), [&](Vec2 b) {
-    const Vec2 d = p - b;
-    return dot(d, d) <= r2;
-  });
+void FrontierExplorer::mark_blacklist(const CellMap& m) {
+  // The layers' cell indices change only when they rebuild: then every goal is marked again.
+  if (blacklisted_.size() != m.cells.size() || marked_rebuild_ != layers_.rebuilds()) {
+    blacklisted_.assign(m.cells.size(), 0);
+    marked_ = 0;
+    marked_rebuild_ = layers_.rebuilds();
+  }
+  const double r = approach_radius(m.cell), r2 = r * r;
+  const auto first = [&](double lo, double origin, int n) {
+    return std::clamp(static_cast<int>(std::floor((lo - origin) / m.cell)) - 1, 0, n);
+  };
+  for (; marked_ < blacklist_.size(); ++marked_) {
+    const Vec2 b = blacklist_[marked_];
+    // The cells whose centre may lie within r of b (a cell of margin each way), then the test.
+    const int i0 = first(b.x - r, m.origin.x, m.columns),
+              i1 = first(b.x + r, m.origin.x, m.columns);
+    const int j0 = first(b.y - r, m.origin.y, m.rows), j1 = first(b.y + r, m.origin.y, m.rows);
+    for (int j = j0; j < std::min(j1 + 3, m.rows); ++j) {
+      for (int i = i0; i < std::min(i1 + 3, m.columns); ++i) {
+        const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(m.columns) +
+                              static_cast<std::size_t>(i);
+        const Vec2 d = m.centre(k) - b;
+        if (dot(d, d) <= r2) blacklisted_[k] = 1;
+      }
+    }
+  }
 }
 
 void FrontierExplorer::plan(const OccupancyGrid& map, Vec2 position, double time) {
@@ -68,8 +88,10 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   frontier_cells_.clear();
   frontier_count_ = 0;
   sorted_.clear();
+  // Those within the approach radius of a blacklisted goal left out.
+  mark_blacklist(m);
   for (std::size_t k : layers_.frontier_cells()) {
-    if (!near_blacklist(m.centre(k))) sorted_.push_back(k);
+    if (blacklisted_[k] == 0) sorted_.push_back(k);
   }
   std::sort(sorted_.begin(), sorted_.end());
   // Kept: cells × cell ≥ minFrontierSize (a small epsilon so 0.75 / 0.25 keeps 3 cells).

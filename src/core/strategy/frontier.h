@@ -40,6 +40,9 @@ class FrontierExplorer {
   /// Marks the cell containing `p` occupied in every later plan: an obstacle the robot bumped
   /// into that the map does not show (nav2's bumper layer idea).
   void add_obstacle(Vec2 p) { bumps_.push_back(p); }
+  /// Gives up `goal`: the frontier cells within the approach radius of it are left out of every
+  /// later plan, as for a goal blacklisted by a plan.
+  void give_up(Vec2 goal) { blacklist_.push_back(goal); }
   /// The bumped points, oldest first.
   const std::vector<Vec2>& obstacles() const { return bumps_; }
 
@@ -67,7 +70,10 @@ class FrontierExplorer {
  private:
   /// One attempt: returns false when it blacklisted a goal (plan() then tries again).
   bool attempt(const OccupancyGrid& map, Vec2 position, double time);
-  bool near_blacklist(Vec2 p) const;
+  /// Marks in blacklisted_ the cells of `m` (the layers' map) whose centre lies within the
+  /// approach radius of a blacklisted goal: the goals added since the last call, or all of them
+  /// after the layers rebuilt.
+  void mark_blacklist(const CellMap& m);
   /// How near a cell must be to a frontier's cell to approach it (and to a blacklisted goal to
   /// be left out), units: the inflation plus a cell.
   double approach_radius(double cell) const;
@@ -82,6 +88,11 @@ class FrontierExplorer {
   std::vector<std::int32_t> scratch_;
   std::vector<std::int32_t> owner_;
   std::vector<std::size_t> owned_;
+  // 1 for each cell near a blacklisted goal: the first marked_ goals marked, on the layers'
+  // map as of their marked_rebuild_-th rebuild.
+  std::vector<std::uint8_t> blacklisted_;
+  std::size_t marked_ = 0;
+  std::size_t marked_rebuild_ = 0;
   // The search's stopping rule: each frontier's lower bound of distance, the frontiers by bound,
   // and the least bound cost of each suffix of that order.
   std::vector<double> bounds_;

@@ -177,6 +177,56 @@ TEST(FrontierExplorer, AnUnreachableOutcomeIsKeptOnlyWhileItsInputsAreTheSame) {
   EXPECT_EQ(e.searches(), 5u);
 }
 
+TEST(FrontierExplorer, FrontierCellsNearAGoalGivenUpAreLeftOut) {
+  // Scattered free cells (nearly every one a frontier cell) and goals given up at random points:
+  // the frontier cells kept are those whose centre is farther than inflation + cell from every
+  // such goal, checked against all of them, cell by cell.
+  Rng rng(29, Stream::strategy);
+  for (int trial = 0; trial < 12; ++trial) {
+    OccupancyParams p;
+    p.cell = trial % 3 == 0 ? 0.5 : (trial % 3 == 1 ? 0.25 : 0.1);
+    p.limit_min = {-20, -20};
+    p.limit_max = {20, 20};
+    OccupancyGrid map(p);
+    const double side = 40 * p.cell;  // a square of about 40 × 40 cells
+    for (int k = 0; k < 900; ++k) {
+      const Vec2 c{rng.uniform(0.0, side), rng.uniform(0.0, side)};
+      map.insert_miss(c, c);
+    }
+    FrontierParams f = test_params();
+    f.min_frontier_size = 0.0;
+    FrontierExplorer e(f);
+    e.plan(map, {0.5 * side, 0.5 * side}, 0.0);  // before: the layers' map, then more goals
+    for (int g = 0; g < 15; ++g) {
+      e.give_up({rng.uniform(-p.cell, side + p.cell), rng.uniform(-p.cell, side + p.cell)});
+      if (g == 7) e.plan(map, {0.5 * side, 0.5 * side}, 1.0);  // some marked, some added after
+    }
+    e.plan(map, {0.5 * side, 0.5 * side}, 2.0);
+    const CellMap m = cell_map_of(map);
+    const std::vector<std::uint8_t> mask = frontier_mask(m);
+    const double r = f.inflation + p.cell;
+    std::vector<Vec2> expected;
+    std::size_t left_out = 0;
+    for (std::size_t k = 0; k < mask.size(); ++k) {
+      if (mask[k] == 0) continue;
+      const Vec2 c = m.centre(k);
+      const bool near = std::any_of(e.blacklist().begin(), e.blacklist().end(),
+                                    [&](Vec2 b) { return dot(c - b, c - b) <= r * r; });
+      if (near) {
+        ++left_out;
+      } else {
+        expected.push_back(c);
+      }
+    }
+    std::vector<Vec2> got = e.frontier_cells();
+    const auto order = [](Vec2 a, Vec2 b) { return a.y < b.y || (a.y == b.y && a.x < b.x); };
+    std::sort(got.begin(), got.end(), order);
+    std::sort(expected.begin(), expected.end(), order);
+    ASSERT_EQ(got, expected) << "trial " << trial;
+    EXPECT_GT(left_out, 30u) << trial;
+  }
+}
+
 TEST(FrontierExplorer, CostWeighsDistanceAgainstSize) {
   // Two openings: a narrow one in the east wall (3 free cells, x = 10.25, y ∈ [1.5, 3)) near
   // the robot, and the whole west side (no west wall: 10 cells) far from it.
@@ -252,6 +302,8 @@ TEST(FrontierExplorer, PlansOnTheLiveMapEqualPlansRebuiltFromScratch) {
   // An explorer planning on one map that scans update (its layers kept up to date from the
   // changes) decides exactly as one planning on a copy of the map each time (another object:
   // its layers rebuilt from scratch): goal, path, distance, frontiers, blacklist, completion.
+  // Plans with goals given up (in the 0.1-unit cells), their frontier cells left out.
+  int blacklisted = 0;
   for (int trial = 0; trial < 2; ++trial) {
     OccupancyParams p;
     p.cell = trial == 0 ? 0.25 : 0.1;
@@ -284,6 +336,32 @@ TEST(FrontierExplorer, PlansOnTheLiveMapEqualPlansRebuiltFromScratch) {
       ASSERT_EQ(incremental.complete(), rebuilt.complete()) << step;
       ASSERT_EQ(incremental.frontier_cells(), rebuilt.frontier_cells()) << step;
       ASSERT_EQ(incremental.frontier_count(), rebuilt.frontier_count()) << step;
+      // The frontier cells kept are the map's (bumped cells occupied) but those whose centre is
+      // within inflation + cell of a blacklisted goal, in groups of at least minFrontierSize.
+      CellMap m = cell_map_of(live);
+      for (Vec2 b : incremental.obstacles()) {
+        if (const std::ptrdiff_t k = m.index_of(b); k >= 0) {
+          m.cells[static_cast<std::size_t>(k)] = CellClass::occupied;
+        }
+      }
+      const std::vector<std::uint8_t> mask = frontier_mask(m);
+      const double r = f.inflation + p.cell;
+      std::vector<std::size_t> listed;
+      for (std::size_t k = 0; k < mask.size(); ++k) {
+        const bool near =
+            std::any_of(incremental.blacklist().begin(), incremental.blacklist().end(),
+                        [&](Vec2 b) { return dot(m.centre(k) - b, m.centre(k) - b) <= r * r; });
+        if (mask[k] != 0 && !near) listed.push_back(k);
+      }
+      std::vector<std::int32_t> scratch;
+      const auto min_cells =
+          static_cast<std::size_t>(std::ceil(f.min_frontier_size / p.cell - 1e-9));
+      std::vector<Vec2> expected;
+      for (const Frontier& g : cluster_cells(m, listed, min_cells, scratch)) {
+        for (std::size_t k : g.cells) expected.push_back(m.centre(k));
+      }
+      ASSERT_EQ(incremental.frontier_cells(), expected) << trial << " step " << step;
+      blacklisted += incremental.blacklist().empty() ? 0 : 1;
       // Move a few cells along the path, but stand still now and then (so goals time out).
       if (const auto& path = incremental.path(); !path.empty() && step % 10 < 7) {
         ++goals;
@@ -292,6 +370,7 @@ TEST(FrontierExplorer, PlansOnTheLiveMapEqualPlansRebuiltFromScratch) {
     }
     EXPECT_GT(goals, 20);
   }
+  EXPECT_GT(blacklisted, 20);
 }
 
 }  // namespace
