@@ -177,23 +177,32 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
                                        : std::numeric_limits<double>::infinity();
         if (std::min(near, rest_[within]) >= best_cost) return false;
         if (approaching[k] == 0) return true;
-        const int ki = static_cast<int>(k % static_cast<std::size_t>(w));
-        const int kj = static_cast<int>(k / static_cast<std::size_t>(w));
-        for (const auto& [di, dj] : offsets) {
-          const int i = ki - di, j = kj - dj;
-          if (i < 0 || j < 0 || i >= w || j >= h) continue;
-          const std::int32_t owner =
-              owner_[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
-                     static_cast<std::size_t>(i)];
-          if (owner < 0) continue;
+        const auto consider = [&](std::int32_t owner) {
+          if (owner < 0) return;
           const auto c = static_cast<std::size_t>(owner);
-          if (seen[c] != 0) continue;
+          if (seen[c] != 0) return;
           seen[c] = 1;
           const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;
           const double cost = potential * d - gain * size;
           if (cost < best_cost) {
             best_cost = cost;
             best_cell = static_cast<std::ptrdiff_t>(k);
+          }
+        };
+        const int ki = static_cast<int>(k % static_cast<std::size_t>(w));
+        const int kj = static_cast<int>(k / static_cast<std::size_t>(w));
+        const int reach = layers_.approach_reach();
+        if (ki >= reach && kj >= reach && ki + reach < w && kj + reach < h) {
+          // The disk inside the rectangle: by index (it is symmetric, so k − step covers it).
+          for (const std::ptrdiff_t step : layers_.approach_steps()) {
+            consider(owner_[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) - step)]);
+          }
+        } else {
+          for (const auto& [di, dj] : offsets) {
+            const int i = ki - di, j = kj - dj;
+            if (i < 0 || j < 0 || i >= w || j >= h) continue;
+            consider(owner_[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                            static_cast<std::size_t>(i)]);
           }
         }
         return true;

@@ -115,6 +115,9 @@ class FrontierLayers {
   const std::vector<std::uint32_t>& approaching() const { return approaching_; }
   /// approach_offsets() at the approach radius.
   const std::vector<std::pair<int, int>>& approach() const { return approach_; }
+  /// approach() as index steps in map(), and the largest |di| or |dj| among them.
+  const std::vector<std::ptrdiff_t>& approach_steps() const { return approach_steps_; }
+  int approach_reach() const { return approach_reach_; }
   /// Syncs so far that rebuilt everything.
   std::size_t rebuilds() const { return rebuilds_; }
   /// Syncs so far that read the changed tiles (the map's journal of changed cells did not reach
@@ -140,8 +143,8 @@ class FrontierLayers {
   int stamp_reach_ = 0;                      ///< The largest |di| or |dj| of stamp_.
   std::vector<std::uint32_t> approaching_;
   std::vector<std::pair<int, int>> approach_;
-  std::vector<std::ptrdiff_t> approach_steps_;  ///< approach_ as index steps in map_.
-  int approach_reach_ = 0;                      ///< The largest |di| or |dj| of approach_.
+  std::vector<std::ptrdiff_t> approach_steps_;
+  int approach_reach_ = 0;
   double approach_radius_ = -1.0;
   std::size_t free_ = 0;
   std::size_t rebuilds_ = 0;
