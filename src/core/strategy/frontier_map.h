@@ -93,7 +93,7 @@ std::vector<std::pair<int, int>> approach_offsets(double cell, double radius);
 /// same map and bumps after every sync(). A sync applies the cells that changed class since the
 /// last one (the map's journal of changed cells, or its changed tiles when the journal does not
 /// reach back so far) and the bumps added since; a map that is another object or whose stored
-/// rectangle grew, or a new radius, rebuilds everything.
+/// rectangle grew, or a new inflation or approach radius, rebuilds everything.
 class FrontierLayers {
  public:
   /// Brings the layers up to date with `map` and the bumped points `bumps` (those of the last
