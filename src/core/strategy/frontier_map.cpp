@@ -175,8 +175,9 @@ std::vector<Frontier> cluster_cells(const CellMap& map, const std::vector<std::s
   }
   for (std::int32_t p = 0; p < n; ++p) {
     const std::int32_t s = slot[static_cast<std::size_t>(find(p))];
-    if (s >= 0)
+    if (s >= 0) {
       out[static_cast<std::size_t>(s)].cells.push_back(cells[static_cast<std::size_t>(p)]);
+    }
   }
   for (std::size_t k : cells) scratch[k] = 0;
   return out;
