@@ -262,18 +262,71 @@ void GridModel::index_add(std::uint32_t id) {
   }
 }
 
-void GridModel::index_remove(std::uint32_t id) {
-  const Box& b = boxes_[id];
-  for (int tj = b.j0 >> 3; tj <= b.j1 >> 3; ++tj) {
-    for (int ti = b.i0 >> 3; ti <= b.i1 >> 3; ++ti) {
-      std::vector<std::uint32_t>& ids = tiles_[static_cast<std::size_t>(block_at(ti, tj))].ids;
-      const auto it = std::lower_bound(ids.begin(), ids.end(), id);
-      SCOUT_CHECK(it != ids.end() && *it == id);
-      ids.erase(it);
-      --tile_refs_;
+void GridModel::reindex(std::span<const PointUpdate> updates) {
+  // The same index as removing every changed point from the tiles of its old box and then
+  // index_add() of each with its new box, in a pass per tile instead of an erase and an insert
+  // per point and tile (each moving the rest of a list that holds thousands of ids once a lidar
+  // has mapped a while). Removal: every tile under an old box drops the ids of this update
+  // (stamp_ == epoch_); a tile's merge_from marks it listed.
+  batch_tiles_.clear();
+  std::size_t removed = 0;
+  for (const PointUpdate& u : updates) {
+    const Box& b = boxes_[u.id];
+    for (int tj = b.j0 >> 3; tj <= b.j1 >> 3; ++tj) {
+      for (int ti = b.i0 >> 3; ti <= b.i1 >> 3; ++ti) {
+        const auto k = static_cast<std::uint32_t>(block_at(ti, tj));
+        if (tiles_[k].merge_from == kNoMerge) {
+          tiles_[k].merge_from = 0;
+          batch_tiles_.push_back(k);
+        }
+        ++removed;
+      }
     }
+    count_box(b, static_cast<std::uint32_t>(-1));
   }
-  count_box(b, static_cast<std::uint32_t>(-1));
+  std::size_t dropped = 0;
+  for (const std::uint32_t k : batch_tiles_) {
+    std::vector<std::uint32_t>& ids = tiles_[k].ids;
+    const std::size_t before = ids.size();
+    std::erase_if(ids, [&](std::uint32_t id) { return stamp_[id] == epoch_; });
+    dropped += before - ids.size();
+    tiles_[k].merge_from = kNoMerge;
+  }
+  SCOUT_CHECK(dropped == removed);  // each changed point was in every tile of its old box
+  tile_refs_ -= removed;
+  // Addition, in index_add()'s order (so blocks are made in the same order): each id appended to
+  // its tiles' lists, whose first appended position merge_from keeps; then each such list's tail
+  // sorted and merged into its ascending head.
+  batch_tiles_.clear();
+  for (std::size_t n = 0; n < updates.size(); ++n) {
+    const auto id = static_cast<std::uint32_t>(updates[n].id);
+    points_[id] = {updates[n].mean, updates[n].var_x, updates[n].var_y};
+    const Box& b = boxes_[id] = new_boxes_[n];
+    for (int tj = b.j0 >> 3; tj <= b.j1 >> 3; ++tj) {
+      for (int ti = b.i0 >> 3; ti <= b.i1 >> 3; ++ti) {
+        std::int32_t k = block_at(ti, tj);
+        if (k == kNoBlock) k = static_cast<std::int32_t>(new_block(ti, tj));
+        TileInfo& info = tiles_[static_cast<std::size_t>(k)];
+        if (info.merge_from == kNoMerge) {
+          info.merge_from = static_cast<std::uint32_t>(info.ids.size());
+          batch_tiles_.push_back(static_cast<std::uint32_t>(k));
+        }
+        info.ids.push_back(id);
+        ++tile_refs_;
+      }
+    }
+    count_box(b, 1);
+    extent_ = extent_.i1 < extent_.i0 ? b
+                                      : Box{std::min(extent_.i0, b.i0), std::max(extent_.i1, b.i1),
+                                            std::min(extent_.j0, b.j0), std::max(extent_.j1, b.j1)};
+  }
+  for (const std::uint32_t k : batch_tiles_) {
+    TileInfo& info = tiles_[k];
+    const auto head = info.ids.begin() + static_cast<std::ptrdiff_t>(info.merge_from);
+    if (!std::is_sorted(head, info.ids.end())) std::sort(head, info.ids.end());
+    std::inplace_merge(info.ids.begin(), head, info.ids.end());
+    info.merge_from = kNoMerge;
+  }
 }
 
 void GridModel::index_pop_from(std::uint32_t id, std::uint32_t first) {
@@ -682,15 +735,8 @@ void GridModel::update_by_recompute(std::span<const PointUpdate> updates) {
         info.mask |= std::uint64_t{1} << local;
       }
     }
-    index_remove(id);
   }
-  for (std::size_t k = 0; k < updates.size(); ++k) {
-    const PointUpdate& u = updates[k];
-    const auto id = static_cast<std::uint32_t>(u.id);
-    points_[id] = {u.mean, u.var_x, u.var_y};
-    boxes_[id] = new_boxes_[k];
-    index_add(id);
-  }
+  reindex(updates);
   recompute_marked();
   for (const PointUpdate& u : updates) {
     const auto id = static_cast<std::uint32_t>(u.id);

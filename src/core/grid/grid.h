@@ -164,6 +164,7 @@ class GridModel {
   static constexpr std::size_t kChunkBlocks = 64;  ///< Blocks are allocated 64 at a time.
   static constexpr std::uint32_t kNoOwner = 0xffffffffu;
   static constexpr std::int32_t kNoBlock = -1;
+  static constexpr std::uint32_t kNoMerge = 0xffffffffu;  ///< TileInfo::merge_from when unused.
   /// Masses are cached for at most this many points since the checkpoint.
   static constexpr std::size_t kRecentMax = 4096;
 
@@ -186,6 +187,9 @@ class GridModel {
     int ti = 0, tj = 0;               ///< The tile's coordinates (cell index >> 3).
     std::uint32_t saved_nonzero = 0;  ///< nonzero at the checkpoint, once saved_epoch = log_epoch_.
     std::uint32_t saved_epoch = 0;
+    /// reindex(): the first id appended to ids (or, while removing, 0 once listed); kNoMerge
+    /// outside it.
+    std::uint32_t merge_from = kNoMerge;
   };
   /// One logged cell change: the cell's handle and what it held before.
   struct Undo {
@@ -250,6 +254,7 @@ class GridModel {
   std::vector<double> memo_masses_;
   std::uint32_t epoch_ = 0;
   std::vector<Box> new_boxes_;
+  std::vector<std::uint32_t> batch_tiles_;  ///< reindex scratch: the blocks it lists.
   std::vector<double> tile_max_;  ///< raise_box scratch: per tile column, the largest x mass.
 
   double edge(int i) const { return static_cast<double>(i) * g_; }
@@ -291,7 +296,10 @@ class GridModel {
   }
   void ensure_directory(const Box& need);
   void index_add(std::uint32_t id);
-  void index_remove(std::uint32_t id);
+  /// Removes every point in `updates` from the tiles of its old box, then index_add() of each
+  /// with its new box (new_boxes_, stored in boxes_ with the new estimate in points_): one pass
+  /// per tile.
+  void reindex(std::span<const PointUpdate> updates);
   void index_pop_from(std::uint32_t id, std::uint32_t first);
   void count_box(const Box& b, std::uint32_t delta);
   void refresh_extent();

@@ -66,6 +66,25 @@ class GridModelProbe {
       total += nonzero;
     }
     EXPECT_EQ(bad_owners, 0);
+    // The index: each tile lists, ascending, exactly the points whose box meets it.
+    std::vector<std::vector<std::uint32_t>> expected(g.blocks_);
+    std::size_t refs = 0;
+    for (std::uint32_t id = 0; id < g.points_.size(); ++id) {
+      const GridModel::Box& box = g.boxes_[id];
+      for (int tj = box.j0 >> 3; tj <= box.j1 >> 3; ++tj) {
+        for (int ti = box.i0 >> 3; ti <= box.i1 >> 3; ++ti) {
+          const std::int32_t k = g.block_at(ti, tj);
+          ASSERT_GE(k, 0) << "point " << id << " has no block at tile " << ti << ", " << tj;
+          expected[static_cast<std::size_t>(k)].push_back(id);
+          ++refs;
+        }
+      }
+    }
+    for (std::size_t b = 0; b < g.blocks_; ++b) {
+      EXPECT_EQ(g.tiles_[b].ids, expected[b])
+          << "tile " << g.tiles_[b].ti << ", " << g.tiles_[b].tj;
+    }
+    EXPECT_EQ(g.tile_refs_, refs);
     EXPECT_EQ(g.nonzero_, total);
     EXPECT_EQ(g.sum_.hi, sum.hi);
     EXPECT_EQ(g.sum_.lo, sum.lo);
@@ -609,7 +628,7 @@ TEST(Grid, InvariantUnderRandomSequencesOfMapsGrowthRescalesAndUpdates) {
   // previous update, as docs/overview.md#localisation produces them, sometimes without the first
   // few), contiguous runs of recent ids reaching further back, and random subsets of all ids.
   constexpr int kSeeds = 16;
-  int rescaled = 0, grew_far = 0, smoothings = 0, others = 0;
+  int rescaled = 0, grew_far = 0, smoothings = 0, others = 0, shuffled = 0;
   for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     SCOPED_TRACE(seed);
     Rng rng(seed, Stream::motion);
@@ -660,6 +679,13 @@ TEST(Grid, InvariantUnderRandomSequencesOfMapsGrowthRescalesAndUpdates) {
             std::tie(up.var_x, up.var_y) = random_variance(rng);
           }
         }
+        if (rng.uniform() < 0.3) {
+          // Any order of distinct ids: shuffled (Fisher–Yates).
+          for (std::size_t a = ups.size(); a > 1; --a) {
+            std::swap(ups[a - 1], ups[rng.next_u32() % a]);
+          }
+          ++shuffled;
+        }
         grid.update_points(ups);
         since = n;
       }
@@ -675,6 +701,7 @@ TEST(Grid, InvariantUnderRandomSequencesOfMapsGrowthRescalesAndUpdates) {
   EXPECT_GT(grew_far, kSeeds);
   EXPECT_GT(smoothings, kSeeds * 15);
   EXPECT_GT(others, kSeeds * 15);
+  EXPECT_GT(shuffled, kSeeds * 5);
 }
 
 TEST(Grid, SmoothingAfterThousandsOfPointsWithoutAnUpdate) {
