@@ -166,47 +166,71 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   std::vector<std::uint8_t> seen(frontiers.size(), 0);
   double best_cost = std::numeric_limits<double>::infinity();
   std::ptrdiff_t best_cell = -1;
-  ++searches_;
-  planner_.search_with(
-      m, clear, layers_.passable(), static_cast<std::size_t>(start), [&](std::size_t k, double d) {
-        for (; within < frontiers.size() && bounds_[order_[within]] <= d; ++within) {
-          within_largest = std::max(
-              within_largest, static_cast<double>(frontiers[order_[within]].cells.size()) * m.cell);
-        }
-        const double near = within > 0 ? potential * d - gain * within_largest
-                                       : std::numeric_limits<double>::infinity();
-        if (std::min(near, rest_[within]) >= best_cost) return false;
-        if (approaching[k] == 0) return true;
-        const auto consider = [&](std::int32_t owner) {
-          if (owner < 0) return;
-          const auto c = static_cast<std::size_t>(owner);
-          if (seen[c] != 0) return;
-          seen[c] = 1;
-          const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;
-          const double cost = potential * d - gain * size;
-          if (cost < best_cost) {
-            best_cost = cost;
-            best_cell = static_cast<std::ptrdiff_t>(k);
-          }
-        };
-        const int ki = static_cast<int>(k % static_cast<std::size_t>(w));
-        const int kj = static_cast<int>(k / static_cast<std::size_t>(w));
-        const int reach = layers_.approach_reach();
-        if (ki >= reach && kj >= reach && ki + reach < w && kj + reach < h) {
-          // The disk inside the rectangle: by index (it is symmetric, so k − step covers it).
-          for (const std::ptrdiff_t step : layers_.approach_steps()) {
-            consider(owner_[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) - step)]);
-          }
-        } else {
-          for (const auto& [di, dj] : offsets) {
-            const int i = ki - di, j = kj - dj;
-            if (i < 0 || j < 0 || i >= w || j >= h) continue;
-            consider(owner_[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
-                            static_cast<std::size_t>(i)]);
-          }
-        }
+  // The owners (kept frontiers, ≥ 0; −1 for other cells) of the cells within the approach radius
+  // of cell k, each given to `f` until it returns true; whether one did.
+  const auto owners_near = [&](std::size_t k, auto&& f) {
+    if (approaching[k] == 0) return false;  // no frontier cell near, kept or not
+    const int ki = static_cast<int>(k % static_cast<std::size_t>(w));
+    const int kj = static_cast<int>(k / static_cast<std::size_t>(w));
+    const int reach = layers_.approach_reach();
+    if (ki >= reach && kj >= reach && ki + reach < w && kj + reach < h) {
+      // The disk inside the rectangle: by index (it is symmetric, so k − step covers it).
+      for (const std::ptrdiff_t step : layers_.approach_steps()) {
+        if (f(owner_[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) - step)])) return true;
+      }
+      return false;
+    }
+    for (const auto& [di, dj] : offsets) {
+      const int i = ki - di, j = kj - dj;
+      if (i < 0 || j < 0 || i >= w || j >= h) continue;
+      if (f(owner_[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                   static_cast<std::size_t>(i)])) {
         return true;
-      });
+      }
+    }
+    return false;
+  };
+  // After an attempt that found no reachable frontier (a look round), the next is likely the
+  // same: a flood first asks whether any cell approaching a kept frontier is reachable at all,
+  // which costs a fraction of the search. If none is, the search would find none either: with a
+  // kept frontier left it stops only once it has one (and with none it stops at once).
+  floods_ += last_unreached_ ? 1 : 0;
+  const bool reachable =
+      !last_unreached_ ||
+      planner_.reaches(m, clear, layers_.passable(), static_cast<std::size_t>(start),
+                       [&](std::size_t k) {
+                         return owners_near(k, [](std::int32_t owner) { return owner >= 0; });
+                       });
+  if (reachable) {
+    ++searches_;
+    planner_.search_with(
+        m, clear, layers_.passable(), static_cast<std::size_t>(start),
+        [&](std::size_t k, double d) {
+          for (; within < frontiers.size() && bounds_[order_[within]] <= d; ++within) {
+            within_largest =
+                std::max(within_largest,
+                         static_cast<double>(frontiers[order_[within]].cells.size()) * m.cell);
+          }
+          const double near = within > 0 ? potential * d - gain * within_largest
+                                         : std::numeric_limits<double>::infinity();
+          if (std::min(near, rest_[within]) >= best_cost) return false;
+          owners_near(k, [&](std::int32_t owner) {
+            if (owner < 0) return false;
+            const auto c = static_cast<std::size_t>(owner);
+            if (seen[c] != 0) return false;
+            seen[c] = 1;
+            const double size = static_cast<double>(frontiers[c].cells.size()) * m.cell;
+            const double cost = potential * d - gain * size;
+            if (cost < best_cost) {
+              best_cost = cost;
+              best_cell = static_cast<std::ptrdiff_t>(k);
+            }
+            return false;
+          });
+          return true;
+        });
+  }
+  last_unreached_ = best_cell < 0;
   if (best_cell < 0) {
     complete_ = frontiers.empty() && layers_.free_cells() > 0;
     unreached_ = inputs;

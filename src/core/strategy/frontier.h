@@ -64,8 +64,10 @@ class FrontierExplorer {
   /// The cell side of the last plan's map, units.
   double cell() const { return cell_; }
   /// Searches run so far (an attempt whose inputs equal those of the last one that found no
-  /// reachable frontier runs none).
+  /// reachable frontier runs none, nor does one whose flood finds no kept frontier reachable).
   std::size_t searches() const { return searches_; }
+  /// Floods run so far: after an attempt that found no reachable frontier, whether any is.
+  std::size_t floods() const { return floods_; }
 
  private:
   /// One attempt: returns false when it blacklisted a goal (plan() then tries again).
@@ -108,7 +110,9 @@ class FrontierExplorer {
   /// The inputs of the last attempt when it found no reachable frontier, and its completeness.
   std::optional<Inputs> unreached_;
   bool unreached_complete_ = false;
+  bool last_unreached_ = false;  ///< Whether the last search (or flood) found no goal.
   std::size_t searches_ = 0;
+  std::size_t floods_ = 0;
   std::optional<Vec2> goal_;
   std::optional<Vec2> previous_goal_;  ///< The goal of the last successful plan.
   std::vector<Vec2> path_;

@@ -187,6 +187,12 @@ class GridPlanner {
   template <class F>
   void search_with(const CellMap& map, const std::vector<double>& clearance,
                    const std::vector<std::uint8_t>& kinds, std::size_t start, F&& visit);
+  /// Whether some cell a full search from `start` would settle satisfies `found(cell)`: a
+  /// flood over the same moves (the reachable cells do not depend on distances), cheaper than a
+  /// search and stopping at the first such cell. Leaves the last search's results as they were.
+  template <class F>
+  bool reaches(const CellMap& map, const std::vector<double>& clearance,
+               const std::vector<std::uint8_t>& kinds, std::size_t start, F&& found);
   /// The distance of `cell` found by the last search, units; infinite when not settled.
   double distance(std::size_t cell) const;
   /// The cells of a shortest path from the start to a settled `cell`, the start first.
@@ -211,6 +217,10 @@ class GridPlanner {
   /// by (distance, cell) when its turn comes, is settled in the order a priority queue of
   /// (distance, cell) would give: the same order, without a heap's sifting.
   std::vector<std::vector<Entry>> buckets_;
+  // reaches(): the flood's stack and each cell's mark (flood_mark_ when reached this flood).
+  std::vector<std::size_t> flood_;
+  std::vector<std::uint32_t> flooded_;
+  std::uint32_t flood_mark_ = 0;
   std::size_t buckets_used_ = 0;  ///< Buckets [0, buckets_used_) may hold entries.
 };
 
@@ -359,6 +369,49 @@ void GridPlanner::settle(const CellMap& map, const std::vector<double>& clearanc
       }
     }
   }
+}
+
+template <class F>
+bool GridPlanner::reaches(const CellMap& map, const std::vector<double>& clearance,
+                          const std::vector<std::uint8_t>& kinds, std::size_t start, F&& found) {
+  SCOUT_CHECK(clearance.size() == map.cells.size() && kinds.size() == map.cells.size() &&
+              start < map.cells.size());
+  if (flooded_.size() != map.cells.size() || ++flood_mark_ == 0) {
+    flooded_.assign(map.cells.size(), 0);
+    flood_mark_ = 1;
+  }
+  const int w = map.columns, h = map.rows;
+  const auto stride = static_cast<std::size_t>(w);
+  flood_.assign(1, start);
+  flooded_[start] = flood_mark_;
+  while (!flood_.empty()) {
+    const std::size_t c = flood_.back();
+    flood_.pop_back();
+    if (found(c)) return true;
+    // The search's moves (settle()): out of the band only passable cells; in it, passable ones
+    // or free ones no nearer a wall; a diagonal only past two cells the move could enter.
+    const bool escaping = kinds[c] != 2;
+    const double here = clearance[c];
+    const auto enter = [&](std::size_t k) {
+      return kinds[k] == 2 || (escaping && kinds[k] != 0 && clearance[k] >= here);
+    };
+    const int i = static_cast<int>(c % stride), j = static_cast<int>(c / stride);
+    const auto at_cell = [&](int ni, int nj) {
+      return static_cast<std::size_t>(nj) * stride + static_cast<std::size_t>(ni);
+    };
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const int ni = i + di, nj = j + dj;
+        if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
+        const std::size_t k = at_cell(ni, nj);
+        if (flooded_[k] == flood_mark_ || !enter(k)) continue;
+        if (di != 0 && dj != 0 && (!enter(at_cell(ni, j)) || !enter(at_cell(i, nj)))) continue;
+        flooded_[k] = flood_mark_;
+        flood_.push_back(k);
+      }
+    }
+  }
+  return false;
 }
 
 }  // namespace scout

@@ -570,6 +570,34 @@ TEST(FrontierMap, ClusteringListedCellsMatchesBruteForceLabellingOfThem) {
   }
 }
 
+TEST(GridPlanner, AFloodReachesExactlyWhatAFullSearchSettles) {
+  // The flood's moves are the search's: from a random start on random maps (with and without an
+  // unknown margin, with and without inflation, starts in the band too), it reaches a cell iff a
+  // full search settles it, and it leaves that search's distances as they were.
+  Rng rng(31, Stream::strategy);
+  GridPlanner planner;
+  int reached = 0, unreached = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const CellMap drawn = random_map(rng, 8 + trial % 13, 7 + trial % 9, 0.75, 0.08);
+    const CellMap m = trial % 2 == 1 ? with_margin(drawn) : drawn;
+    const auto clear = clearance(m, trial % 3 == 0 ? 0.0 : 0.6);
+    const auto start = static_cast<std::size_t>(rng.next_u32() % m.cells.size());
+    planner.search(m, clear, start, [](std::size_t, double) { return true; });
+    std::vector<double> before(m.cells.size());
+    for (std::size_t k = 0; k < m.cells.size(); ++k) before[k] = planner.distance(k);
+    const auto kinds = passability(m, clear);
+    for (std::size_t target = 0; target < m.cells.size(); ++target) {
+      const bool flood =
+          planner.reaches(m, clear, kinds, start, [&](std::size_t k) { return k == target; });
+      ASSERT_EQ(flood, !std::isinf(before[target])) << "trial " << trial << " cell " << target;
+      (flood ? reached : unreached) += 1;
+    }
+    for (std::size_t k = 0; k < m.cells.size(); ++k) ASSERT_EQ(planner.distance(k), before[k]);
+  }
+  EXPECT_GT(reached, 1000);
+  EXPECT_GT(unreached, 1000);
+}
+
 TEST(GridPlanner, AReusedPlannerSearchesAsANewOne) {
   // The planner resets only the cells its last search touched: searches on maps of one size
   // from one planner equal those of a new planner each time (distances, paths, what is settled).

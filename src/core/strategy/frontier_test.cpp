@@ -137,7 +137,8 @@ TEST(FrontierExplorer, AFrontierLeftThatCannotBeReachedIsNotCompletion) {
 
 // Looking round, the strategy plans every step; an attempt that found no reachable frontier is
 // not searched again until the map's classes, the bumps, the blacklist or the start's cell
-// change, and then it finds what a new explorer finds.
+// change, and then (after a flood, when the last plan had no goal) it finds what a new explorer
+// finds.
 TEST(FrontierExplorer, AnUnreachableOutcomeIsKeptOnlyWhileItsInputsAreTheSame) {
   OccupancyGrid map = room_with_opening();
   for (double y = 0.25; y < 5.0; y += 0.5) wall_at(map, {5.25, y});
@@ -152,17 +153,23 @@ TEST(FrontierExplorer, AnUnreachableOutcomeIsKeptOnlyWhileItsInputsAreTheSame) {
   EXPECT_EQ(e.frontier_count(), 1u);
   EXPECT_EQ(e.frontier_cells().size(), 6u);
   EXPECT_EQ(e.searches(), 1u);
-  e.plan(map, east, 2.0);  // another cell: searched, and the frontier is reachable from there
+  e.plan(map, east, 2.0);  // another cell: the flood reaches the frontier, so a search runs
   EXPECT_TRUE(e.goal());
+  EXPECT_EQ(e.floods(), 1u);
   EXPECT_EQ(e.searches(), 2u);
   e.plan(map, west, 3.0);
   EXPECT_FALSE(e.goal());
   EXPECT_EQ(e.searches(), 3u);
-  // A bump anywhere is a new input: searched again (still nothing reachable).
+  EXPECT_EQ(e.floods(), 1u);  // the plan before had a goal: searched at once
+  // A bump anywhere is a new input: planned again, and after a plan without a goal a flood
+  // finds nothing reachable first, so no search.
   e.add_obstacle({1.25, 4.25});
   e.plan(map, west, 4.0);
   EXPECT_FALSE(e.goal());
-  EXPECT_EQ(e.searches(), 4u);
+  EXPECT_FALSE(e.complete());
+  EXPECT_EQ(e.frontier_count(), 1u);
+  EXPECT_EQ(e.floods(), 2u);
+  EXPECT_EQ(e.searches(), 3u);
   // The wall seen open: the map's classes changed, and the west now reaches the frontier.
   for (int pass = 0; pass < 20; ++pass) {
     for (double y = 0.25; y < 5.0; y += 0.5) map.insert_miss({4.75, y}, {5.75, y});
@@ -174,7 +181,8 @@ TEST(FrontierExplorer, AnUnreachableOutcomeIsKeptOnlyWhileItsInputsAreTheSame) {
   e.plan(map, west, 5.0);
   EXPECT_EQ(e.goal(), fresh.goal());
   EXPECT_EQ(e.path(), fresh.path());
-  EXPECT_EQ(e.searches(), 5u);
+  EXPECT_EQ(e.floods(), 3u);  // this flood reaches the frontier, so the search runs
+  EXPECT_EQ(e.searches(), 4u);
 }
 
 TEST(FrontierExplorer, FrontierCellsNearAGoalGivenUpAreLeftOut) {
