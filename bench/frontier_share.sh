@@ -7,8 +7,9 @@
 # For each seed world: configs/example.xml with that world and <strategy>frontier</strategy>,
 # TESTS tests of 120 s from base seed 1, with the seed's rotating beam and with a 360°, 180-beam,
 # 10 Hz lidar; the share is FrontierStrategy::decide's inclusive count over the program's total.
-# The lidar runs are slow under callgrind (seed-three's three tests: about 44 G instructions, some
-# ten minutes), so the worlds run in parallel.
+# The lidar runs are slow under callgrind, so the worlds run in parallel. Callgrind counts every
+# repetition of a rep-prefixed copy as an instruction, so a run spending time in memmove looks
+# costlier than it is; the share by time (perf samples) is in bench/results/frontier.txt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=$(realpath "${1:-build}/bin/scout")
