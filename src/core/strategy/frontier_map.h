@@ -203,6 +203,18 @@ class GridPlanner {
     double distance;
     std::size_t cell;
   };
+  /// Whether a path at a cell may step to cell k: out of the band (not `escaping`) only to a
+  /// passable cell; in it (clearance `here`), to a passable one or a free one no nearer a wall.
+  static bool enters(const std::uint8_t* kinds, const double* clearance, bool escaping, double here,
+                     std::size_t k) {
+    return kinds[k] == 2 || (escaping && kinds[k] != 0 && clearance[k] >= here);
+  }
+  /// Calls move(k, diagonal) for each cell k a path at cell c may step to, with bounds checks:
+  /// the eight neighbours it enters(), a diagonal only past the two straight neighbours it
+  /// passes between.
+  template <class F>
+  static void moves(const CellMap& map, const std::uint8_t* kinds, const double* clearance,
+                    std::size_t c, F&& move);
   /// search_with()'s loop, with bounds checks or without.
   template <bool Checked, class F>
   void settle(const CellMap& map, const std::vector<double>& clearance,
@@ -277,8 +289,7 @@ void GridPlanner::search_with(const CellMap& map, const std::vector<double>& cle
 template <bool Checked, class F>
 void GridPlanner::settle(const CellMap& map, const std::vector<double>& clearance,
                          const std::vector<std::uint8_t>& kinds, std::size_t start, F& visit) {
-  const int w = map.columns, h = map.rows;
-  const auto stride = static_cast<std::size_t>(w);
+  const auto stride = static_cast<std::size_t>(map.columns);
   const std::uint8_t* const kind = kinds.data();
   const double* const clear = clearance.data();
   double* const distance = distance_.data();
@@ -313,35 +324,16 @@ void GridPlanner::settle(const CellMap& map, const std::vector<double>& clearanc
       if (settled_[e.cell] != 0) continue;
       settled_[e.cell] = 1;
       if (!visit(e.cell, e.distance * map.cell)) return;
-      // Out of the band only passable cells; in it, passable ones or free ones no nearer a wall.
       const std::size_t c = e.cell;
-      const bool escaping = kind[c] != 2;
-      const double here = clear[c];
-      const auto enter = [&](std::size_t k) {
-        return kind[k] == 2 || (escaping && kind[k] != 0 && clear[k] >= here);
-      };
       const double straight = e.distance + 1.0, diagonal = e.distance + std::numbers::sqrt2;
       if constexpr (Checked) {
-        const int i = static_cast<int>(c % stride), j = static_cast<int>(c / stride);
-        const auto at_cell = [&](int ni, int nj) {
-          return static_cast<std::size_t>(nj) * stride + static_cast<std::size_t>(ni);
-        };
-        for (int dj = -1; dj <= 1; ++dj) {
-          for (int di = -1; di <= 1; ++di) {
-            const int ni = i + di, nj = j + dj;
-            if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
-            const std::size_t k = at_cell(ni, nj);
-            if (!enter(k)) continue;
-            if (di != 0 && dj != 0) {
-              // No diagonal past a cell the move could not enter.
-              if (!enter(at_cell(ni, j)) || !enter(at_cell(i, nj))) continue;
-              relax(k, diagonal, c);
-            } else {
-              relax(k, straight, c);
-            }
-          }
-        }
+        moves(map, kind, clear, c, [&](std::size_t k, bool diagonal_move) {
+          relax(k, diagonal_move ? diagonal : straight, c);
+        });
       } else {
+        const bool escaping = kind[c] != 2;
+        const double here = clear[c];
+        const auto enter = [&](std::size_t k) { return enters(kind, clear, escaping, here, k); };
         // The same moves by index: left, right, down, up, then the diagonals, each past the
         // two straight neighbours it passes between. Gathered first, so that the relaxing is
         // one loop (inlined, where eight calls were not).
@@ -349,11 +341,11 @@ void GridPlanner::settle(const CellMap& map, const std::vector<double>& clearanc
         const bool down = enter(c - stride), up = enter(c + stride);
         std::array<std::size_t, 8> next;
         std::array<double, 8> step;
-        int moves = 0;
+        int count = 0;
         const auto add = [&](bool ok, std::size_t k, double d) {
-          next[static_cast<std::size_t>(moves)] = k;
-          step[static_cast<std::size_t>(moves)] = d;
-          moves += ok ? 1 : 0;
+          next[static_cast<std::size_t>(count)] = k;
+          step[static_cast<std::size_t>(count)] = d;
+          count += ok ? 1 : 0;
         };
         add(left, c - 1, straight);
         add(right, c + 1, straight);
@@ -363,10 +355,35 @@ void GridPlanner::settle(const CellMap& map, const std::vector<double>& clearanc
         add(down && right && enter(c - stride + 1), c - stride + 1, diagonal);
         add(up && left && enter(c + stride - 1), c + stride - 1, diagonal);
         add(up && right && enter(c + stride + 1), c + stride + 1, diagonal);
-        for (int t = 0; t < moves; ++t) {
+        for (int t = 0; t < count; ++t) {
           relax(next[static_cast<std::size_t>(t)], step[static_cast<std::size_t>(t)], c);
         }
       }
+    }
+  }
+}
+
+template <class F>
+void GridPlanner::moves(const CellMap& map, const std::uint8_t* kinds, const double* clearance,
+                        std::size_t c, F&& move) {
+  const int w = map.columns, h = map.rows;
+  const auto stride = static_cast<std::size_t>(w);
+  const bool escaping = kinds[c] != 2;
+  const double here = clearance[c];
+  const auto enter = [&](std::size_t k) { return enters(kinds, clearance, escaping, here, k); };
+  const int i = static_cast<int>(c % stride), j = static_cast<int>(c / stride);
+  const auto at_cell = [&](int ni, int nj) {
+    return static_cast<std::size_t>(nj) * stride + static_cast<std::size_t>(ni);
+  };
+  for (int dj = -1; dj <= 1; ++dj) {
+    for (int di = -1; di <= 1; ++di) {
+      const int ni = i + di, nj = j + dj;
+      if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
+      const std::size_t k = at_cell(ni, nj);
+      if (!enter(k)) continue;
+      const bool diagonal = di != 0 && dj != 0;
+      if (diagonal && (!enter(at_cell(ni, j)) || !enter(at_cell(i, nj)))) continue;
+      move(k, diagonal);
     }
   }
 }
@@ -380,36 +397,17 @@ bool GridPlanner::reaches(const CellMap& map, const std::vector<double>& clearan
     flooded_.assign(map.cells.size(), 0);
     flood_mark_ = 1;
   }
-  const int w = map.columns, h = map.rows;
-  const auto stride = static_cast<std::size_t>(w);
   flood_.assign(1, start);
   flooded_[start] = flood_mark_;
   while (!flood_.empty()) {
     const std::size_t c = flood_.back();
     flood_.pop_back();
     if (found(c)) return true;
-    // The search's moves (settle()): out of the band only passable cells; in it, passable ones
-    // or free ones no nearer a wall; a diagonal only past two cells the move could enter.
-    const bool escaping = kinds[c] != 2;
-    const double here = clearance[c];
-    const auto enter = [&](std::size_t k) {
-      return kinds[k] == 2 || (escaping && kinds[k] != 0 && clearance[k] >= here);
-    };
-    const int i = static_cast<int>(c % stride), j = static_cast<int>(c / stride);
-    const auto at_cell = [&](int ni, int nj) {
-      return static_cast<std::size_t>(nj) * stride + static_cast<std::size_t>(ni);
-    };
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        const int ni = i + di, nj = j + dj;
-        if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= w || nj >= h) continue;
-        const std::size_t k = at_cell(ni, nj);
-        if (flooded_[k] == flood_mark_ || !enter(k)) continue;
-        if (di != 0 && dj != 0 && (!enter(at_cell(ni, j)) || !enter(at_cell(i, nj)))) continue;
-        flooded_[k] = flood_mark_;
-        flood_.push_back(k);
-      }
-    }
+    moves(map, kinds.data(), clearance.data(), c, [&](std::size_t k, bool) {
+      if (flooded_[k] == flood_mark_) return;
+      flooded_[k] = flood_mark_;
+      flood_.push_back(k);
+    });
   }
   return false;
 }
