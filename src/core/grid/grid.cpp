@@ -254,6 +254,10 @@ void GridModel::index_add(std::uint32_t id) {
     }
   }
   count_box(b, 1);
+  grow_extent(b);
+}
+
+void GridModel::grow_extent(const Box& b) {
   if (extent_.i1 < extent_.i0) {
     extent_ = b;
   } else {
@@ -316,9 +320,7 @@ void GridModel::reindex(std::span<const PointUpdate> updates) {
       }
     }
     count_box(b, 1);
-    extent_ = extent_.i1 < extent_.i0 ? b
-                                      : Box{std::min(extent_.i0, b.i0), std::max(extent_.i1, b.i1),
-                                            std::min(extent_.j0, b.j0), std::max(extent_.j1, b.j1)};
+    grow_extent(b);
   }
   for (const std::uint32_t k : batch_tiles_) {
     TileInfo& info = tiles_[k];

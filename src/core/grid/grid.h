@@ -302,6 +302,8 @@ class GridModel {
   void reindex(std::span<const PointUpdate> updates);
   void index_pop_from(std::uint32_t id, std::uint32_t first);
   void count_box(const Box& b, std::uint32_t delta);
+  /// Widens the logical extent to hold box b (the extent of b alone when it was empty).
+  void grow_extent(const Box& b);
   void refresh_extent();
   void raise_box(std::uint32_t id, const double* masses, bool logged);
   void recompute_marked();

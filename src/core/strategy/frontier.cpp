@@ -80,6 +80,7 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   // only when a scan shows it something new.)
   const Inputs inputs{map.identity(), map.class_generation(), bumps_.size(), blacklist_.size(),
                       start};
+  const bool after_unreached = unreached_.has_value();  // the last attempt found no goal
   if (unreached_ && *unreached_ == inputs) {
     complete_ = unreached_complete_;
     return true;
@@ -194,9 +195,9 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
   // same: a flood first asks whether any cell approaching a kept frontier is reachable at all,
   // which costs a fraction of the search. If none is, the search would find none either: with a
   // kept frontier left it stops only once it has one (and with none it stops at once).
-  floods_ += last_unreached_ ? 1 : 0;
+  floods_ += after_unreached ? 1 : 0;
   const bool reachable =
-      !last_unreached_ ||
+      !after_unreached ||
       planner_.reaches(m, clear, layers_.passable(), static_cast<std::size_t>(start),
                        [&](std::size_t k) {
                          return owners_near(k, [](std::int32_t owner) { return owner >= 0; });
@@ -230,7 +231,6 @@ bool FrontierExplorer::attempt(const OccupancyGrid& map, Vec2 position, double t
           return true;
         });
   }
-  last_unreached_ = best_cell < 0;
   if (best_cell < 0) {
     complete_ = frontiers.empty() && layers_.free_cells() > 0;
     unreached_ = inputs;

@@ -110,7 +110,6 @@ class FrontierExplorer {
   /// The inputs of the last attempt when it found no reachable frontier, and its completeness.
   std::optional<Inputs> unreached_;
   bool unreached_complete_ = false;
-  bool last_unreached_ = false;  ///< Whether the last search (or flood) found no goal.
   std::size_t searches_ = 0;
   std::size_t floods_ = 0;
   std::optional<Vec2> goal_;

@@ -23,6 +23,20 @@ bool frontier_cell(const CellMap& map, std::size_t k) {
          (j + 1 < h && c[k + static_cast<std::size_t>(w)] == CellClass::unknown);
 }
 
+/// The offsets (of(o) gives (di, dj)) as index steps in a map of `columns` columns, and the
+/// largest |di| or |dj| among them.
+template <class Offsets, class Of>
+void index_steps(const Offsets& offsets, int columns, Of of, std::vector<std::ptrdiff_t>& steps,
+                 int& reach) {
+  steps.clear();
+  reach = 0;
+  for (const auto& o : offsets) {
+    const auto [di, dj] = of(o);
+    steps.push_back(static_cast<std::ptrdiff_t>(dj) * columns + di);
+    reach = std::max({reach, std::abs(di), std::abs(dj)});
+  }
+}
+
 /// A cell's kind for the planner (passability()): 0 not free, 1 free in the band, 2 passable.
 std::uint8_t cell_kind(CellClass c, double clearance) {
   return c != CellClass::free ? 0 : (std::isinf(clearance) ? 2 : 1);
@@ -232,19 +246,16 @@ void FrontierLayers::rebuild(const OccupancyGrid& map, const std::vector<Vec2>& 
   clearance_ = scout::clearance(map_, radius);
   passable_ = passability(map_, clearance_);
   stamp_ = clearance_stamp(map_.cell, radius);
-  stamp_steps_.clear();
-  stamp_reach_ = 0;
-  for (const ClearanceOffset& o : stamp_) {
-    stamp_steps_.push_back(static_cast<std::ptrdiff_t>(o.dj) * map_.columns + o.di);
-    stamp_reach_ = std::max({stamp_reach_, std::abs(o.di), std::abs(o.dj)});
-  }
+  index_steps(
+      stamp_, map_.columns,
+      [](const ClearanceOffset& o) {
+        return std::pair{o.di, o.dj};
+      },
+      stamp_steps_, stamp_reach_);
   approach_ = approach_offsets(map_.cell, approach);
-  approach_steps_.clear();
-  approach_reach_ = 0;
-  for (const auto& [di, dj] : approach_) {
-    approach_steps_.push_back(static_cast<std::ptrdiff_t>(dj) * map_.columns + di);
-    approach_reach_ = std::max({approach_reach_, std::abs(di), std::abs(dj)});
-  }
+  index_steps(
+      approach_, map_.columns, [](const std::pair<int, int>& o) { return o; }, approach_steps_,
+      approach_reach_);
   approaching_.assign(n, 0);
   frontier_.clear();
   position_.assign(n, -1);
